@@ -1,0 +1,12 @@
+add_executable(nesyplan
+  cli/main.cpp
+  cli/check_command.cpp
+  cli/validate_command.cpp
+  cli/bench_command.cpp
+)
+target_link_libraries(nesyplan PRIVATE nesyplan_core CLI11::CLI11)
+nesy_set_warnings(nesyplan)
+
+if(NESY_BUILD_GUI)
+  add_subdirectory(operator)
+endif()

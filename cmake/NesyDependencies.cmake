@@ -1,0 +1,31 @@
+# Every dependency of the design card, found once here so later work does not fight the build.
+# All come from Debian 12 packages installed by packaging/install-deps.sh.
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)  # Eigen3::Eigen
+find_package(nlohmann_json 3 REQUIRED)       # nlohmann_json::nlohmann_json
+find_package(fmt REQUIRED)                   # fmt::fmt
+find_package(CLI11 REQUIRED)                 # CLI11::CLI11
+find_package(absl REQUIRED)                  # absl::flat_hash_map, absl::flat_hash_set
+find_package(CURL REQUIRED)                  # CURL::libcurl
+find_package(ompl REQUIRED)                  # OMPL_INCLUDE_DIRS, OMPL_LIBRARIES (no target in 1.5.2)
+find_package(fcl 0.7 REQUIRED)               # fcl
+find_package(assimp 5 REQUIRED)              # assimp::assimp
+find_package(urdfdom REQUIRED)               # urdfdom::urdfdom_model
+
+# The slim Debian OpenCV subset (core, imgproc, imgcodecs) ships no CMake config.
+find_package(OpenCV 4 QUIET COMPONENTS core imgproc imgcodecs)
+if(NOT OpenCV_FOUND)
+  find_path(OpenCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
+  foreach(m core imgproc imgcodecs)
+    find_library(OpenCV_${m}_LIB opencv_${m} REQUIRED)
+    add_library(opencv_${m} SHARED IMPORTED)
+    set_target_properties(opencv_${m} PROPERTIES IMPORTED_LOCATION ${OpenCV_${m}_LIB}
+                                                 INTERFACE_INCLUDE_DIRECTORIES ${OpenCV_INCLUDE_DIR})
+  endforeach()
+endif()
+
+if(NESY_BUILD_GUI)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Test Concurrent Svg LinguistTools)
+else()
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Test)  # Qt Test drives the core suites too
+endif()

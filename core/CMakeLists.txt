@@ -1,0 +1,35 @@
+# nesyplan_core: the headless library. No Qt here (DESIGN.md §2); everything that computes.
+add_library(nesyplan_core STATIC
+  about/build_info.cpp
+  about/resource_path.cpp
+  pddl/analysis.cpp
+  pddl/ast.cpp
+  pddl/checker.cpp
+  pddl/diagnostic.cpp
+  pddl/diagnostic_format.cpp
+  pddl/did_you_mean.cpp
+  pddl/domain_index.cpp
+  pddl/domain_parser.cpp
+  pddl/lexer.cpp
+  pddl/object_index.cpp
+  pddl/parse_benchmark.cpp
+  pddl/parser.cpp
+  pddl/plan_parser.cpp
+  pddl/plan_validator.cpp
+  pddl/problem_parser.cpp
+  pddl/source_text.cpp
+  pddl/utf8.cpp
+  pddl/writer.cpp
+  pddl/synthetic_problem.cpp
+)
+# Public headers are included as "pddl/parse.h", "about/build_info.h", ...
+target_include_directories(nesyplan_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(nesyplan_core SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(nesyplan_core
+  PUBLIC nlohmann_json::nlohmann_json absl::flat_hash_map absl::flat_hash_set
+  PRIVATE Eigen3::Eigen ${OMPL_LIBRARIES} fcl assimp::assimp urdfdom::urdfdom_model CURL::libcurl
+          opencv_core)
+target_compile_definitions(nesyplan_core PRIVATE
+  NESY_SOURCE_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources"
+  NESY_INSTALLED_RESOURCE_DIR="${CMAKE_INSTALL_PREFIX}/share/nesyplan")
+nesy_set_warnings(nesyplan_core)
