@@ -17,6 +17,8 @@ packages=(
   libcli11-dev libfmt-dev libcpp-httplib-dev libabsl-dev
   # headless GUI runs and screenshots
   xvfb xauth
+  # Korean UI text (the operator window ships a Korean translation)
+  fonts-nanum
 )
 
 missing=()

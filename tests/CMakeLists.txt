@@ -14,6 +14,7 @@ function(nesy_add_qtest name)
   target_compile_definitions(${name} PRIVATE
     NESY_TEST_DATA_DIR="${NESY_TEST_DATA_DIR}"
     NESY_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources"
+    NESY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     NESY_CLI_PATH="$<TARGET_FILE:nesyplan>")
   nesy_set_warnings(${name})
   add_test(NAME ${name} COMMAND ${name})

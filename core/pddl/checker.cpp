@@ -294,19 +294,6 @@ void check_condition(const Condition& c, AtomChecker& atoms, bool& negative, boo
   }
 }
 
-// The goal's atoms are checked one by one by check_problem; this checks the rest: atoms
-// under 'not' (positive atoms are left to the caller).
-void check_condition_except_atoms(const Condition& c, AtomChecker& atoms, bool& negative, bool& equality) {
-  if (c.kind == Condition::Kind::And) {
-    for (const Condition& child : c.children) check_condition_except_atoms(child, atoms, negative, equality);
-  } else if (c.kind == Condition::Kind::Not) {
-    negative = true;
-    check_condition(c, atoms, negative, equality, "the goal");
-  } else if (c.kind == Condition::Kind::Equal) {
-    equality = true;
-  }
-}
-
 void require(const Domain& domain, std::string_view requirement, bool used, std::string_view what,
              const std::string& file, Diagnostics& diags) {
   if (!used || domain.has_requirement(requirement)) return;
@@ -315,12 +302,10 @@ void require(const Domain& domain, std::string_view requirement, bool used, std:
                 "add " + std::string(requirement) + " to ':requirements'");
 }
 
-// Collects the atoms of a conjunctive goal: (and a b (not c)) → positive {a, b}.
-void positive_goal_atoms(const Condition& c, std::vector<const Atom*>& out) {
-  if (c.kind == Condition::Kind::Atom) out.push_back(&c.atom);
-  if (c.kind == Condition::Kind::And) {
-    for (const Condition& child : c.children) positive_goal_atoms(child, out);
-  }
+// The literals of a conjunctive goal: (and a (not b)) → {a, +}, {b, -}.
+void goal_literals(const Condition& c, bool negated, std::vector<std::pair<const Atom*, bool>>& out) {
+  if (c.kind == Condition::Kind::Atom) out.emplace_back(&c.atom, negated);
+  for (const Condition& child : c.children) goal_literals(child, negated || c.kind == Condition::Kind::Not, out);
 }
 
 std::vector<std::vector<DomainIndex::TypeId>> param_types(const DomainIndex& d, const std::vector<TypedName>& params) {
@@ -481,15 +466,14 @@ void check_problem(const DomainIndex& index, const Problem& problem, const std::
     }
   }
 
-  // The goal: names and types, then what is suspicious about each positive atom.
-  std::vector<const Atom*> goal_atoms;
-  positive_goal_atoms(problem.goal, goal_atoms);
-  bool negative = false, equality = false;
-  check_condition_except_atoms(problem.goal, atoms, negative, equality);
-  for (const Atom* g : goal_atoms) {
+  // The goal: names and types of every literal, then what is suspicious about each
+  // positive one.
+  std::vector<std::pair<const Atom*, bool>> goal;
+  goal_literals(problem.goal, false, goal);
+  for (const auto& [g, negated] : goal) {
     const bool ok = atoms.check(*g, "the goal");
     mark_used();
-    if (!ok) continue;
+    if (!ok || negated) continue;
     fact_key(key, atoms.predicate_id(), atoms.ids());
     if (facts.contains(key)) {
       diags.warning("pddl.check.goal-already-true", file, g->origin.range,

@@ -2,6 +2,8 @@
 // can act on; valid files get nothing.
 
 #include <QtTest>
+#include <filesystem>
+#include <regex>
 
 #include "pddl/checker.h"
 #include "pddl/did_you_mean.h"
@@ -150,6 +152,14 @@ class TestPddlChecker : public QObject {
     QVERIFY(unused->message.find("'t3'") != std::string::npos);
   }
 
+  void objectInNegatedGoalCountsAsUsed() {
+    Diagnostics diags;
+    check_texts(blocksworld(),
+                problem_with(kObjects + " t3 - table", kInit, "(and (on red_block blue_block) (not (clear-table t3)))"),
+                diags);
+    QVERIFY2(diags.empty(), dump(diags).c_str());
+  }
+
   void goalNoActionCanAchieve() {
     const std::string domain =
         "(define (domain d) (:requirements :strips) (:predicates (p ?x) (q ?x))"
@@ -189,6 +199,23 @@ class TestPddlChecker : public QObject {
     check_domain(*parsed, "d.pddl", diags);
     QCOMPARE(diags.error_count(), std::size_t{0});
     QCOMPARE(diags.warning_count(), std::size_t{2});  // :typing and :negative-preconditions
+  }
+
+  void everyCodeIsDocumented() {
+    // Every code the sources can emit has a row in docs/diagnostics.md.
+    const std::string docs = read_file(std::string(NESY_SOURCE_DIR) + "/docs/diagnostics.md");
+    const std::regex code_pattern("\"(pddl\\.[a-z.-]+)\"");
+    std::size_t codes = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(std::string(NESY_SOURCE_DIR) + "/core/pddl")) {
+      const std::string source = read_file(entry.path().string());
+      for (std::sregex_iterator it(source.begin(), source.end(), code_pattern), end; it != end; ++it) {
+        ++codes;
+        const std::string code = (*it)[1];
+        QVERIFY2(docs.find("`" + code + "`") != std::string::npos,
+                 (code + " is missing from docs/diagnostics.md").c_str());
+      }
+    }
+    QVERIFY(codes > 30);
   }
 
   void didYouMeanIgnoresSeparatorsAndCase() {

@@ -39,6 +39,7 @@ class TestPddlRobustness : public QObject {
     QCOMPARE(r.exit_code, 1);
     QVERIFY2(r.out.find("[" + code + "]") != std::string::npos, r.out.substr(0, 2000).c_str());
     if (!location.empty()) QVERIFY2(r.out.find(location) != std::string::npos, r.out.substr(0, 2000).c_str());
+    qInfo("%s: peak RSS %ld kB", file.c_str(), r.max_rss_kb);
     QVERIFY2(r.max_rss_kb < kMemoryLimitKb, ("peak RSS " + std::to_string(r.max_rss_kb) + " kB").c_str());
   }
 

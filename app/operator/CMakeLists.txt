@@ -1,0 +1,11 @@
+# nesyplan-operator: the operator window. Thin: parse arguments, load the translation, show
+# the window from nesyplan_widgets (DESIGN.md §2, §5).
+add_executable(nesyplan-operator
+  main.cpp
+  operator_options.cpp operator_options.h
+  screenshot.cpp screenshot.h
+)
+set_target_properties(nesyplan-operator PROPERTIES AUTOMOC ON)
+target_include_directories(nesyplan-operator PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(nesyplan-operator PRIVATE nesyplan_widgets nesyplan_core Qt6::Widgets)
+nesy_set_warnings(nesyplan-operator)

@@ -1,0 +1,117 @@
+#include "app/operator/operator_options.h"
+
+#include <QCommandLineParser>
+#include <QCoreApplication>
+#include <QFileInfo>
+
+namespace nesy::app {
+
+namespace {
+
+constexpr int kUsageError = 2;
+const QString kShieldedSession = QStringLiteral("nesy-session");
+
+ParsedOptions usageError(const QString& message) {
+  ParsedOptions result;
+  result.exitCode = kUsageError;
+  result.error = QStringLiteral("nesyplan-operator: %1\n").arg(message);
+  return result;
+}
+
+// An input file named on the command line must exist and be a file.
+QString checkInputFile(const QString& kind, const QString& path) {
+  const QFileInfo info(path);
+  if (!info.exists()) return QStringLiteral("%1 file not found: %2").arg(kind, path);
+  if (!info.isFile()) return QStringLiteral("%1 path is not a file: %2").arg(kind, path);
+  return {};
+}
+
+}  // namespace
+
+ParsedOptions parseOperatorOptions(const QStringList& arguments) {
+  QCommandLineParser parser;
+  parser.setApplicationDescription(QStringLiteral("NeSyPlan operator window: LLM-assisted robot task planning."));
+  const QCommandLineOption help = parser.addHelpOption();
+  const QCommandLineOption version = parser.addVersionOption();
+  const QCommandLineOption scene(QStringLiteral("scene"), QStringLiteral("Start with the scene file <file>."),
+                                 QStringLiteral("file"));
+  const QCommandLineOption session(QStringLiteral("session"), QStringLiteral("Open the session file <file>."),
+                                   QStringLiteral("file"));
+  const QCommandLineOption screenshot(QStringLiteral("screenshot"),
+                                      QStringLiteral("Render the window at 1600x1000 into the PNG <file> and exit."),
+                                      QStringLiteral("file"));
+  const QCommandLineOption lang(QStringLiteral("lang"),
+                                QStringLiteral("User interface language: ko or en (default: the system's)."),
+                                QStringLiteral("language"));
+  QCommandLineOption shieldedSession(kShieldedSession, QString(), QStringLiteral("file"));
+  shieldedSession.setFlags(QCommandLineOption::HiddenFromHelp);
+  parser.addOptions({scene, session, screenshot, lang, shieldedSession});
+
+  if (!parser.parse(arguments)) {
+    return usageError(parser.errorText().replace(QLatin1String("--") + kShieldedSession, QLatin1String("--session")));
+  }
+  if (parser.isSet(help)) {
+    ParsedOptions result;
+    result.output = parser.helpText();
+    return result;
+  }
+  if (parser.isSet(version)) {
+    ParsedOptions result;
+    result.output = QStringLiteral("nesyplan-operator %1\n").arg(QCoreApplication::applicationVersion());
+    return result;
+  }
+  if (!parser.positionalArguments().isEmpty()) {
+    return usageError(QStringLiteral("unexpected argument: %1").arg(parser.positionalArguments().constFirst()));
+  }
+  const bool sessionSet = parser.isSet(session) || parser.isSet(shieldedSession);
+  if (parser.isSet(scene) && sessionSet) {
+    return usageError(QStringLiteral("use either --scene or --session, not both"));
+  }
+
+  OperatorOptions options;
+  options.locale = QLocale::system();
+  if (parser.isSet(lang)) {
+    const QString value = parser.value(lang).toLower();
+    if (value == QLatin1String("ko")) {
+      options.locale = QLocale(QLocale::Korean, QLocale::SouthKorea);
+    } else if (value == QLatin1String("en")) {
+      options.locale = QLocale(QLocale::English, QLocale::UnitedStates);
+    } else {
+      return usageError(QStringLiteral("unknown language '%1' for --lang (use ko or en)").arg(parser.value(lang)));
+    }
+  }
+  if (parser.isSet(scene)) {
+    options.scenePath = parser.value(scene);
+    if (const QString problem = checkInputFile(QStringLiteral("scene"), options.scenePath); !problem.isEmpty()) {
+      return usageError(problem);
+    }
+  }
+  if (sessionSet) {
+    options.sessionPath = parser.isSet(shieldedSession) ? parser.value(shieldedSession) : parser.value(session);
+    if (const QString problem = checkInputFile(QStringLiteral("session"), options.sessionPath); !problem.isEmpty()) {
+      return usageError(problem);
+    }
+  }
+  options.screenshotPath = parser.value(screenshot);
+
+  ParsedOptions result;
+  result.options = options;
+  return result;
+}
+
+std::vector<std::string> shieldOwnArguments(int argc, const char* const* argv) {
+  const std::string longName = "--session";
+  const std::string shielded = "--" + kShieldedSession.toStdString();
+  std::vector<std::string> result;
+  result.reserve(static_cast<std::size_t>(argc));
+  for (int i = 0; i < argc; ++i) {
+    std::string argument = argv[i];
+    if (i > 0 && (argument == longName || argument.rfind(longName + "=", 0) == 0)) {
+      argument.replace(0, longName.size(), shielded);
+    }
+    result.push_back(std::move(argument));
+  }
+  return result;
+}
+
+}  // namespace nesy::app

@@ -1,0 +1,38 @@
+#pragma once
+
+#include <QLocale>
+#include <QString>
+#include <QStringList>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace nesy::app {
+
+// What `nesyplan-operator [--scene F | --session F] [--screenshot OUT.png] [--lang ko|en]`
+// asked for (DESIGN.md §5).
+struct OperatorOptions {
+  QString scenePath;
+  QString sessionPath;
+  QString screenshotPath;
+  QLocale locale;  // the system locale unless --lang forced one
+};
+
+// Either options to run with, or text to print and an exit code: 0 for --help/--version
+// (text on stdout), 2 for a usage error (text on stderr).
+struct ParsedOptions {
+  std::optional<OperatorOptions> options;
+  int exitCode = 0;
+  QString output;
+  QString error;
+};
+
+[[nodiscard]] ParsedOptions parseOperatorOptions(const QStringList& arguments);
+
+// QGuiApplication takes "-session ID" / "--session ID" for X11 session management and removes
+// it from the arguments before the app sees them, so our --session would vanish. This returns
+// argv with our --session renamed to a spelling Qt leaves alone (parseOperatorOptions accepts
+// both). Build QApplication from it.
+[[nodiscard]] std::vector<std::string> shieldOwnArguments(int argc, const char* const* argv);
+
+}  // namespace nesy::app

@@ -1,0 +1,5 @@
+1(define (problem one-move)
+  (:domain blocksworld)
+  (:objects a b - block t1 t2 - table)
+  (:init (arm-empty) (on-table a t1) (on b a) (clear b) (clear-table t2))
+  (:goal (on a b)))

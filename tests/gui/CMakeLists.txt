@@ -1,0 +1,8 @@
+# The operator window (DESIGN.md §6), driven under -platform offscreen.
+nesy_add_qtest(tst_gui_main_window LABELS gui
+  SOURCES tst_gui_main_window.cpp
+  LIBS nesyplan_widgets Qt6::Widgets)
+target_compile_definitions(tst_gui_main_window PRIVATE
+  NESY_OPERATOR_PATH="$<TARGET_FILE:nesyplan-operator>"
+  NESY_TRANSLATIONS_DIR="${PROJECT_SOURCE_DIR}/translations")
+add_dependencies(tst_gui_main_window nesyplan-operator)

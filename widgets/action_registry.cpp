@@ -1,0 +1,92 @@
+#include "widgets/action_registry.h"
+
+#include <QAction>
+#include <QIcon>
+#include <QKeySequence>
+#include <QPainter>
+#include <QPixmap>
+
+namespace nesy::widgets {
+
+namespace {
+
+// The STOP glyph: a white square, drawn rather than loaded so it exists on every platform.
+QIcon stopIcon() {
+  QIcon icon;
+  for (const int size : {16, 24, 32}) {
+    QPixmap pixmap(size, size);
+    pixmap.fill(Qt::transparent);
+    QPainter painter(&pixmap);
+    painter.setRenderHint(QPainter::Antialiasing);
+    painter.setPen(Qt::NoPen);
+    painter.setBrush(Qt::white);
+    const qreal inset = size * 0.2;
+    painter.drawRoundedRect(QRectF(inset, inset, size - 2 * inset, size - 2 * inset), size * 0.08, size * 0.08);
+    painter.end();
+    icon.addPixmap(pixmap);
+  }
+  return icon;
+}
+
+}  // namespace
+
+ActionRegistry::ActionRegistry(QObject* parent) : QObject(parent) {
+  const QString notYet = tr("Not available yet: arrives with the pipeline.");
+  const auto stage = [&](ActionId id, const char* name, const QString& text, const QString& what) {
+    QAction* a = create(id, name, text, what + QStringLiteral("\n") + notYet);
+    a->setEnabled(false);
+    return a;
+  };
+
+  stage(ActionId::Describe, "describeAction", tr("Describe"),
+        tr("Describe the scene: the LLM writes what it sees in the camera image."));
+  stage(ActionId::Formulate, "formulateAction", tr("Formulate"),
+        tr("Formulate the problem: the LLM writes problem PDDL from the description and the goal."));
+  stage(ActionId::Plan, "planAction", tr("Plan"), tr("Plan: the symbolic planner solves the problem."));
+  stage(ActionId::Translate, "translateAction", tr("Translate"), tr("Translate the plan into a robot program."));
+  stage(ActionId::DryRun, "dryRunAction", tr("Dry-run"), tr("Dry-run the program in simulation."));
+  stage(ActionId::Approve, "approveAction", tr("Approve"),
+        tr("Approve the plan, the program and the dry-run result for dispatch."));
+  stage(ActionId::Dispatch, "dispatchAction", tr("Dispatch"), tr("Dispatch the approved program to the arms."));
+  stage(ActionId::Replan, "replanAction", tr("Replan"),
+        tr("Replan: send the last failure back to the LLM and repeat the failed stage."));
+
+  QAction* stop = create(ActionId::Stop, "stopAction", tr("STOP"), tr("Stop both arms now (Esc). Always available."));
+  stop->setIcon(stopIcon());
+  stop->setShortcut(QKeySequence(Qt::Key_Escape));
+  stop->setShortcutContext(Qt::ApplicationShortcut);
+  stop->setPriority(QAction::HighPriority);
+
+  const QString noSessions = tr("Not available yet: arrives with the session file format.");
+  create(ActionId::Open, "openAction", tr("&Open Session…"), noSessions)->setShortcut(QKeySequence::Open);
+  create(ActionId::Save, "saveAction", tr("&Save Session"), noSessions)->setShortcut(QKeySequence::Save);
+  create(ActionId::SaveAs, "saveAsAction", tr("Save Session &As…"), noSessions)->setShortcut(QKeySequence::SaveAs);
+  for (const ActionId id : {ActionId::Open, ActionId::Save, ActionId::SaveAs}) action(id)->setEnabled(false);
+
+  QAction* quit = create(ActionId::Quit, "quitAction", tr("&Quit"), tr("Quit NeSyPlan"));
+  quit->setShortcut(QKeySequence::Quit);
+  quit->setMenuRole(QAction::QuitRole);
+
+  create(ActionId::ResetLayout, "resetLayoutAction", tr("&Reset Layout"), tr("Put every dock back where it starts"));
+}
+
+QAction* ActionRegistry::action(ActionId id) const {
+  return actions_.at(static_cast<std::size_t>(id));
+}
+
+QList<QAction*> ActionRegistry::stageActions() const {
+  QList<QAction*> result;
+  for (const ActionId id : kStageOrder) result.append(action(id));
+  return result;
+}
+
+QAction* ActionRegistry::create(ActionId id, const char* objectName, const QString& text, const QString& toolTip) {
+  auto* a = new QAction(text, this);
+  a->setObjectName(QString::fromLatin1(objectName));
+  a->setToolTip(toolTip);
+  a->setStatusTip(toolTip.section(QLatin1Char('\n'), 0, 0));
+  actions_.at(static_cast<std::size_t>(id)) = a;
+  return a;
+}
+
+}  // namespace nesy::widgets

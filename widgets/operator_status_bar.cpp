@@ -1,0 +1,46 @@
+#include "widgets/operator_status_bar.h"
+
+#include <QLabel>
+#include <QLocale>
+
+namespace nesy::widgets {
+
+OperatorStatusBar::OperatorStatusBar(QWidget* parent) : QStatusBar(parent) {
+  setObjectName(QStringLiteral("statusBar"));
+  backend_ = addField("backendLabel");
+  planner_ = addField("plannerLabel");
+  tokens_ = addField("tokensLabel");
+  latency_ = addField("latencyLabel");
+
+  backend_->setText(tr("LLM: not configured"));
+  planner_->setText(tr("Planner: A* + LM-cut"));
+  setTokens(0);
+  latency_->setText(tr("Last call: —"));
+  showMessage(tr("Ready"));
+}
+
+void OperatorStatusBar::setBackend(const QString& backend) {
+  backend_->setText(tr("LLM: %1").arg(backend));
+}
+
+void OperatorStatusBar::setPlanner(const QString& planner) {
+  planner_->setText(tr("Planner: %1").arg(planner));
+}
+
+void OperatorStatusBar::setTokens(qint64 tokens) {
+  tokens_->setText(tr("%1 tokens").arg(QLocale().toString(tokens)));
+}
+
+void OperatorStatusBar::setLastCallSeconds(double seconds) {
+  latency_->setText(tr("Last call: %1 s").arg(QLocale().toString(seconds, 'f', 1)));
+}
+
+QLabel* OperatorStatusBar::addField(const char* objectName) {
+  auto* label = new QLabel(this);
+  label->setObjectName(QString::fromLatin1(objectName));
+  label->setContentsMargins(8, 0, 8, 0);
+  addPermanentWidget(label);
+  return label;
+}
+
+}  // namespace nesy::widgets

@@ -1,0 +1,36 @@
+#pragma once
+
+#include <QStatusBar>
+
+class QLabel;
+
+namespace nesy::widgets {
+
+// The status bar of DESIGN.md §6: LLM backend and model, planner, tokens used, latency of the
+// last LLM call. Transient messages (what just happened) show on its left.
+class OperatorStatusBar : public QStatusBar {
+  Q_OBJECT
+
+ public:
+  explicit OperatorStatusBar(QWidget* parent = nullptr);
+
+  void setBackend(const QString& backend);
+  void setPlanner(const QString& planner);
+  void setTokens(qint64 tokens);
+  void setLastCallSeconds(double seconds);
+
+  [[nodiscard]] QLabel* backendLabel() const { return backend_; }
+  [[nodiscard]] QLabel* plannerLabel() const { return planner_; }
+  [[nodiscard]] QLabel* tokensLabel() const { return tokens_; }
+  [[nodiscard]] QLabel* latencyLabel() const { return latency_; }
+
+ private:
+  QLabel* addField(const char* objectName);
+
+  QLabel* backend_ = nullptr;
+  QLabel* planner_ = nullptr;
+  QLabel* tokens_ = nullptr;
+  QLabel* latency_ = nullptr;
+};
+
+}  // namespace nesy::widgets

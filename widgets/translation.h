@@ -1,0 +1,14 @@
+#pragma once
+
+#include <QLocale>
+
+class QTranslator;
+
+namespace nesy::widgets {
+
+// Loads NeSyPlan's own translation for `locale` (built into the binary under :/i18n from
+// translations/nesyplan_<lang>.ts). English is the source language: for it, and for any
+// language without a translation, this returns false and the source strings show.
+[[nodiscard]] bool loadTranslation(QTranslator& translator, const QLocale& locale);
+
+}  // namespace nesy::widgets
