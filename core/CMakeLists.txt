@@ -5,11 +5,14 @@ add_library(nesyplan_core STATIC
   pddl/analysis.cpp
   pddl/ast.cpp
   pddl/checker.cpp
+  pddl/declaration_parser.cpp
+  pddl/define_form.cpp
   pddl/diagnostic.cpp
   pddl/diagnostic_format.cpp
   pddl/did_you_mean.cpp
   pddl/domain_index.cpp
   pddl/domain_parser.cpp
+  pddl/formula_parser.cpp
   pddl/lexer.cpp
   pddl/object_index.cpp
   pddl/parse_benchmark.cpp

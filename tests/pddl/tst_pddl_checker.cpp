@@ -3,7 +3,6 @@
 
 #include <QtTest>
 #include <filesystem>
-#include <regex>
 
 #include "pddl/checker.h"
 #include "pddl/did_you_mean.h"
@@ -204,13 +203,15 @@ class TestPddlChecker : public QObject {
   void everyCodeIsDocumented() {
     // Every code the sources can emit has a row in docs/diagnostics.md.
     const std::string docs = read_file(std::string(NESY_SOURCE_DIR) + "/docs/diagnostics.md");
-    const std::regex code_pattern("\"(pddl\\.[a-z.-]+)\"");
     std::size_t codes = 0;
     for (const auto& entry : std::filesystem::directory_iterator(std::string(NESY_SOURCE_DIR) + "/core/pddl")) {
       const std::string source = read_file(entry.path().string());
-      for (std::sregex_iterator it(source.begin(), source.end(), code_pattern), end; it != end; ++it) {
+      // Codes are string literals: "pddl.<letters, dots, dashes>".
+      for (std::size_t at = source.find("\"pddl."); at != std::string::npos; at = source.find("\"pddl.", at + 1)) {
+        const std::size_t end = source.find('"', at + 1);
+        const std::string code = source.substr(at + 1, end - at - 1);
+        if (code.find_first_not_of("abcdefghijklmnopqrstuvwxyz.-") != std::string::npos) continue;
         ++codes;
-        const std::string code = (*it)[1];
         QVERIFY2(docs.find("`" + code + "`") != std::string::npos,
                  (code + " is missing from docs/diagnostics.md").c_str());
       }
