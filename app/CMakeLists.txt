@@ -2,6 +2,7 @@ add_executable(nesyplan
   cli/main.cpp
   cli/check_command.cpp
   cli/validate_command.cpp
+  cli/plan_command.cpp
   cli/bench_command.cpp
 )
 target_link_libraries(nesyplan PRIVATE nesyplan_core CLI11::CLI11)

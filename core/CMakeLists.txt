@@ -23,13 +23,20 @@ add_library(nesyplan_core STATIC
   pddl/source_text.cpp
   pddl/utf8.cpp
   pddl/writer.cpp
+  planner/grounding.cpp
+  planner/heuristic.cpp
+  planner/lm_cut.cpp
+  planner/planner.cpp
+  planner/relaxation_heuristic.cpp
+  planner/search.cpp
+  planner/state_registry.cpp
   pddl/synthetic_problem.cpp
 )
 # Public headers are included as "pddl/parse.h", "about/build_info.h", ...
 target_include_directories(nesyplan_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(nesyplan_core SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(nesyplan_core
-  PUBLIC nlohmann_json::nlohmann_json absl::flat_hash_map absl::flat_hash_set
+  PUBLIC nlohmann_json::nlohmann_json absl::flat_hash_map absl::flat_hash_set absl::hash
   PRIVATE Eigen3::Eigen ${OMPL_LIBRARIES} fcl assimp::assimp urdfdom::urdfdom_model CURL::libcurl
           opencv_core)
 target_compile_definitions(nesyplan_core PRIVATE

@@ -17,6 +17,7 @@ inline constexpr int kExitUsage = 2;
 
 Command add_check_command(CLI::App& app);
 Command add_validate_command(CLI::App& app);
+Command add_plan_command(CLI::App& app);
 Command add_bench_command(CLI::App& app);
 
 }  // namespace nesy::cli

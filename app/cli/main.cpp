@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   const auto add = [&](nesy::cli::Command command) { commands[app.get_subcommands({}).back()] = std::move(command); };
   add(nesy::cli::add_check_command(app));
   add(nesy::cli::add_validate_command(app));
+  add(nesy::cli::add_plan_command(app));
   add(nesy::cli::add_bench_command(app));
 
   try {

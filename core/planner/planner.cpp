@@ -1,0 +1,48 @@
+#include "planner/planner.h"
+
+#include <chrono>
+
+namespace nesy::planner {
+
+std::string explain(const std::vector<UnreachableGoal>& goals) {
+  std::string out = goals.size() == 1 ? "no plan exists: this goal can never be made true:"
+                                      : "no plan exists: these goals can never be made true:";
+  for (const UnreachableGoal& g : goals) {
+    out += "\n  " + g.atom;
+    for (const std::string& r : g.reasons) out += "\n    - " + r;
+  }
+  return out;
+}
+
+PlanResult plan(const pddl::Domain& domain, const pddl::Problem& problem, const SearchOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  PlanResult result;
+  GroundingLimits limits;
+  if (options.limits.memory_bytes != 0) limits.max_memory_bytes = options.limits.memory_bytes;
+  GroundingResult g = ground(domain, problem, limits);
+  const auto finish = [&] {
+    result.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+  };
+  const std::string name = to_string(options.algorithm) + "(" + options.heuristic + ")";
+  if (!g.task) {
+    result.search.planner = name;
+    result.search.status = g.memory_limit ? SearchStatus::Limit : SearchStatus::Error;
+    result.search.limit = g.memory_limit ? LimitKind::Memory : LimitKind::None;
+    result.search.explanation = g.error;
+    return finish();
+  }
+  result.grounding = g.task->stats;
+  if (!g.unreachable_goals.empty()) {
+    result.search.planner = name;
+    result.search.status = SearchStatus::Unsolvable;
+    result.search.explanation = explain(g.unreachable_goals);
+    return finish();
+  }
+  SearchOptions o = options;
+  if (o.limits.time_seconds > 0) o.limits.time_seconds = std::max(0.001, o.limits.time_seconds - g.task->stats.seconds);
+  result.search = search(*g.task, o);
+  return finish();
+}
+
+}  // namespace nesy::planner

@@ -1,0 +1,24 @@
+#pragma once
+
+// The planner as the rest of NeSyPlan uses it: a checked domain and problem in, a
+// SearchResult out. Grounds, reports relaxed-unreachable goals as a proof of
+// unsolvability (with what is missing for each), then searches.
+
+#include "pddl/ast.h"
+#include "planner/grounding.h"
+#include "planner/search.h"
+
+namespace nesy::planner {
+
+struct PlanResult {
+  SearchResult search;
+  GroundingStats grounding;
+  double total_seconds = 0;
+};
+
+[[nodiscard]] PlanResult plan(const pddl::Domain& domain, const pddl::Problem& problem, const SearchOptions& options);
+
+// The explanation for unreachable goals, as the LLM receives it.
+[[nodiscard]] std::string explain(const std::vector<UnreachableGoal>& goals);
+
+}  // namespace nesy::planner

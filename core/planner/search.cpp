@@ -1,0 +1,452 @@
+#include "planner/search.h"
+
+#include <algorithm>
+#include <chrono>
+#include <queue>
+
+#include "planner/heuristic.h"
+#include "planner/state_registry.h"
+
+namespace nesy::planner {
+namespace {
+
+constexpr StateId kNoState = ~StateId{0};
+constexpr OperatorId kNoOperator = ~OperatorId{0};
+
+// Operators as bit masks over the packed state, for a fast applicability test.
+class SuccessorGenerator {
+ public:
+  explicit SuccessorGenerator(const Task& task, std::size_t words) : task_(task), words_(words) {
+    for (const Operator& op : task.operators) {
+      Masks m;
+      const auto add_mask = [&](std::vector<std::pair<std::uint32_t, Word>>& masks, const std::vector<FactId>& facts) {
+        for (FactId f : facts) {
+          const std::uint32_t w = f >> 6;
+          const Word bit = Word{1} << (f & 63);
+          if (!masks.empty() && masks.back().first == w) {
+            masks.back().second |= bit;
+          } else {
+            masks.emplace_back(w, bit);
+          }
+        }
+      };
+      add_mask(m.pre, op.pre);  // facts are sorted, so words come in order
+      add_mask(m.neg, op.neg_pre);
+      masks_.push_back(std::move(m));
+    }
+  }
+
+  void applicable(std::span<const Word> s, std::vector<OperatorId>& out) const {
+    out.clear();
+    for (OperatorId o = 0; o < masks_.size(); ++o) {
+      const Masks& m = masks_[o];
+      bool ok = true;
+      for (const auto& [w, mask] : m.pre) {
+        if ((s[w] & mask) != mask) {
+          ok = false;
+          break;
+        }
+      }
+      if (!ok) continue;
+      for (const auto& [w, mask] : m.neg) {
+        if ((s[w] & mask) != 0) {
+          ok = false;
+          break;
+        }
+      }
+      if (ok) out.push_back(o);
+    }
+  }
+
+  void apply(std::span<const Word> s, OperatorId o, std::vector<Word>& out) const {
+    out.assign(s.begin(), s.end());
+    const Operator& op = task_.operators[o];
+    for (FactId f : op.del) StateRegistry::clear(out, f);
+    for (FactId f : op.add) StateRegistry::set(out, f);
+  }
+
+  [[nodiscard]] bool is_goal(std::span<const Word> s) const {
+    for (FactId g : task_.goal) {
+      if (!StateRegistry::test(s, g)) return false;
+    }
+    for (FactId g : task_.goal_false) {
+      if (StateRegistry::test(s, g)) return false;
+    }
+    return true;
+  }
+
+  [[nodiscard]] std::size_t words() const { return words_; }
+
+ private:
+  struct Masks {
+    std::vector<std::pair<std::uint32_t, Word>> pre, neg;
+  };
+  const Task& task_;
+  std::size_t words_;
+  std::vector<Masks> masks_;
+};
+
+struct Node {
+  Cost g = 0;
+  Cost h = 0;
+  StateId parent = kNoState;
+  OperatorId op = kNoOperator;
+  bool closed = false;
+};
+
+// What every engine shares: the state space, limits, statistics, plan extraction.
+class Engine {
+ public:
+  Engine(const Task& task, const SearchOptions& options)
+      : task_(task),
+        options_(options),
+        registry_(task.fact_count()),
+        successors_(task, registry_.words()),
+        heuristic_(make_heuristic(options.heuristic, task)),
+        start_(std::chrono::steady_clock::now()) {}
+
+  bool valid() const { return heuristic_ != nullptr; }
+
+  SearchResult run() {
+    SearchResult r = options_.algorithm == SearchAlgorithm::AStar ? astar() : greedy();
+    r.stats = stats_;
+    r.stats.search_seconds = elapsed();
+    r.stats.peak_memory_bytes = std::max(peak_memory_, memory());
+    return r;
+  }
+
+ private:
+  double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+
+  std::size_t memory() const { return registry_.memory_bytes() + nodes_.capacity() * sizeof(Node) + open_bytes_; }
+
+  // Checked every 256 expansions; returns the limit hit, or None.
+  LimitKind check_limits(Cost f, Cost h) {
+    if (options_.limits.expansions != 0 && stats_.expanded >= options_.limits.expansions) return LimitKind::Expansions;
+    if ((stats_.expanded & 0xFF) != 0) return LimitKind::None;
+    if (options_.limits.cancel != nullptr && options_.limits.cancel->load(std::memory_order_relaxed)) {
+      return LimitKind::Cancelled;
+    }
+    const std::size_t bytes = memory();
+    peak_memory_ = std::max(peak_memory_, bytes);
+    if (options_.limits.memory_bytes != 0 && bytes > options_.limits.memory_bytes) return LimitKind::Memory;
+    const double seconds = elapsed();
+    if (options_.limits.time_seconds > 0 && seconds > options_.limits.time_seconds) return LimitKind::Time;
+    if (options_.progress && (stats_.expanded & 0xFFF) == 0) {
+      options_.progress(SearchProgress{stats_.expanded, stats_.generated, f, h, seconds});
+    }
+    return LimitKind::None;
+  }
+
+  StateId register_state(std::span<const Word> s, bool& inserted) {
+    const StateId id = registry_.insert(s, inserted);
+    if (inserted) nodes_.emplace_back();
+    return id;
+  }
+
+  Cost evaluate(StateId id) {
+    ++stats_.evaluated;
+    return heuristic_->evaluate(registry_.state(id));
+  }
+
+  SearchResult solved(StateId goal, const char* name) {
+    SearchResult r;
+    r.status = SearchStatus::Solved;
+    r.planner = std::string(name) + "(" + options_.heuristic + ")";
+    for (StateId s = goal; nodes_[s].parent != kNoState; s = nodes_[s].parent) r.operators.push_back(nodes_[s].op);
+    std::reverse(r.operators.begin(), r.operators.end());
+    for (OperatorId o : r.operators) {
+      r.plan.push_back(task_.operators[o].name);
+      r.cost += task_.unit_cost ? 1 : task_.operators[o].cost;
+    }
+    return r;
+  }
+
+  SearchResult stopped(LimitKind limit, const char* name) {
+    SearchResult r;
+    r.status = SearchStatus::Limit;
+    r.limit = limit;
+    r.planner = std::string(name) + "(" + options_.heuristic + ")";
+    r.explanation = std::string("stopped at the ") + to_string(limit) + " limit after " +
+                    std::to_string(stats_.expanded) + " expansions";
+    return r;
+  }
+
+  // The open list ran empty. States were pruned only where even the delete relaxation
+  // cannot reach the goal (h = dead end, safe for every heuristic here), so this is a
+  // proof that no plan exists.
+  SearchResult exhausted(const char* name) {
+    SearchResult r;
+    r.planner = std::string(name) + "(" + options_.heuristic + ")";
+    r.status = SearchStatus::Unsolvable;
+    r.explanation = "no plan exists: all " + std::to_string(registry_.size()) +
+                    " reachable states were explored (states from which even the delete relaxation cannot reach "
+                    "the goal were pruned)";
+    return r;
+  }
+
+  SearchResult astar();
+  SearchResult greedy();
+
+  const Task& task_;
+  const SearchOptions& options_;
+  StateRegistry registry_;
+  SuccessorGenerator successors_;
+  std::unique_ptr<Heuristic> heuristic_;
+  std::vector<Node> nodes_;
+  SearchStatistics stats_;
+  std::size_t open_bytes_ = 0;
+  std::size_t peak_memory_ = 0;
+  std::chrono::steady_clock::time_point start_;
+};
+
+SearchResult Engine::astar() {
+  // Open list entries (f, h, order, state): smallest f, then smallest h, then the most
+  // recently generated (depth-first among ties reaches the goal sooner in the last layer).
+  struct Entry {
+    Cost f, h;
+    std::uint64_t order;
+    StateId state;
+    bool operator>(const Entry& o) const {
+      if (f != o.f) return f > o.f;
+      if (h != o.h) return h > o.h;
+      return order < o.order;
+    }
+  };
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  std::uint64_t order = 0;
+
+  std::vector<Word> buffer(registry_.words(), 0);
+  for (FactId f : task_.init) StateRegistry::set(buffer, f);
+  bool inserted = false;
+  const StateId init = register_state(buffer, inserted);
+  const Cost h0 = evaluate(init);
+  stats_.initial_h = h0;
+  if (h0 == Heuristic::kDeadEnd) return exhausted("astar");
+  nodes_[init].h = h0;
+  open.push({h0, h0, order++, init});
+
+  std::vector<OperatorId> applicable;
+  std::vector<Word> child;
+  while (!open.empty()) {
+    open_bytes_ = open.size() * sizeof(Entry);
+    const Entry top = open.top();
+    open.pop();
+    Node& node = nodes_[top.state];
+    if (node.closed || top.f > node.g + node.h) continue;  // stale entry
+    if (successors_.is_goal(registry_.state(top.state))) return solved(top.state, "astar");
+    node.closed = true;
+    ++stats_.expanded;
+    if (const LimitKind limit = check_limits(top.f, top.h); limit != LimitKind::None) return stopped(limit, "astar");
+
+    const std::vector<Word> parent(registry_.state(top.state).begin(), registry_.state(top.state).end());
+    const Cost g = nodes_[top.state].g;
+    successors_.applicable(parent, applicable);
+    for (OperatorId o : applicable) {
+      successors_.apply(parent, o, child);
+      ++stats_.generated;
+      const StateId id = register_state(child, inserted);
+      const Cost child_g = g + (task_.unit_cost ? 1 : task_.operators[o].cost);
+      Node& c = nodes_[id];
+      if (inserted) {
+        const Cost h = evaluate(id);
+        nodes_[id].h = h;
+        if (h == Heuristic::kDeadEnd) {
+          nodes_[id].closed = true;
+          continue;
+        }
+      } else if (child_g >= c.g || c.h == Heuristic::kDeadEnd) {
+        continue;
+      } else if (c.closed) {
+        ++stats_.reopened;
+        c.closed = false;
+      }
+      Node& n = nodes_[id];
+      n.g = child_g;
+      n.parent = top.state;
+      n.op = o;
+      open.push({child_g + n.h, n.h, order++, id});
+    }
+  }
+  return exhausted("astar");
+}
+
+SearchResult Engine::greedy() {
+  // Two open lists when the heuristic gives preferred operators (Fast Downward's
+  // "boosted dual queue"): states reached by a preferred operator get their own queue,
+  // which is served more often while it keeps making progress.
+  struct Entry {
+    Cost h;
+    std::uint64_t order;
+    StateId state;
+    OperatorId op;  // lazy: the operator still to apply to `state` (kNoOperator: none)
+    bool operator>(const Entry& o) const { return h != o.h ? h > o.h : order > o.order; }
+  };
+  using Queue = std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>>;
+  Queue regular, preferred;
+  std::uint64_t order = 0;
+  int priority_boost = 0;
+  const bool lazy = options_.algorithm == SearchAlgorithm::LazyGreedy;
+  const bool use_preferred = options_.preferred_operators;
+  const char* name = lazy ? "lazy-gbfs" : "gbfs";
+
+  std::vector<Word> buffer(registry_.words(), 0);
+  for (FactId f : task_.init) StateRegistry::set(buffer, f);
+  bool inserted = false;
+  const StateId init = register_state(buffer, inserted);
+  const Cost h0 = evaluate(init);
+  stats_.initial_h = h0;
+  if (h0 == Heuristic::kDeadEnd) return exhausted(name);
+  nodes_[init].h = h0;
+  Cost best_h = h0;
+
+  std::vector<OperatorId> applicable;
+  std::vector<char> is_preferred(task_.operators.size(), 0);
+  std::vector<Word> child;
+
+  // Expands `id` (already evaluated, h = nodes_[id].h): pushes its successors.
+  const auto expand = [&](StateId id) {
+    const std::vector<Word> parent(registry_.state(id).begin(), registry_.state(id).end());
+    const Cost h = nodes_[id].h;
+    const std::vector<OperatorId> pref = use_preferred ? heuristic_->preferred() : std::vector<OperatorId>{};
+    for (OperatorId o : pref) is_preferred[o] = 1;
+    successors_.applicable(parent, applicable);
+    for (OperatorId o : applicable) {
+      ++stats_.generated;
+      if (lazy) {
+        // Evaluated when popped, with the parent's h as its priority.
+        (is_preferred[o] ? preferred : regular).push({h, order++, id, o});
+        continue;
+      }
+      successors_.apply(parent, o, child);
+      const StateId c = register_state(child, inserted);
+      if (!inserted) continue;
+      nodes_[c].parent = id;
+      nodes_[c].op = o;
+      nodes_[c].g = nodes_[id].g + (task_.unit_cost ? 1 : task_.operators[o].cost);
+      const Cost ch = evaluate(c);
+      nodes_[c].h = ch;
+      if (ch == Heuristic::kDeadEnd) continue;
+      if (ch < best_h) {
+        best_h = ch;
+        priority_boost += 1000;
+      }
+      if (is_preferred[o]) preferred.push({ch, order, c, kNoOperator});
+      regular.push({ch, order++, c, kNoOperator});
+    }
+    for (OperatorId o : pref) is_preferred[o] = 0;
+  };
+
+  if (successors_.is_goal(registry_.state(init))) return solved(init, name);
+  expand(init);
+  nodes_[init].closed = true;
+  ++stats_.expanded;
+  bool take_preferred = false;
+  while (!regular.empty() || !preferred.empty()) {
+    open_bytes_ = (regular.size() + preferred.size()) * sizeof(Entry);
+    // Alternate between the queues; a boost after progress favours the preferred one.
+    Queue* q = nullptr;
+    if (!preferred.empty() && (priority_boost > 0 || take_preferred || regular.empty())) {
+      q = &preferred;
+      if (priority_boost > 0) --priority_boost;
+    } else {
+      q = regular.empty() ? &preferred : &regular;
+    }
+    take_preferred = !take_preferred;
+    const Entry e = q->top();
+    q->pop();
+
+    StateId id = e.state;
+    if (lazy && e.op != kNoOperator) {
+      successors_.apply(registry_.state(e.state), e.op, child);
+      id = register_state(child, inserted);
+      if (!inserted) continue;
+      nodes_[id].parent = e.state;
+      nodes_[id].op = e.op;
+      nodes_[id].g = nodes_[e.state].g + (task_.unit_cost ? 1 : task_.operators[e.op].cost);
+      nodes_[id].h = evaluate(id);
+      if (nodes_[id].h == Heuristic::kDeadEnd) continue;
+      if (nodes_[id].h < best_h) {
+        best_h = nodes_[id].h;
+        priority_boost += 1000;
+      }
+    } else if (nodes_[id].closed) {
+      continue;
+    }
+    if (successors_.is_goal(registry_.state(id))) return solved(id, name);
+    nodes_[id].closed = true;
+    ++stats_.expanded;
+    if (const LimitKind limit = check_limits(best_h, nodes_[id].h); limit != LimitKind::None)
+      return stopped(limit, name);
+    // Eager search evaluated this state when it was generated; its preferred operators
+    // are those of the heuristic's last evaluation, so evaluate it again (as Fast
+    // Downward does). Lazy search has just evaluated it.
+    if (!lazy && use_preferred) (void)evaluate(id);
+    expand(id);
+  }
+  return exhausted(name);
+}
+
+}  // namespace
+
+std::optional<SearchAlgorithm> parse_algorithm(const std::string& name) {
+  if (name == "astar") return SearchAlgorithm::AStar;
+  if (name == "gbfs" || name == "eager-gbfs") return SearchAlgorithm::EagerGreedy;
+  if (name == "lazy-gbfs") return SearchAlgorithm::LazyGreedy;
+  return std::nullopt;
+}
+
+std::string to_string(SearchAlgorithm algorithm) {
+  switch (algorithm) {
+    case SearchAlgorithm::AStar:
+      return "astar";
+    case SearchAlgorithm::EagerGreedy:
+      return "gbfs";
+    case SearchAlgorithm::LazyGreedy:
+      return "lazy-gbfs";
+  }
+  return "astar";
+}
+
+SearchResult search(const Task& task, const SearchOptions& options) {
+  Engine engine(task, options);
+  if (!engine.valid()) {
+    SearchResult r;
+    r.status = SearchStatus::Error;
+    r.explanation = "unknown heuristic '" + options.heuristic + "'";
+    return r;
+  }
+  return engine.run();
+}
+
+const char* to_string(SearchStatus status) {
+  switch (status) {
+    case SearchStatus::Solved:
+      return "solved";
+    case SearchStatus::Unsolvable:
+      return "unsolvable";
+    case SearchStatus::Limit:
+      return "limit";
+    case SearchStatus::Error:
+      return "error";
+  }
+  return "error";
+}
+
+const char* to_string(LimitKind limit) {
+  switch (limit) {
+    case LimitKind::None:
+      return "none";
+    case LimitKind::Time:
+      return "time";
+    case LimitKind::Memory:
+      return "memory";
+    case LimitKind::Expansions:
+      return "expansion";
+    case LimitKind::Cancelled:
+      return "cancellation";
+  }
+  return "none";
+}
+
+}  // namespace nesy::planner

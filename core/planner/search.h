@@ -1,0 +1,48 @@
+#pragma once
+
+// Heuristic search over a grounded task: A* (optimal with an admissible heuristic; ties
+// broken towards lower h) and greedy best-first search, eager or lazy, with preferred
+// operators. Every run is bounded by time, memory and expansions, can be cancelled from
+// another thread, and reports progress.
+
+#include <atomic>
+#include <functional>
+#include <string>
+
+#include "planner/search_result.h"
+#include "planner/task.h"
+
+namespace nesy::planner {
+
+struct SearchLimits {
+  double time_seconds = 0;                    // 0: none
+  std::size_t memory_bytes = 0;               // the search's own tables (states, nodes, open list); 0: none
+  std::uint64_t expansions = 0;               // 0: none
+  const std::atomic<bool>* cancel = nullptr;  // polled; set it from any thread to stop
+};
+
+struct SearchProgress {
+  std::uint64_t expanded = 0;
+  std::uint64_t generated = 0;
+  Cost f = 0;  // A*: the current f layer; greedy: best h so far
+  Cost h = 0;
+  double seconds = 0;
+};
+
+enum class SearchAlgorithm { AStar, EagerGreedy, LazyGreedy };
+
+struct SearchOptions {
+  SearchAlgorithm algorithm = SearchAlgorithm::AStar;
+  std::string heuristic = "lmcut";
+  bool preferred_operators = true;  // greedy only, with heuristics that give them (ff)
+  SearchLimits limits;
+  std::function<void(const SearchProgress&)> progress;  // called every 4096 expansions
+};
+
+[[nodiscard]] SearchResult search(const Task& task, const SearchOptions& options);
+
+// "astar", "gbfs" (eager), "lazy-gbfs".
+[[nodiscard]] std::optional<SearchAlgorithm> parse_algorithm(const std::string& name);
+[[nodiscard]] std::string to_string(SearchAlgorithm algorithm);
+
+}  // namespace nesy::planner

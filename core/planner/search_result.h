@@ -1,0 +1,47 @@
+#pragma once
+
+// What a planner run ends with, as a value (OMPL's PlannerStatus idea): solved with a
+// plan, proven unsolvable (with the reason the LLM receives), or stopped at a limit.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "planner/task.h"
+
+namespace nesy::planner {
+
+enum class SearchStatus { Solved, Unsolvable, Limit, Error };
+
+// "solved", "unsolvable", "limit", "error": the JSON status of `nesyplan plan`.
+[[nodiscard]] const char* to_string(SearchStatus status);
+
+enum class LimitKind { None, Time, Memory, Expansions, Cancelled };
+[[nodiscard]] const char* to_string(LimitKind limit);
+
+struct SearchStatistics {
+  std::uint64_t expanded = 0;
+  std::uint64_t generated = 0;
+  std::uint64_t evaluated = 0;
+  std::uint64_t reopened = 0;
+  double search_seconds = 0;
+  std::size_t peak_memory_bytes = 0;  // the search's own data structures, measured
+  std::optional<Cost> initial_h;
+};
+
+struct SearchResult {
+  SearchStatus status = SearchStatus::Error;
+  std::vector<std::string> plan;  // operator names, in order
+  std::vector<OperatorId> operators;
+  Cost cost = 0;
+  LimitKind limit = LimitKind::None;
+  // Unsolvable or error: why, in words an operator and an LLM can act on.
+  std::string explanation;
+  std::string planner;  // "astar(lmcut)", "fast-downward --alias seq-opt-fdss-1", ...
+  SearchStatistics stats;
+
+  explicit operator bool() const { return status == SearchStatus::Solved; }
+};
+
+}  // namespace nesy::planner
