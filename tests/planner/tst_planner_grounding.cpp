@@ -1,0 +1,156 @@
+// Grounding: what is kept, what is folded away, and what is reported unreachable.
+
+#include <QtTest>
+
+#include "support/planner_test_helpers.h"
+
+using namespace nesy;
+using namespace nesy::planner;
+using nesy::test::load_files;
+using nesy::test::load_texts;
+using nesy::test::resource_path;
+
+namespace {
+
+bool has_fact(const Task& t, const std::string& fact) {
+  return std::find(t.facts.begin(), t.facts.end(), fact) != t.facts.end();
+}
+
+const Operator* find_op(const Task& t, const std::string& name) {
+  for (const Operator& op : t.operators) {
+    if (op.name == name) return &op;
+  }
+  return nullptr;
+}
+
+const char* const kRooms =
+    "(define (domain rooms) (:requirements :strips :typing :negative-preconditions :equality)"
+    " (:types room robot)"
+    " (:predicates (at ?r - robot ?x - room) (door ?x ?y - room) (locked ?x - room) (visited ?x - room))"
+    " (:action go :parameters (?r - robot ?x ?y - room)"
+    "  :precondition (and (at ?r ?x) (door ?x ?y) (not (= ?x ?y)) (not (locked ?y)))"
+    "  :effect (and (not (at ?r ?x)) (at ?r ?y) (visited ?y))))";
+
+}  // namespace
+
+class TestPlannerGrounding : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void stackExample() {
+    const auto l = load_files(resource_path("domains/blocksworld.pddl"), resource_path("domains/examples/stack.pddl"));
+    const Task t = test::ground_task(l);
+    QVERIFY(t.unit_cost);
+    QCOMPARE(t.init.size(), std::size_t{11});  // every :init fact is fluent here
+    QCOMPARE(t.goal.size(), std::size_t{3});
+    const Operator* unstack = find_op(t, "(unstack blue red)");
+    QVERIFY(unstack);
+    QCOMPARE(unstack->pre.size(), std::size_t{3});
+    QCOMPARE(unstack->add.size(), std::size_t{2});
+    QCOMPARE(unstack->del.size(), std::size_t{3});
+    // Relaxed reachability keeps only what can ever happen: nothing is ever on a table
+    // object as a block, so no (on t1 ...) facts exist; types prune (stack t1 t2).
+    QVERIFY(!find_op(t, "(stack t1 t2)"));
+    QVERIFY(has_fact(t, "(holding green)"));
+    QCOMPARE(t.stats.operators, t.operators.size());
+    QVERIFY(t.stats.candidate_operators >= t.operators.size());
+  }
+
+  void staticPredicatesAreFoldedAndEqualityCompiled() {
+    const auto l = load_texts(kRooms,
+                              "(define (problem p) (:domain rooms) (:objects a b c d - room bot - robot)"
+                              " (:init (at bot a) (door a b) (door b a) (door b c) (door a a) (locked c))"
+                              " (:goal (visited b)))");
+    const Task t = test::ground_task(l);
+    QCOMPARE(t.stats.static_facts, std::size_t{5});  // door ×4, locked
+    QVERIFY(!has_fact(t, "(door a b)"));             // folded into the operators
+    QVERIFY(find_op(t, "(go bot a b)"));
+    QVERIFY(find_op(t, "(go bot b a)"));
+    QVERIFY(!find_op(t, "(go bot a a)"));  // (not (= ?x ?y))
+    QVERIFY(!find_op(t, "(go bot b c)"));  // (not (locked c)): static, false
+    QVERIFY(!find_op(t, "(go bot a c)"));  // no door
+    QCOMPARE(t.operators.size(), std::size_t{2});
+    QVERIFY(!has_fact(t, "(at bot d)"));  // unreachable: pruned
+  }
+
+  void unreachableGoalIsExplained() {
+    const auto l = load_texts(kRooms,
+                              "(define (problem p) (:domain rooms) (:objects a b c - room bot - robot)"
+                              " (:init (at bot a) (door a b) (door b c) (locked c))"
+                              " (:goal (and (visited b) (visited c))))");
+    const GroundingResult g = ground(l.domain, l.problem);
+    QVERIFY(g.task);
+    QCOMPARE(g.unreachable_goals.size(), std::size_t{1});
+    QCOMPARE(g.unreachable_goals[0].atom, std::string("(visited c)"));
+    QVERIFY(!g.unreachable_goals[0].reasons.empty());
+    const std::string text = explain(g.unreachable_goals);
+    QVERIFY2(text.find("(go ?r ?x c)") != std::string::npos || text.find("(go ") != std::string::npos, text.c_str());
+  }
+
+  void missingPreconditionIsNamed() {
+    const auto l = load_files(resource_path("domains/blocksworld.pddl"), resource_path("domains/examples/stack.pddl"));
+    auto problem = l.problem;
+    // Goal: red on section t7 — t7 exists but nothing ever makes (clear-table t7) true.
+    pddl::TypedName t7{"t7", {"table"}, {}, {}};
+    problem.objects.push_back(t7);
+    problem.goal.children[0].atom.args[1].name = "t7";
+    const GroundingResult g = ground(l.domain, problem);
+    QCOMPARE(g.unreachable_goals.size(), std::size_t{1});
+    const std::string text = explain(g.unreachable_goals);
+    QVERIFY2(text.find("(on-table red t7)") != std::string::npos, text.c_str());
+    QVERIFY2(text.find("(putdown red t7) needs (clear-table t7), which never holds") != std::string::npos,
+             text.c_str());
+  }
+
+  void actionCostsFromFunctions() {
+    const auto l = load_texts(
+        "(define (domain road) (:requirements :typing :action-costs) (:types place)"
+        " (:predicates (at ?p - place) (road ?a ?b - place))"
+        " (:functions (total-cost) - number (dist ?a ?b - place) - number)"
+        " (:action go :parameters (?a ?b - place) :precondition (and (at ?a) (road ?a ?b))"
+        "  :effect (and (not (at ?a)) (at ?b) (increase (total-cost) (dist ?a ?b)))))",
+        "(define (problem r) (:domain road) (:objects x y z - place)"
+        " (:init (at x) (road x y) (road y z) (road x z) (= (total-cost) 0) (= (dist x y) 3) (= (dist y z) 4)"
+        "  (= (dist x z) 10))"
+        " (:goal (at z)) (:metric minimize (total-cost)))");
+    const Task t = test::ground_task(l);
+    QVERIFY(!t.unit_cost);
+    QCOMPARE(find_op(t, "(go x z)")->cost, Cost{10});
+    QCOMPARE(find_op(t, "(go y z)")->cost, Cost{4});
+  }
+
+  void missingCostValueIsAnError() {
+    const auto l = load_texts(
+        "(define (domain road) (:requirements :typing :action-costs) (:types place)"
+        " (:predicates (at ?p - place)) (:functions (total-cost) - number (dist ?a ?b - place) - number)"
+        " (:action go :parameters (?a ?b - place) :precondition (at ?a)"
+        "  :effect (and (not (at ?a)) (at ?b) (increase (total-cost) (dist ?a ?b)))))",
+        "(define (problem r) (:domain road) (:objects x y - place) (:init (at x) (= (dist x y) 1))"
+        " (:goal (at y)))");
+    const GroundingResult g = ground(l.domain, l.problem);
+    QVERIFY(!g.task);
+    QVERIFY2(g.error.find("(dist x x)") != std::string::npos || g.error.find("(dist y") != std::string::npos,
+             g.error.c_str());
+  }
+
+  void memoryLimitStopsCleanly() {
+    // 2,000 blocks on the table: stack has 4 million instantiations.
+    std::string objects, init;
+    for (int i = 0; i < 2000; ++i) {
+      objects += " b" + std::to_string(i);
+      init += " (ontable b" + std::to_string(i) + ") (clear b" + std::to_string(i) + ")";
+    }
+    const auto l = load_texts(test::read_file(test::blocks_path("domain.pddl")),
+                              "(define (problem big) (:domain blocks) (:objects" + objects + ") (:init (handempty)" +
+                                  init + ") (:goal (on b0 b1)))");
+    GroundingLimits limits;
+    limits.max_memory_bytes = 16u << 20;
+    const GroundingResult g = ground(l.domain, l.problem, limits);
+    QVERIFY(!g.task);
+    QVERIFY(g.memory_limit);
+    QVERIFY2(g.error.find("memory limit") != std::string::npos, g.error.c_str());
+  }
+};
+
+QTEST_APPLESS_MAIN(TestPlannerGrounding)
+#include "tst_planner_grounding.moc"

@@ -1,0 +1,236 @@
+// The search engines: optimal costs where promised, valid plans from every engine,
+// proofs of unsolvability, and every limit ending in a `limit` result.
+
+#include <QtTest>
+#include <atomic>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "planner/heuristic.h"
+#include "support/planner_test_helpers.h"
+
+using namespace nesy;
+using namespace nesy::planner;
+using nesy::test::blocks_path;
+using nesy::test::load_files;
+using nesy::test::load_texts;
+using nesy::test::resource_path;
+
+namespace {
+
+// optimal_cost from tests/data/benchmarks/blocks/reference.csv (Fast Downward, seq-opt-lmcut).
+std::optional<Cost> reference_cost(const std::string& instance) {
+  std::ifstream in(test::data_path("benchmarks/blocks/reference.csv"));
+  std::string line;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::string name, cost;
+    std::getline(row, name, ',');
+    std::getline(row, cost, ',');
+    if (name == instance && !cost.empty()) return std::stoll(cost);
+  }
+  return std::nullopt;
+}
+
+SearchOptions options(SearchAlgorithm a, const std::string& h) {
+  SearchOptions o;
+  o.algorithm = a;
+  o.heuristic = h;
+  o.limits.time_seconds = 120;  // a hang guard only; no test depends on it
+  return o;
+}
+
+const char* const kOneShot =
+    "(define (domain oneshot) (:predicates (fuel) (a) (b))"
+    " (:action use-a :parameters () :precondition (fuel) :effect (and (not (fuel)) (a)))"
+    " (:action use-b :parameters () :precondition (fuel) :effect (and (not (fuel)) (b))))";
+
+}  // namespace
+
+class TestPlannerSearch : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void examplesAreSolvedOptimally() {
+    const std::pair<const char*, Cost> cases[] = {{"pickplace", 2}, {"stack", 8}, {"rearrange", 8}};
+    for (const auto& [name, cost] : cases) {
+      const auto l = load_files(resource_path("domains/blocksworld.pddl"),
+                                resource_path(std::string("domains/examples/") + name + ".pddl"));
+      const PlanResult r = plan(l.domain, l.problem, options(SearchAlgorithm::AStar, "lmcut"));
+      QCOMPARE(r.search.status, SearchStatus::Solved);
+      QCOMPARE(r.search.cost, cost);
+      QCOMPARE(test::validated_cost(l, r.search.plan), std::optional<std::int64_t>(cost));
+    }
+  }
+
+  void optimalEnginesMatchTheReferenceCost_data() {
+    QTest::addColumn<QString>("instance");
+    QTest::addColumn<QString>("heuristic");
+    for (const char* i :
+         {"probBLOCKS-4-0", "probBLOCKS-4-1", "probBLOCKS-4-2", "probBLOCKS-5-0", "probBLOCKS-5-1", "probBLOCKS-5-2",
+          "probBLOCKS-6-0", "probBLOCKS-6-1", "probBLOCKS-6-2", "probBLOCKS-7-0", "probBLOCKS-8-0"}) {
+      for (const char* h : {"lmcut", "hmax", "blind"}) {
+        if (std::string(h) == "blind" && std::string(i) > "probBLOCKS-6") continue;  // slow without guidance
+        QTest::newRow((std::string(i) + "/" + h).c_str()) << QString(i) << QString(h);
+      }
+    }
+  }
+
+  void optimalEnginesMatchTheReferenceCost() {
+    QFETCH(QString, instance);
+    QFETCH(QString, heuristic);
+    const auto l = load_files(blocks_path("domain.pddl"), blocks_path(instance.toStdString() + ".pddl"));
+    const PlanResult r = plan(l.domain, l.problem, options(SearchAlgorithm::AStar, heuristic.toStdString()));
+    QCOMPARE(r.search.status, SearchStatus::Solved);
+    const auto expected = reference_cost(instance.toStdString());
+    QVERIFY(expected);
+    QCOMPARE(r.search.cost, *expected);
+    QCOMPARE(test::validated_cost(l, r.search.plan), std::optional<std::int64_t>(*expected));
+  }
+
+  void everyEngineGivesValidPlans_data() {
+    QTest::addColumn<QString>("algorithm");
+    QTest::addColumn<QString>("heuristic");
+    for (const char* a : {"astar", "gbfs", "lazy-gbfs"}) {
+      for (const std::string& h : heuristic_names()) {
+        QTest::newRow((std::string(a) + "/" + h).c_str()) << QString(a) << QString::fromStdString(h);
+      }
+    }
+  }
+
+  void everyEngineGivesValidPlans() {
+    QFETCH(QString, algorithm);
+    QFETCH(QString, heuristic);
+    for (const char* i : {"probBLOCKS-4-1", "probBLOCKS-6-2"}) {
+      const auto l = load_files(blocks_path("domain.pddl"), blocks_path(std::string(i) + ".pddl"));
+      const PlanResult r =
+          plan(l.domain, l.problem, options(*parse_algorithm(algorithm.toStdString()), heuristic.toStdString()));
+      QCOMPARE(r.search.status, SearchStatus::Solved);
+      const auto cost = test::validated_cost(l, r.search.plan);
+      QVERIFY(cost);
+      QCOMPARE(*cost, r.search.cost);
+      QVERIFY(r.search.stats.expanded > 0);
+      QVERIFY(r.search.stats.generated >= r.search.stats.expanded);
+    }
+  }
+
+  void greedyFFSolvesLargerInstances() {
+    const auto l = load_files(blocks_path("domain.pddl"), blocks_path("probBLOCKS-14-0.pddl"));
+    const PlanResult r = plan(l.domain, l.problem, options(SearchAlgorithm::EagerGreedy, "ff"));
+    QCOMPARE(r.search.status, SearchStatus::Solved);
+    QVERIFY(test::validated_cost(l, r.search.plan));
+  }
+
+  void actionCostsAreOptimised() {
+    // Two routes to z: x→z costs 10, x→y→z costs 7. Unit-cost search would take the first.
+    const auto l = load_texts(
+        "(define (domain road) (:requirements :typing :action-costs) (:types place)"
+        " (:predicates (at ?p - place) (road ?a ?b - place))"
+        " (:functions (total-cost) - number (dist ?a ?b - place) - number)"
+        " (:action go :parameters (?a ?b - place) :precondition (and (at ?a) (road ?a ?b))"
+        "  :effect (and (not (at ?a)) (at ?b) (increase (total-cost) (dist ?a ?b)))))",
+        "(define (problem r) (:domain road) (:objects x y z - place)"
+        " (:init (at x) (road x y) (road y z) (road x z) (= (total-cost) 0) (= (dist x y) 3) (= (dist y z) 4)"
+        "  (= (dist x z) 10))"
+        " (:goal (at z)) (:metric minimize (total-cost)))");
+    for (const char* h : {"lmcut", "hmax", "blind"}) {
+      const PlanResult r = plan(l.domain, l.problem, options(SearchAlgorithm::AStar, h));
+      QCOMPARE(r.search.cost, Cost{7});
+      QCOMPARE(r.search.plan, (std::vector<std::string>{"(go x y)", "(go y z)"}));
+      QCOMPARE(test::validated_cost(l, r.search.plan), std::optional<std::int64_t>(7));
+    }
+  }
+
+  void negativePreconditionsAreRespected() {
+    const auto l = load_texts(
+        "(define (domain door) (:requirements :strips :negative-preconditions)"
+        " (:predicates (open) (inside) (locked))"
+        " (:action unlock :parameters () :precondition (locked) :effect (not (locked)))"
+        " (:action open-door :parameters () :precondition (not (locked)) :effect (open))"
+        " (:action enter :parameters () :precondition (open) :effect (inside)))",
+        "(define (problem p) (:domain door) (:init (locked)) (:goal (inside)))");
+    const PlanResult r = plan(l.domain, l.problem, options(SearchAlgorithm::AStar, "lmcut"));
+    QCOMPARE(r.search.plan, (std::vector<std::string>{"(unlock)", "(open-door)", "(enter)"}));
+    QVERIFY(test::validated_cost(l, r.search.plan));
+  }
+
+  void trivialGoalsGiveEmptyPlans() {
+    const auto l = load_files(resource_path("domains/blocksworld.pddl"), resource_path("domains/examples/stack.pddl"));
+    auto already = l.problem;
+    already.goal = pddl::Condition{};  // (and): nothing to achieve
+    for (const char* a : {"astar", "gbfs", "lazy-gbfs"}) {
+      const PlanResult r = plan(l.domain, already, options(*parse_algorithm(a), "lmcut"));
+      QCOMPARE(r.search.status, SearchStatus::Solved);
+      QVERIFY(r.search.plan.empty());
+      QCOMPARE(r.search.cost, Cost{0});
+    }
+  }
+
+  void exhaustedSearchProvesUnsolvable() {
+    // Both goals are reachable in the relaxation, but the one unit of fuel buys only one.
+    const auto l = load_texts(kOneShot, "(define (problem p) (:domain oneshot) (:init (fuel)) (:goal (and (a) (b))))");
+    for (const char* a : {"astar", "gbfs", "lazy-gbfs"}) {
+      const PlanResult r = plan(l.domain, l.problem, options(*parse_algorithm(a), "ff"));
+      QCOMPARE(r.search.status, SearchStatus::Unsolvable);
+      QVERIFY2(r.search.explanation.find("all 3 reachable states were explored") != std::string::npos,
+               r.search.explanation.c_str());
+    }
+  }
+
+  void relaxedUnreachableGoalIsUnsolvableWithReason() {
+    const auto l = load_texts(kOneShot, "(define (problem p) (:domain oneshot) (:init) (:goal (a)))");
+    const PlanResult r = plan(l.domain, l.problem, options(SearchAlgorithm::AStar, "lmcut"));
+    QCOMPARE(r.search.status, SearchStatus::Unsolvable);
+    QVERIFY2(r.search.explanation.find("(a)") != std::string::npos, r.search.explanation.c_str());
+    QVERIFY2(r.search.explanation.find("(use-a) needs (fuel), which never holds") != std::string::npos,
+             r.search.explanation.c_str());
+  }
+
+  void expansionLimit() {
+    const auto l = load_files(blocks_path("domain.pddl"), blocks_path("probBLOCKS-9-0.pddl"));
+    SearchOptions o = options(SearchAlgorithm::AStar, "lmcut");
+    o.limits.expansions = 500;
+    const PlanResult r = plan(l.domain, l.problem, o);
+    QCOMPARE(r.search.status, SearchStatus::Limit);
+    QCOMPARE(r.search.limit, LimitKind::Expansions);
+    QCOMPARE(r.search.stats.expanded, std::uint64_t{500});
+  }
+
+  void memoryLimit() {
+    const auto l = load_files(blocks_path("domain.pddl"), blocks_path("probBLOCKS-9-0.pddl"));
+    SearchOptions o = options(SearchAlgorithm::AStar, "blind");
+    o.limits.memory_bytes = 1u << 20;
+    const PlanResult r = plan(l.domain, l.problem, o);
+    QCOMPARE(r.search.status, SearchStatus::Limit);
+    QCOMPARE(r.search.limit, LimitKind::Memory);
+    QVERIFY(r.search.stats.peak_memory_bytes > o.limits.memory_bytes);
+    QVERIFY(r.search.explanation.find("memory") != std::string::npos);
+  }
+
+  void cancellationFromAnotherThreadAndProgress() {
+    const auto l = load_files(blocks_path("domain.pddl"), blocks_path("probBLOCKS-10-0.pddl"));
+    std::atomic<bool> cancel{false}, done{false};
+    std::atomic<int> reports{0};
+    SearchOptions o = options(SearchAlgorithm::AStar, "lmcut");
+    o.limits.cancel = &cancel;
+    o.progress = [&](const SearchProgress& p) {
+      QVERIFY(p.expanded > 0 && p.generated >= p.expanded && p.f >= p.h);
+      ++reports;
+    };
+    // The canceller waits for the search to report progress, then cancels: no sleeping.
+    std::thread canceller([&] {
+      while (reports.load() < 2 && !done.load()) std::this_thread::yield();
+      cancel = true;
+    });
+    const PlanResult r = plan(l.domain, l.problem, o);
+    done = true;
+    canceller.join();
+    QCOMPARE(r.search.status, SearchStatus::Limit);
+    QCOMPARE(r.search.limit, LimitKind::Cancelled);
+    QVERIFY(reports.load() >= 2);
+  }
+};
+
+QTEST_APPLESS_MAIN(TestPlannerSearch)
+#include "tst_planner_search.moc"
