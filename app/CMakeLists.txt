@@ -4,6 +4,7 @@ add_executable(nesyplan
   cli/validate_command.cpp
   cli/plan_command.cpp
   cli/bench_command.cpp
+  cli/bench_planner.cpp
 )
 target_link_libraries(nesyplan PRIVATE nesyplan_core CLI11::CLI11)
 nesy_set_warnings(nesyplan)

@@ -24,6 +24,8 @@ add_library(nesyplan_core STATIC
   pddl/utf8.cpp
   pddl/writer.cpp
   planner/grounding.cpp
+  platform/subprocess.cpp
+  planner/h2_mutexes.cpp
   planner/heuristic.cpp
   planner/lm_cut.cpp
   planner/planner.cpp

@@ -33,6 +33,8 @@ add_dependencies(tst_cli nesyplan)
 nesy_add_qtest(tst_planner_grounding LABELS unit SOURCES planner/tst_planner_grounding.cpp)
 nesy_add_qtest(tst_planner_heuristics LABELS unit SOURCES planner/tst_planner_heuristics.cpp)
 nesy_add_qtest(tst_planner_search LABELS integration SOURCES planner/tst_planner_search.cpp)
+nesy_add_qtest(tst_planner_cli LABELS integration SOURCES planner/tst_planner_cli.cpp)
+add_dependencies(tst_planner_cli nesyplan)
 
 if(NESY_BUILD_GUI)
   add_subdirectory(gui)

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "about/resource_path.h"
+#include "bench_planner.h"
 #include "commands.h"
 #include "pddl/parse_benchmark.h"
 
@@ -55,7 +56,12 @@ Command add_bench_command(CLI::App& app) {
   sub->add_option("--megabytes", parse->megabytes, "size of the generated problem")->check(CLI::Range(0.001, 500.0));
   sub->add_option("--runs", parse->runs, "repetitions (the median is reported)")->check(CLI::Range(1, 1000));
   sub->add_flag("--json", parse->json, "print the figures as JSON");
-  return [parse, sub] { return sub->parsed() ? run_parse_bench(*parse) : kExitUsage; };
+  const auto planner = add_bench_planner_command(*bench);
+  return [parse, sub, planner] {
+    if (sub->parsed()) return run_parse_bench(*parse);
+    const int rc = planner();
+    return rc >= 0 ? rc : kExitUsage;
+  };
 }
 
 }  // namespace nesy::cli

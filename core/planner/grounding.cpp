@@ -200,6 +200,16 @@ void Grounder::enumerate(const Schema& s, std::size_t schema_index, std::size_t 
     return;
   }
   const SchemaAtom& atom = s.positive[k];
+  // Fully bound by the atoms before it: a lookup, not a scan (a nested-loop join over
+  // 10^5 facts per binding would never finish).
+  if (std::all_of(atom.args.begin(), atom.args.end(),
+                  [&](ArgRef r) { return r < 0 || binding[static_cast<std::size_t>(r)] >= 0; })) {
+    const Tuple fact = ground_atom(atom, binding);
+    if (fluent_[atom.predicate] ? fact_ids_.contains(fact) : holds_statically(fact)) {
+      enumerate(s, schema_index, k + 1, binding);
+    }
+    return;
+  }
   std::vector<std::size_t> bound;
   const auto try_fact = [&](const Tuple& fact) {
     bound.clear();

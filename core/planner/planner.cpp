@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include "planner/h2_mutexes.h"
+
 namespace nesy::planner {
 
 std::string explain(const std::vector<UnreachableGoal>& goals) {
@@ -32,11 +34,22 @@ PlanResult plan(const pddl::Domain& domain, const pddl::Problem& problem, const 
     result.search.explanation = g.error;
     return finish();
   }
-  result.grounding = g.task->stats;
   if (!g.unreachable_goals.empty()) {
     result.search.planner = name;
     result.search.status = SearchStatus::Unsolvable;
     result.search.explanation = explain(g.unreachable_goals);
+    return finish();
+  }
+  const H2Pruning h2 = prune_with_h2(*g.task);
+  result.grounding = g.task->stats;
+  result.h2 = h2;
+  if (!h2.unreachable_goals.empty()) {
+    result.search.planner = name;
+    result.search.status = SearchStatus::Unsolvable;
+    result.search.explanation = "no plan exists: ";
+    for (std::size_t i = 0; i < h2.unreachable_goals.size(); ++i) {
+      result.search.explanation += (i > 0 ? "; " : "") + h2.unreachable_goals[i];
+    }
     return finish();
   }
   SearchOptions o = options;

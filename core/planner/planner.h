@@ -6,13 +6,15 @@
 
 #include "pddl/ast.h"
 #include "planner/grounding.h"
+#include "planner/h2_mutexes.h"
 #include "planner/search.h"
 
 namespace nesy::planner {
 
 struct PlanResult {
   SearchResult search;
-  GroundingStats grounding;
+  GroundingStats grounding;  // after h^2 pruning
+  H2Pruning h2;
   double total_seconds = 0;
 };
 

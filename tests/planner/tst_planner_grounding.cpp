@@ -2,6 +2,7 @@
 
 #include <QtTest>
 
+#include "planner/h2_mutexes.h"
 #include "support/planner_test_helpers.h"
 
 using namespace nesy;
@@ -131,6 +132,41 @@ class TestPlannerGrounding : public QObject {
     QVERIFY(!g.task);
     QVERIFY2(g.error.find("(dist x x)") != std::string::npos || g.error.find("(dist y") != std::string::npos,
              g.error.c_str());
+  }
+
+  void h2PrunesOperatorsWithMutexPreconditions() {
+    const auto l = load_files(test::blocks_path("domain.pddl"), test::blocks_path("probBLOCKS-4-0.pddl"));
+    Task t = test::ground_task(l);
+    QVERIFY(find_op(t, "(stack a a)"));  // relaxed reachability alone keeps it
+    QVERIFY(has_fact(t, "(on a a)"));
+    const std::size_t before = t.operators.size();
+    const H2Pruning h2 = prune_with_h2(t);
+    QVERIFY(h2.computed);
+    QVERIFY(!find_op(t, "(stack a a)"));  // needs (holding a) and (clear a): mutex
+    QVERIFY(!find_op(t, "(unstack a a)"));
+    QVERIFY(!has_fact(t, "(on a a)"));  // only (stack a a) added it
+    QCOMPARE(h2.pruned_operators, before - t.operators.size());
+    QCOMPARE(h2.pruned_operators, std::size_t{8});  // (stack x x), (unstack x x) for 4 blocks
+    QVERIFY(h2.mutex_pairs > 0);
+    // The rewritten task is consistent: every id in range.
+    for (const Operator& op : t.operators) {
+      for (const auto* list : {&op.pre, &op.add, &op.del}) {
+        for (FactId f : *list) QVERIFY(f < t.fact_count());
+      }
+    }
+  }
+
+  void mutexGoalsAreUnsolvable() {
+    const auto l = load_files(resource_path("domains/blocksworld.pddl"), resource_path("domains/examples/stack.pddl"));
+    auto problem = l.problem;
+    problem.goal = pddl::Condition{};
+    pddl::Condition holding{pddl::Condition::Kind::Atom, {}, pddl::Atom{"holding", {{"red", false, {}}}, {}}, {}};
+    pddl::Condition empty{pddl::Condition::Kind::Atom, {}, pddl::Atom{"arm-empty", {}, {}}, {}};
+    problem.goal.children = {holding, empty};
+    const PlanResult r = plan(l.domain, problem, SearchOptions{});
+    QCOMPARE(r.search.status, SearchStatus::Unsolvable);
+    QVERIFY2(r.search.explanation.find("can never hold at the same time") != std::string::npos,
+             r.search.explanation.c_str());
   }
 
   void memoryLimitStopsCleanly() {

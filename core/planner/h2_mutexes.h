@@ -1,0 +1,29 @@
+#pragma once
+
+// h^2 reachability (Haslum & Geffner 2000; the pairs Fast Downward's preprocessor uses):
+// which single facts and which pairs of facts can ever hold together. Pairs that cannot
+// are mutexes: an operator that needs both is never applicable, a goal that needs both
+// is unsolvable. Pruning such operators (and the facts only they add) shrinks the task
+// every heuristic evaluation walks: (stack a a) and (on a a) disappear from blocksworld.
+
+#include <string>
+#include <vector>
+
+#include "planner/task.h"
+
+namespace nesy::planner {
+
+struct H2Pruning {
+  bool computed = false;  // false: the task was too large for the quadratic tables
+  std::size_t pruned_operators = 0;
+  std::size_t pruned_facts = 0;
+  std::size_t mutex_pairs = 0;
+  // Goals that can never hold (alone or together), in words; empty if none.
+  std::vector<std::string> unreachable_goals;
+};
+
+// Rewrites `task` without the operators and facts h^2 proves useless. Skipped (computed =
+// false) above `max_facts` facts.
+H2Pruning prune_with_h2(Task& task, std::size_t max_facts = 3000);
+
+}  // namespace nesy::planner

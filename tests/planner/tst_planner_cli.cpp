@@ -1,0 +1,123 @@
+// `nesyplan plan` as DESIGN.md §5 promises it: exit codes 0 solved, 3 unsolvable,
+// 4 limit, 1 input errors; one JSON object; the plan file; hostile sizes.
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <fstream>
+
+#include "support/pddl_test_helpers.h"
+#include "support/run_process.h"
+
+using nesy::test::cli_path;
+using nesy::test::resource_path;
+using nesy::test::run_process;
+
+namespace {
+
+QJsonObject json_of(const std::string& text) {
+  return QJsonDocument::fromJson(QByteArray::fromStdString(text)).object();
+}
+
+std::string domain() {
+  return resource_path("domains/blocksworld.pddl");
+}
+
+}  // namespace
+
+class TestPlannerCli : public QObject {
+  Q_OBJECT
+
+  QTemporaryDir dir_;
+
+  std::string write(const char* name, const std::string& content) {
+    const std::string p = dir_.filePath(name).toStdString();
+    std::ofstream(p) << content;
+    return p;
+  }
+
+ private slots:
+  void solvedJsonAndPlanFile() {
+    const std::string plan_file = dir_.filePath("stack.plan").toStdString();
+    const auto r = run_process({cli_path(), "plan", domain(), resource_path("domains/examples/stack.pddl"), "--json",
+                                "--plan-file", plan_file});
+    QCOMPARE(r.exit_code, 0);
+    const QJsonObject o = json_of(r.out);
+    QCOMPARE(o["status"].toString(), QString("solved"));
+    QCOMPARE(o["cost"].toInt(), 8);
+    QCOMPARE(o["plan"].toArray().size(), 8);
+    QCOMPARE(o["plan"].toArray().at(0).toString(), QString("(unstack blue red)"));
+    QCOMPARE(o["planner"].toString(), QString("astar(lmcut)"));
+    for (const char* key : {"expanded", "generated", "search_time_s", "total_time_s"}) QVERIFY(o.contains(key));
+    // The written plan validates.
+    QCOMPARE(run_process({cli_path(), "validate", domain(), resource_path("domains/examples/stack.pddl"), plan_file})
+                 .exit_code,
+             0);
+  }
+
+  void unsolvableExitsThreeWithTheReason() {
+    const std::string p = write("t7.pddl",
+                                "(define (problem p) (:domain blocksworld)"
+                                " (:objects red - block t1 t7 - table)"
+                                " (:init (arm-empty) (on-table red t1) (clear red))"
+                                " (:goal (on-table red t7)))");
+    const auto r = run_process({cli_path(), "plan", domain(), p, "--json"});
+    QCOMPARE(r.exit_code, 3);
+    const QJsonObject o = json_of(r.out);
+    QCOMPARE(o["status"].toString(), QString("unsolvable"));
+    QVERIFY2(o["explanation"].toString().contains("(putdown red t7) needs (clear-table t7), which never holds"),
+             r.out.c_str());
+  }
+
+  void limitExitsFour() {
+    const std::string blocks = nesy::test::data_path("benchmarks/blocks/");
+    const auto r = run_process({cli_path(), "plan", blocks + "domain.pddl", blocks + "probBLOCKS-9-0.pddl", "--json",
+                                "--max-expansions", "100"});
+    QCOMPARE(r.exit_code, 4);
+    const QJsonObject o = json_of(r.out);
+    QCOMPARE(o["status"].toString(), QString("limit"));
+    QCOMPARE(o["limit"].toString(), QString("expansion"));
+  }
+
+  void inputErrorsExitOne() {
+    const std::string p = write("bad.pddl", "(define (problem p) (:domain blocksworld) (:objects a - block) (:init)");
+    const auto r = run_process({cli_path(), "plan", domain(), p});
+    QCOMPARE(r.exit_code, 1);
+    QVERIFY2(r.err.find("[pddl.syntax.unbalanced]") != std::string::npos, r.err.c_str());
+  }
+
+  void noGoalGivesAnEmptyPlan() {
+    const std::string p = write("empty-goal.pddl",
+                                "(define (problem p) (:domain blocksworld) (:objects a - block t1 - table)"
+                                " (:init (arm-empty) (on-table a t1) (clear a)) (:goal (and)))");
+    const auto r = run_process({cli_path(), "plan", domain(), p, "--json"});
+    QCOMPARE(r.exit_code, 0);
+    const QJsonObject o = json_of(r.out);
+    QCOMPARE(o["status"].toString(), QString("solved"));
+    QVERIFY(o["plan"].toArray().isEmpty());
+  }
+
+  void groundingExplosionStopsAtTheMemoryLimit() {
+    // 10^5 blocks on the table: 10^10 (stack x y) instantiations.
+    std::string objects, init;
+    for (int i = 0; i < 100000; ++i) {
+      objects += " b" + std::to_string(i);
+      init += "(ontable b" + std::to_string(i) + ")(clear b" + std::to_string(i) + ")";
+    }
+    const std::string p = write("huge.pddl", "(define (problem huge) (:domain blocks) (:objects" + objects +
+                                                 ")\n(:init (handempty)" + init + ")\n(:goal (on b0 b1)))");
+    const auto r = run_process({cli_path(), "plan", nesy::test::data_path("benchmarks/blocks/domain.pddl"), p, "--json",
+                                "--memory-limit", "200"});
+    QCOMPARE(r.signal, 0);
+    QCOMPARE(r.exit_code, 4);
+    const QJsonObject o = json_of(r.out);
+    QCOMPARE(o["status"].toString(), QString("limit"));
+    QCOMPARE(o["limit"].toString(), QString("memory"));
+    qInfo("peak RSS %ld kB", r.max_rss_kb);
+  }
+};
+
+QTEST_MAIN(TestPlannerCli)
+#include "tst_planner_cli.moc"
