@@ -23,6 +23,7 @@ add_library(nesyplan_core STATIC
   pddl/source_text.cpp
   pddl/utf8.cpp
   pddl/writer.cpp
+  planner/deorder.cpp
   planner/grounding.cpp
   platform/subprocess.cpp
   planner/h2_mutexes.cpp

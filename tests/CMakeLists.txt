@@ -30,6 +30,7 @@ nesy_add_qtest(tst_pddl_robustness LABELS integration SOURCES pddl/tst_pddl_robu
 nesy_add_qtest(tst_pddl_bad_corpus LABELS unit SOURCES pddl/tst_pddl_bad_corpus.cpp)
 nesy_add_qtest(tst_cli LABELS integration SOURCES pddl/tst_cli.cpp)
 add_dependencies(tst_cli nesyplan)
+nesy_add_qtest(tst_planner_deorder LABELS unit SOURCES planner/tst_planner_deorder.cpp)
 nesy_add_qtest(tst_planner_grounding LABELS unit SOURCES planner/tst_planner_grounding.cpp)
 nesy_add_qtest(tst_planner_heuristics LABELS unit SOURCES planner/tst_planner_heuristics.cpp)
 nesy_add_qtest(tst_planner_search LABELS integration SOURCES planner/tst_planner_search.cpp)

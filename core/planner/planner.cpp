@@ -55,6 +55,9 @@ PlanResult plan(const pddl::Domain& domain, const pddl::Problem& problem, const 
   SearchOptions o = options;
   if (o.limits.time_seconds > 0) o.limits.time_seconds = std::max(0.001, o.limits.time_seconds - g.task->stats.seconds);
   result.search = search(*g.task, o);
+  if (result.search && result.search.operators.size() <= PlanResult::kMaxScheduledSteps) {
+    result.schedule = schedule_two_arms(*g.task, result.search.operators);
+  }
   return finish();
 }
 

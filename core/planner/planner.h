@@ -4,7 +4,10 @@
 // SearchResult out. Grounds, reports relaxed-unreachable goals as a proof of
 // unsolvability (with what is missing for each), then searches.
 
+#include <optional>
+
 #include "pddl/ast.h"
+#include "planner/deorder.h"
 #include "planner/grounding.h"
 #include "planner/h2_mutexes.h"
 #include "planner/search.h"
@@ -15,6 +18,9 @@ struct PlanResult {
   SearchResult search;
   GroundingStats grounding;  // after h^2 pruning
   H2Pruning h2;
+  // The plan on two arms (when solved, for plans of at most kMaxScheduledSteps steps).
+  std::optional<TwoArmSchedule> schedule;
+  static constexpr std::size_t kMaxScheduledSteps = 400;
   double total_seconds = 0;
 };
 
