@@ -32,6 +32,7 @@ add_library(nesyplan_core STATIC
   planner/planner.cpp
   planner/relaxation_heuristic.cpp
   planner/search.cpp
+  planner/search_result.cpp
   planner/state_registry.cpp
   pddl/synthetic_problem.cpp
 )

@@ -74,11 +74,11 @@ int run_bench(const BenchOptions& o) {
       o.search == "astar" && (o.heuristic == "lmcut" || o.heuristic == "hmax" || o.heuristic == "blind");
 
   std::ostringstream csv;
-  csv << "instance,status,cost,expanded,generated,search_time_s,total_time_s,peak_rss_kb,valid,"
+  csv << "instance,status,cost,expanded,generated,search_time_s,total_time_s,process_s,peak_rss_kb,valid,"
          "reference_optimal_cost,fd_lmcut_expansions,fd_lmcut_search_s\n";
   int solved = 0, valid = 0, cost_matches = 0, cost_compared = 0, fd_solved = 0, fd_solved_by_us = 0;
   int within_expansions = 0, within_time = 0;
-  double total_search = 0;
+  double total_search = 0, max_process = 0;
   const std::string self = platform::self_executable();
   std::cout << std::left << std::setw(22) << "instance" << std::setw(11) << "status" << std::setw(6) << "cost"
             << std::setw(11) << "expanded" << std::setw(10) << "search s" << std::setw(9) << "RSS MB"
@@ -98,6 +98,7 @@ int run_bench(const BenchOptions& o) {
     const std::uint64_t expanded = j.is_object() ? j.value("expanded", std::uint64_t{0}) : 0;
     const double search_s = j.is_object() ? j.value("search_time_s", 0.0) : 0;
     const double total_s = j.is_object() ? j.value("total_time_s", 0.0) : 0;
+    max_process = std::max(max_process, r.seconds);  // the whole `nesyplan plan` process: start, parse, plan
     bool plan_valid = false;
     if (status == "solved") {
       ++solved;
@@ -143,7 +144,7 @@ int run_bench(const BenchOptions& o) {
   std::cout << "\n"
             << solved << "/" << problems.size() << " solved (" << o.search << ", " << o.heuristic << ", "
             << o.time_limit << " s each), " << valid << " plans valid, total search " << std::setprecision(2)
-            << total_search << " s\n";
+            << total_search << " s; slowest whole process " << std::setprecision(3) << max_process << " s\n";
   if (cost_compared > 0) std::cout << cost_matches << "/" << cost_compared << " costs equal the reference optimum\n";
   if (fd_solved > 0) {
     std::cout << fd_solved_by_us << "/" << fd_solved << " of the instances Fast Downward solves; of those, "

@@ -104,16 +104,7 @@ class TestPlannerGrounding : public QObject {
   }
 
   void actionCostsFromFunctions() {
-    const auto l = load_texts(
-        "(define (domain road) (:requirements :typing :action-costs) (:types place)"
-        " (:predicates (at ?p - place) (road ?a ?b - place))"
-        " (:functions (total-cost) - number (dist ?a ?b - place) - number)"
-        " (:action go :parameters (?a ?b - place) :precondition (and (at ?a) (road ?a ?b))"
-        "  :effect (and (not (at ?a)) (at ?b) (increase (total-cost) (dist ?a ?b)))))",
-        "(define (problem r) (:domain road) (:objects x y z - place)"
-        " (:init (at x) (road x y) (road y z) (road x z) (= (total-cost) 0) (= (dist x y) 3) (= (dist y z) 4)"
-        "  (= (dist x z) 10))"
-        " (:goal (at z)) (:metric minimize (total-cost)))");
+    const auto l = load_texts(test::kRoadDomain, test::kRoadProblem);
     const Task t = test::ground_task(l);
     QVERIFY(!t.unit_cost);
     QCOMPARE(find_op(t, "(go x z)")->cost, Cost{10});

@@ -124,16 +124,7 @@ class TestPlannerSearch : public QObject {
 
   void actionCostsAreOptimised() {
     // Two routes to z: x→z costs 10, x→y→z costs 7. Unit-cost search would take the first.
-    const auto l = load_texts(
-        "(define (domain road) (:requirements :typing :action-costs) (:types place)"
-        " (:predicates (at ?p - place) (road ?a ?b - place))"
-        " (:functions (total-cost) - number (dist ?a ?b - place) - number)"
-        " (:action go :parameters (?a ?b - place) :precondition (and (at ?a) (road ?a ?b))"
-        "  :effect (and (not (at ?a)) (at ?b) (increase (total-cost) (dist ?a ?b)))))",
-        "(define (problem r) (:domain road) (:objects x y z - place)"
-        " (:init (at x) (road x y) (road y z) (road x z) (= (total-cost) 0) (= (dist x y) 3) (= (dist y z) 4)"
-        "  (= (dist x z) 10))"
-        " (:goal (at z)) (:metric minimize (total-cost)))");
+    const auto l = load_texts(test::kRoadDomain, test::kRoadProblem);
     for (const char* h : {"lmcut", "hmax", "blind"}) {
       const PlanResult r = plan(l.domain, l.problem, options(SearchAlgorithm::AStar, h));
       QCOMPARE(r.search.cost, Cost{7});
@@ -167,14 +158,33 @@ class TestPlannerSearch : public QObject {
     }
   }
 
-  void exhaustedSearchProvesUnsolvable() {
-    // Both goals are reachable in the relaxation, but the one unit of fuel buys only one.
+  void mutexGoalsAreUnsolvableBeforeSearch() {
+    // Both goals are reachable in the relaxation, but the one unit of fuel buys only one:
+    // h^2 sees that (a) and (b) never hold together.
     const auto l = load_texts(kOneShot, "(define (problem p) (:domain oneshot) (:init (fuel)) (:goal (and (a) (b))))");
+    const PlanResult r = plan(l.domain, l.problem, options(SearchAlgorithm::AStar, "lmcut"));
+    QCOMPARE(r.search.status, SearchStatus::Unsolvable);
+    QVERIFY2(r.search.explanation.find("(a) and (b) can never hold at the same time") != std::string::npos,
+             r.search.explanation.c_str());
+    QCOMPARE(r.search.stats.expanded, std::uint64_t{0});
+  }
+
+  void exhaustedSearchProvesUnsolvable() {
+    // Three jobs, two tokens: every pair of jobs can be done (so h^2 cannot tell), all
+    // three cannot. Only exhausting the state space proves it.
+    const auto l = load_texts(
+        "(define (domain tokens) (:requirements :strips :typing) (:types job token)"
+        " (:predicates (free ?t - token) (done ?j - job))"
+        " (:action work :parameters (?j - job ?t - token) :precondition (free ?t)"
+        "  :effect (and (not (free ?t)) (done ?j))))",
+        "(define (problem p) (:domain tokens) (:objects a b c - job t1 t2 - token)"
+        " (:init (free t1) (free t2)) (:goal (and (done a) (done b) (done c))))");
     for (const char* a : {"astar", "gbfs", "lazy-gbfs"}) {
       const PlanResult r = plan(l.domain, l.problem, options(*parse_algorithm(a), "ff"));
       QCOMPARE(r.search.status, SearchStatus::Unsolvable);
-      QVERIFY2(r.search.explanation.find("all 3 reachable states were explored") != std::string::npos,
+      QVERIFY2(r.search.explanation.find("reachable states were explored") != std::string::npos,
                r.search.explanation.c_str());
+      QVERIFY(r.search.stats.expanded > 1);
     }
   }
 

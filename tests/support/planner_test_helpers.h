@@ -56,6 +56,21 @@ inline std::optional<std::int64_t> validated_cost(const Loaded& l, const std::ve
   return v.cost;
 }
 
+// Places joined by roads with distances: :typing, :action-costs with a cost function.
+inline const char* const kRoadDomain =
+    "(define (domain road) (:requirements :typing :action-costs) (:types place)"
+    " (:predicates (at ?p - place) (road ?a ?b - place))"
+    " (:functions (total-cost) - number (dist ?a ?b - place) - number)"
+    " (:action go :parameters (?a ?b - place) :precondition (and (at ?a) (road ?a ?b))"
+    "  :effect (and (not (at ?a)) (at ?b) (increase (total-cost) (dist ?a ?b)))))";
+
+// x→z costs 10 directly, 7 through y.
+inline const char* const kRoadProblem =
+    "(define (problem r) (:domain road) (:objects x y z - place)"
+    " (:init (at x) (road x y) (road y z) (road x z) (= (total-cost) 0) (= (dist x y) 3) (= (dist y z) 4)"
+    "  (= (dist x z) 10))"
+    " (:goal (at z)) (:metric minimize (total-cost)))";
+
 inline std::string blocks_path(const std::string& name) {
   return data_path("benchmarks/blocks/" + name);
 }
