@@ -24,12 +24,14 @@ add_library(nesyplan_core STATIC
   pddl/utf8.cpp
   pddl/writer.cpp
   planner/deorder.cpp
+  planner/fast_downward.cpp
   planner/grounding.cpp
   platform/subprocess.cpp
   planner/h2_mutexes.cpp
   planner/heuristic.cpp
   planner/lm_cut.cpp
   planner/planner.cpp
+  planner/planner_registry.cpp
   planner/relaxation_heuristic.cpp
   planner/search.cpp
   planner/search_result.cpp

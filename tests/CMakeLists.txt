@@ -36,6 +36,9 @@ nesy_add_qtest(tst_planner_heuristics LABELS unit SOURCES planner/tst_planner_he
 nesy_add_qtest(tst_planner_search LABELS integration SOURCES planner/tst_planner_search.cpp)
 nesy_add_qtest(tst_planner_cli LABELS integration SOURCES planner/tst_planner_cli.cpp)
 add_dependencies(tst_planner_cli nesyplan)
+nesy_add_qtest(tst_fast_downward LABELS integration SOURCES planner/tst_fast_downward.cpp)
+target_compile_definitions(tst_fast_downward PRIVATE NESY_FAKE_FD_PATH="${CMAKE_CURRENT_SOURCE_DIR}/support/fake-fast-downward.sh")
+add_dependencies(tst_fast_downward nesyplan)
 
 if(NESY_BUILD_GUI)
   add_subdirectory(gui)

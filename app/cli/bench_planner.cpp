@@ -74,14 +74,14 @@ int run_bench(const BenchOptions& o) {
       o.search == "astar" && (o.heuristic == "lmcut" || o.heuristic == "hmax" || o.heuristic == "blind");
 
   std::ostringstream csv;
-  csv << "instance,status,cost,expanded,generated,search_time_s,total_time_s,process_s,peak_rss_kb,valid,"
+  csv << "instance,status,cost,expanded,generated,search_time_s,search_cpu_s,total_time_s,process_s,peak_rss_kb,valid,"
          "reference_optimal_cost,fd_lmcut_expansions,fd_lmcut_search_s\n";
   int solved = 0, valid = 0, cost_matches = 0, cost_compared = 0, fd_solved = 0, fd_solved_by_us = 0;
   int within_expansions = 0, within_time = 0;
   double total_search = 0, max_process = 0;
   const std::string self = platform::self_executable();
   std::cout << std::left << std::setw(22) << "instance" << std::setw(11) << "status" << std::setw(6) << "cost"
-            << std::setw(11) << "expanded" << std::setw(10) << "search s" << std::setw(9) << "RSS MB"
+            << std::setw(11) << "expanded" << std::setw(10) << "CPU s" << std::setw(9) << "RSS MB"
             << "Fast Downward (lmcut)\n";
   for (const fs::path& p : problems) {
     const std::string instance = p.stem().string();
@@ -97,6 +97,8 @@ int run_bench(const BenchOptions& o) {
     const std::int64_t cost = j.is_object() ? j.value("cost", std::int64_t{0}) : 0;
     const std::uint64_t expanded = j.is_object() ? j.value("expanded", std::uint64_t{0}) : 0;
     const double search_s = j.is_object() ? j.value("search_time_s", 0.0) : 0;
+    // Fast Downward's "Search time" is CPU time: compare like with like.
+    const double search_cpu_s = j.is_object() ? j.value("search_cpu_s", search_s) : 0;
     const double total_s = j.is_object() ? j.value("total_time_s", 0.0) : 0;
     max_process = std::max(max_process, r.seconds);  // the whole `nesyplan plan` process: start, parse, plan
     bool plan_valid = false;
@@ -127,7 +129,7 @@ int run_bench(const BenchOptions& o) {
       if (status == "solved") {
         ++fd_solved_by_us;
         if (!fd_exp.empty() && static_cast<double>(expanded) <= 1.2 * std::stod(fd_exp)) ++within_expansions;
-        if (!fd_search.empty() && search_s <= std::max(std::stod(fd_search), 0.001)) ++within_time;
+        if (!fd_search.empty() && search_cpu_s <= std::max(std::stod(fd_search), 0.001)) ++within_time;
       }
     }
     csv << instance << "," << status << "," << cost << "," << expanded << ","
@@ -135,7 +137,7 @@ int run_bench(const BenchOptions& o) {
         << "," << (plan_valid ? "yes" : "no") << "," << ref_cost << "," << fd_exp << "," << fd_search << "\n";
     std::cout << std::left << std::setw(22) << instance << std::setw(11) << status << std::setw(6)
               << (status == "solved" ? std::to_string(cost) : "-") << std::setw(11) << expanded << std::setw(10)
-              << std::fixed << std::setprecision(3) << search_s << std::setw(9) << std::setprecision(1)
+              << std::fixed << std::setprecision(3) << search_cpu_s << std::setw(9) << std::setprecision(1)
               << r.max_rss_kb / 1024.0
               << (fd_solved_cell == "yes" ? fd_exp + " exp, " + fd_search + " s" : fd_solved_cell)
               << (status == "solved" && !plan_valid ? "  PLAN INVALID" : "") << "\n"

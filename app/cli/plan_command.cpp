@@ -9,6 +9,7 @@
 #include "pddl/plan_validator.h"
 #include "planner/heuristic.h"
 #include "planner/planner.h"
+#include "planner/planner_registry.h"
 
 namespace nesy::cli {
 namespace {
@@ -21,7 +22,11 @@ struct PlanOptions {
   std::string domain;
   std::string problem;
   std::string search = "astar";
+  std::string planner;  // --planner; empty: --search names the built-in engine
   std::string heuristic = "lmcut";
+  std::string fd_path;
+  std::string alias;
+  bool list_planners = false;
   double time_limit = 60;
   double memory_limit_mb = 2048;
   std::uint64_t max_expansions = 0;
@@ -30,6 +35,32 @@ struct PlanOptions {
 };
 
 int run_plan(const PlanOptions& o) {
+  if (o.list_planners) {
+    std::cout << planner::describe_planners();
+    return kExitOk;
+  }
+  if (o.domain.empty() || o.problem.empty()) {
+    std::cerr << "nesyplan plan: DOMAIN and PROBLEM are required (or --list-planners)\n";
+    return kExitUsage;
+  }
+  // --planner wins over --search; "eager-gbfs" is the older name of "gbfs".
+  const std::string name = !o.planner.empty() ? o.planner : (o.search == "eager-gbfs" ? "gbfs" : o.search);
+  const planner::PlannerInfo* info = planner::find_planner(name);
+  if (info == nullptr) {
+    std::cerr << "nesyplan plan: unknown planner '" << name << "' (see --list-planners)\n";
+    return kExitUsage;
+  }
+  planner::PlannerOptions planner_options;
+  if (info->built_in) {
+    planner_options["heuristic"] = o.heuristic;
+    if (!o.fd_path.empty() || !o.alias.empty()) {
+      std::cerr << "nesyplan plan: warning: --fd-path and --alias apply to --planner fast-downward only\n";
+    }
+  } else {
+    if (!o.fd_path.empty()) planner_options["path"] = o.fd_path;
+    if (!o.alias.empty()) planner_options["alias"] = o.alias;
+  }
+
   pddl::Diagnostics diags;
   const auto domain = pddl::read_source(o.domain, diags);
   const auto problem = pddl::read_source(o.problem, diags);
@@ -47,21 +78,20 @@ int run_plan(const PlanOptions& o) {
     return kExitErrors;
   }
 
-  planner::SearchOptions options;
-  options.algorithm = *planner::parse_algorithm(o.search);
-  options.heuristic = o.heuristic;
-  options.limits.time_seconds = o.time_limit;
-  options.limits.memory_bytes = static_cast<std::size_t>(o.memory_limit_mb * 1024 * 1024);
-  options.limits.expansions = o.max_expansions;
-  const planner::PlanResult r = planner::plan(*analysis.domain, *analysis.problem, options);
+  planner::SearchLimits limits;
+  limits.time_seconds = o.time_limit;
+  limits.memory_bytes = static_cast<std::size_t>(o.memory_limit_mb * 1024 * 1024);
+  limits.expansions = o.max_expansions;
+  planner::PlanResult r;
+  r.search = planner::run_planner(name, *analysis.domain, *analysis.problem, planner_options, limits, &r);
   const planner::SearchResult& s = r.search;
+  const bool general_cost =
+      analysis.domain->has_requirement(":action-costs") && (!info->built_in || r.grounding.operators > 0);
 
   if (s.status == planner::SearchStatus::Solved && !o.plan_file.empty()) {
     std::ofstream out(o.plan_file);
     for (const std::string& step : s.plan) out << step << "\n";
-    out << "; cost = " << s.cost
-        << (r.grounding.operators > 0 && analysis.domain->has_requirement(":action-costs") ? " (general cost)\n"
-                                                                                           : " (unit cost)\n");
+    out << "; cost = " << s.cost << (general_cost ? " (general cost)\n" : " (unit cost)\n");
     if (!out) {
       std::cerr << "nesyplan plan: cannot write " << o.plan_file << "\n";
       return kExitErrors;
@@ -75,14 +105,16 @@ int run_plan(const PlanOptions& o) {
                      {"generated", s.stats.generated},
                      {"evaluated", s.stats.evaluated},
                      {"search_time_s", s.stats.search_seconds},
+                     {"search_cpu_s", s.stats.search_cpu_seconds},
                      {"total_time_s", r.total_seconds},
                      {"peak_search_memory_bytes", s.stats.peak_memory_bytes},
-                     {"planner", s.planner},
-                     {"grounding",
-                      {{"facts", r.grounding.facts},
-                       {"operators", r.grounding.operators},
-                       {"static_facts", r.grounding.static_facts},
-                       {"seconds", r.grounding.seconds}}}};
+                     {"planner", s.planner}};
+    if (info->built_in) {
+      j["grounding"] = {{"facts", r.grounding.facts},
+                        {"operators", r.grounding.operators},
+                        {"static_facts", r.grounding.static_facts},
+                        {"seconds", r.grounding.seconds}};
+    }
     if (s.stats.initial_h) j["initial_h"] = *s.stats.initial_h;
     if (s.status == planner::SearchStatus::Limit) j["limit"] = planner::to_string(s.limit);
     if (!s.explanation.empty()) j["explanation"] = s.explanation;
@@ -112,17 +144,26 @@ int run_plan(const PlanOptions& o) {
 
 Command add_plan_command(CLI::App& app) {
   auto options = std::make_shared<PlanOptions>();
-  CLI::App* sub = app.add_subcommand("plan", "Solve a PDDL problem with the built-in planner");
-  sub->add_option("DOMAIN", options->domain, "domain file")->required();
-  sub->add_option("PROBLEM", options->problem, "problem file")->required();
+  CLI::App* sub = app.add_subcommand("plan", "Solve a PDDL problem with the built-in planner or Fast Downward");
+  sub->add_option("DOMAIN", options->domain, "domain file (required unless --list-planners)");
+  sub->add_option("PROBLEM", options->problem, "problem file (required unless --list-planners)");
   sub->add_option("--search", options->search, "astar (optimal), gbfs (eager greedy), lazy-gbfs")
       ->check(CLI::IsMember({"astar", "gbfs", "eager-gbfs", "lazy-gbfs"}))
       ->capture_default_str();
+  sub->add_option("--planner", options->planner,
+                  "astar (built-in, the default), gbfs, lazy-gbfs, fast-downward (an installed Fast Downward); "
+                  "overrides --search")
+      ->check(CLI::IsMember(planner::planner_names()));
+  sub->add_option("--fd-path", options->fd_path, "fast-downward.py to run with --planner fast-downward (else PATH)");
+  sub->add_option("--alias", options->alias, "Fast Downward alias for --planner fast-downward (seq-opt-fdss-1)");
+  sub->add_flag("--list-planners", options->list_planners, "list the planners with their options and exit");
   sub->add_option("--heuristic", options->heuristic, "lmcut, hmax, add, ff, blind")
       ->check(CLI::IsMember(planner::heuristic_names()))
       ->capture_default_str();
-  sub->add_option("--time-limit", options->time_limit, "seconds, 0 for none")->capture_default_str();
-  sub->add_option("--memory-limit", options->memory_limit_mb, "MiB for the search's tables, 0 for none")
+  sub->add_option("--time-limit", options->time_limit, "seconds, 0 for none (Fast Downward: --overall-time-limit)")
+      ->capture_default_str();
+  sub->add_option("--memory-limit", options->memory_limit_mb,
+                  "MiB for the search's tables (Fast Downward: --overall-memory-limit), 0 for none")
       ->capture_default_str();
   sub->add_option("--max-expansions", options->max_expansions, "0 for none");
   sub->add_option("--plan-file", options->plan_file, "write the plan here (IPC format)");

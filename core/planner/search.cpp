@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <queue>
 
 #include "planner/heuristic.h"
@@ -11,6 +12,14 @@ namespace nesy::planner {
 namespace {
 
 constexpr StateId kNoState = ~StateId{0};
+
+// CPU time of the calling thread: what Fast Downward reports as search time, and steady
+// under load from other processes, unlike wall time.
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
+}
 constexpr OperatorId kNoOperator = ~OperatorId{0};
 
 // Operators as bit masks over the packed state, for a fast applicability test.
@@ -103,7 +112,8 @@ class Engine {
         registry_(task.fact_count()),
         successors_(task, registry_.words()),
         heuristic_(make_heuristic(options.heuristic, task)),
-        start_(std::chrono::steady_clock::now()) {}
+        start_(std::chrono::steady_clock::now()),
+        start_cpu_(thread_cpu_seconds()) {}
 
   bool valid() const { return heuristic_ != nullptr; }
 
@@ -111,6 +121,7 @@ class Engine {
     SearchResult r = options_.algorithm == SearchAlgorithm::AStar ? astar() : greedy();
     r.stats = stats_;
     r.stats.search_seconds = elapsed();
+    r.stats.search_cpu_seconds = thread_cpu_seconds() - start_cpu_;
     r.stats.peak_memory_bytes = std::max(peak_memory_, memory());
     return r;
   }
@@ -198,11 +209,13 @@ class Engine {
   std::size_t open_bytes_ = 0;
   std::size_t peak_memory_ = 0;
   std::chrono::steady_clock::time_point start_;
+  double start_cpu_;
 };
 
 SearchResult Engine::astar() {
-  // Open list entries (f, h, order, state): smallest f, then smallest h, then the most
-  // recently generated (depth-first among ties reaches the goal sooner in the last layer).
+  // Open list entries (f, h, order, state): smallest f, then smallest h, then the first
+  // generated (Fast Downward's tie-breaking; on IPC blocks it expands fewer states than
+  // last-generated-first: 12,721 instead of 13,762 on probBLOCKS-9-0).
   struct Entry {
     Cost f, h;
     std::uint64_t order;
@@ -210,7 +223,7 @@ SearchResult Engine::astar() {
     bool operator>(const Entry& o) const {
       if (f != o.f) return f > o.f;
       if (h != o.h) return h > o.h;
-      return order < o.order;
+      return order > o.order;
     }
   };
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
