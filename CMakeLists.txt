@@ -20,6 +20,10 @@ if(NESY_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Record only the shared libraries a binary really uses: `nesyplan plan` must not load
+# OpenCV, assimp and their dependencies at every start (docs/benchmarks.md).
+add_link_options(-Wl,--as-needed)
+
 enable_testing()
 add_subdirectory(core)
 add_subdirectory(app)

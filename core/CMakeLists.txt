@@ -47,5 +47,6 @@ target_link_libraries(nesyplan_core
           opencv_core)
 target_compile_definitions(nesyplan_core PRIVATE
   NESY_SOURCE_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources"
-  NESY_INSTALLED_RESOURCE_DIR="${CMAKE_INSTALL_PREFIX}/share/nesyplan")
+  NESY_INSTALLED_RESOURCE_DIR="${CMAKE_INSTALL_PREFIX}/share/nesyplan"
+  NESY_ASSIMP_VERSION="${assimp_VERSION}")
 nesy_set_warnings(nesyplan_core)

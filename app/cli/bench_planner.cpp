@@ -133,8 +133,9 @@ int run_bench(const BenchOptions& o) {
       }
     }
     csv << instance << "," << status << "," << cost << "," << expanded << ","
-        << (j.is_object() ? j.value("generated", 0) : 0) << "," << search_s << "," << total_s << "," << r.max_rss_kb
-        << "," << (plan_valid ? "yes" : "no") << "," << ref_cost << "," << fd_exp << "," << fd_search << "\n";
+        << (j.is_object() ? j.value("generated", 0) : 0) << "," << search_s << "," << search_cpu_s << "," << total_s
+        << "," << r.seconds << "," << r.max_rss_kb << "," << (plan_valid ? "yes" : "no") << "," << ref_cost << ","
+        << fd_exp << "," << fd_search << "\n";
     std::cout << std::left << std::setw(22) << instance << std::setw(11) << status << std::setw(6)
               << (status == "solved" ? std::to_string(cost) : "-") << std::setw(11) << expanded << std::setw(10)
               << std::fixed << std::setprecision(3) << search_cpu_s << std::setw(9) << std::setprecision(1)

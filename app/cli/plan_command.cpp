@@ -115,6 +115,19 @@ int run_plan(const PlanOptions& o) {
                         {"static_facts", r.grounding.static_facts},
                         {"seconds", r.grounding.seconds}};
     }
+    if (r.schedule) {
+      // The plan on two arms: lanes of {step, action, start, end} in step slots.
+      nlohmann::json lanes = nlohmann::json::array();
+      for (const auto& lane : r.schedule->lanes) {
+        nlohmann::json steps = nlohmann::json::array();
+        for (const planner::ScheduledStep& step : lane) {
+          steps.push_back(
+              {{"step", step.step}, {"action", s.plan[step.step]}, {"start", step.start}, {"end", step.end}});
+        }
+        lanes.push_back(std::move(steps));
+      }
+      j["two_arm"] = {{"lanes", lanes}, {"makespan", r.schedule->makespan}};
+    }
     if (s.stats.initial_h) j["initial_h"] = *s.stats.initial_h;
     if (s.status == planner::SearchStatus::Limit) j["limit"] = planner::to_string(s.limit);
     if (!s.explanation.empty()) j["explanation"] = s.explanation;

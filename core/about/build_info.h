@@ -6,9 +6,8 @@
 
 namespace nesy::about {
 
-// NeSyPlan's version and the versions of the libraries core is built on, as
-// `nesyplan --version` prints them: the runtime's own answer where a library gives one
-// (assimp, libcurl, OpenCV), the compiled-against headers' otherwise.
+// NeSyPlan's version and the versions of the libraries core is built against, as
+// `nesyplan --version` prints them.
 [[nodiscard]] std::string version();
 [[nodiscard]] std::vector<std::pair<std::string, std::string>> library_versions();
 

@@ -25,8 +25,8 @@ struct SearchStatistics {
   std::uint64_t generated = 0;
   std::uint64_t evaluated = 0;
   std::uint64_t reopened = 0;
-  double search_seconds = 0;      // wall clock
-  double search_cpu_seconds = 0;  // CPU time of the searching thread
+  double search_seconds = 0;          // wall clock
+  double search_cpu_seconds = 0;      // CPU time of the searching thread
   std::size_t peak_memory_bytes = 0;  // the search's own data structures, measured
   std::optional<Cost> initial_h;
 };

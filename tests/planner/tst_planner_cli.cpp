@@ -51,6 +51,11 @@ class TestPlannerCli : public QObject {
     QCOMPARE(o["plan"].toArray().at(0).toString(), QString("(unstack blue red)"));
     QCOMPARE(o["planner"].toString(), QString("astar(lmcut)"));
     for (const char* key : {"expanded", "generated", "search_time_s", "total_time_s"}) QVERIFY(o.contains(key));
+    const QJsonObject two_arm = o["two_arm"].toObject();
+    QCOMPARE(two_arm["makespan"].toInt(), 7);
+    const QJsonArray lanes = two_arm["lanes"].toArray();
+    QCOMPARE(lanes.size(), 2);
+    QCOMPARE(lanes.at(0).toArray().size() + lanes.at(1).toArray().size(), 8);  // every step on one arm
     // The written plan validates.
     QCOMPARE(run_process({cli_path(), "validate", domain(), resource_path("domains/examples/stack.pddl"), plan_file})
                  .exit_code,
