@@ -8,4 +8,10 @@ function(nesy_set_warnings target)
     # (GCC bug 105329, fixed in 13): a false positive inside libstdc++, not our code.
     target_compile_options(${target} PRIVATE -Wno-restrict)
   endif()
+  if(NESY_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # With -fsanitize=address, g++ 12 reports std::regex's own std::function members as
+    # maybe-uninitialized (sanitizer instrumentation defeats its flow analysis; GCC's
+    # documentation warns of such false positives). The normal builds keep the warning.
+    target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+  endif()
 endfunction()

@@ -1,6 +1,7 @@
 #include "planner/h2_mutexes.h"
 
 #include <algorithm>
+#include <chrono>
 
 namespace nesy::planner {
 namespace {
@@ -28,11 +29,11 @@ bool contains(const std::vector<FactId>& sorted, FactId f) {
 
 }  // namespace
 
-H2Pruning prune_with_h2(Task& task, std::size_t max_facts) {
+H2Pruning prune_with_h2(Task& task, std::size_t max_facts, double max_seconds) {
   H2Pruning result;
   const std::size_t n = task.fact_count();
   if (n > max_facts || n == 0) return result;
-  result.computed = true;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(max_seconds);
 
   std::vector<char> reached(n, 0);
   PairTable pairs(n);  // pairs(f, f) stands for "f is reached"
@@ -54,6 +55,7 @@ H2Pruning prune_with_h2(Task& task, std::size_t max_facts) {
   for (bool changed = true; changed;) {
     changed = false;
     for (OperatorId o = 0; o < task.operators.size(); ++o) {
+      if ((o & 63) == 0 && std::chrono::steady_clock::now() > deadline) return result;  // too costly: skip
       const Operator& op = task.operators[o];
       if (!fired[o]) {
         if (!fires(op)) continue;
@@ -80,6 +82,7 @@ H2Pruning prune_with_h2(Task& task, std::size_t max_facts) {
     }
   }
 
+  result.computed = true;
   // Goals first: an unreachable goal, or two that exclude each other, make the task unsolvable.
   for (std::size_t i = 0; i < task.goal.size(); ++i) {
     const FactId g = task.goal[i];

@@ -23,7 +23,8 @@ struct H2Pruning {
 };
 
 // Rewrites `task` without the operators and facts h^2 proves useless. Skipped (computed =
-// false) above `max_facts` facts.
-H2Pruning prune_with_h2(Task& task, std::size_t max_facts = 3000);
+// false, task unchanged) above `max_facts` facts or when it would take longer than
+// `max_seconds`: pruning is an optimisation, never worth more than a fraction of the search.
+H2Pruning prune_with_h2(Task& task, std::size_t max_facts = 3000, double max_seconds = 1.0);
 
 }  // namespace nesy::planner

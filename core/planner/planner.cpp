@@ -1,5 +1,6 @@
 #include "planner/planner.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include "planner/h2_mutexes.h"
@@ -40,7 +41,9 @@ PlanResult plan(const pddl::Domain& domain, const pddl::Problem& problem, const 
     result.search.explanation = explain(g.unreachable_goals);
     return finish();
   }
-  const H2Pruning h2 = prune_with_h2(*g.task);
+  // h^2 may use a tenth of the time limit (and at most a second).
+  const double h2_budget = options.limits.time_seconds > 0 ? std::min(1.0, 0.1 * options.limits.time_seconds) : 1.0;
+  const H2Pruning h2 = prune_with_h2(*g.task, 3000, h2_budget);
   result.grounding = g.task->stats;
   result.h2 = h2;
   if (!h2.unreachable_goals.empty()) {
@@ -53,7 +56,10 @@ PlanResult plan(const pddl::Domain& domain, const pddl::Problem& problem, const 
     return finish();
   }
   SearchOptions o = options;
-  if (o.limits.time_seconds > 0) o.limits.time_seconds = std::max(0.001, o.limits.time_seconds - g.task->stats.seconds);
+  if (o.limits.time_seconds > 0) {
+    const double used = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    o.limits.time_seconds = std::max(0.001, o.limits.time_seconds - used);
+  }
   result.search = search(*g.task, o);
   if (result.search && result.search.operators.size() <= PlanResult::kMaxScheduledSteps) {
     result.schedule = schedule_two_arms(*g.task, result.search.operators);

@@ -131,10 +131,11 @@ class Engine {
 
   std::size_t memory() const { return registry_.memory_bytes() + nodes_.capacity() * sizeof(Node) + open_bytes_; }
 
-  // Checked every 256 expansions; returns the limit hit, or None.
+  // Checked at every expansion: a clock read and a few additions, nothing next to one
+  // expansion's heuristic evaluations (a single expansion on depot p22 generates hundreds
+  // of LM-cut evaluations, so checking every 256 overshot a 5 s limit by 95 s).
   LimitKind check_limits(Cost f, Cost h) {
     if (options_.limits.expansions != 0 && stats_.expanded >= options_.limits.expansions) return LimitKind::Expansions;
-    if ((stats_.expanded & 0xFF) != 0) return LimitKind::None;
     if (options_.limits.cancel != nullptr && options_.limits.cancel->load(std::memory_order_relaxed)) {
       return LimitKind::Cancelled;
     }

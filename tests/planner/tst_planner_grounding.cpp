@@ -147,6 +147,16 @@ class TestPlannerGrounding : public QObject {
     }
   }
 
+  void h2IsSkippedWhenOverBudget() {
+    const auto l = load_files(test::blocks_path("domain.pddl"), test::blocks_path("probBLOCKS-4-0.pddl"));
+    Task t = test::ground_task(l);
+    const std::size_t operators = t.operators.size();
+    const H2Pruning h2 = prune_with_h2(t, 3000, 0.0);
+    QVERIFY(!h2.computed);
+    QCOMPARE(t.operators.size(), operators);  // untouched
+    QVERIFY(!prune_with_h2(t, 10).computed);  // over the fact limit
+  }
+
   void mutexGoalsAreUnsolvable() {
     const auto l = load_files(resource_path("domains/blocksworld.pddl"), resource_path("domains/examples/stack.pddl"));
     auto problem = l.problem;

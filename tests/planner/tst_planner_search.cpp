@@ -207,6 +207,16 @@ class TestPlannerSearch : public QObject {
     QCOMPARE(r.search.stats.expanded, std::uint64_t{500});
   }
 
+  void timeLimit() {
+    const auto l = load_files(blocks_path("domain.pddl"), blocks_path("probBLOCKS-10-0.pddl"));
+    SearchOptions o = options(SearchAlgorithm::AStar, "lmcut");
+    o.limits.time_seconds = 0.05;  // 10-0 needs seconds: the limit must be what stops it
+    const PlanResult r = plan(l.domain, l.problem, o);
+    QCOMPARE(r.search.status, SearchStatus::Limit);
+    QCOMPARE(r.search.limit, LimitKind::Time);
+    QVERIFY(r.search.explanation.find("time") != std::string::npos);
+  }
+
   void memoryLimit() {
     const auto l = load_files(blocks_path("domain.pddl"), blocks_path("probBLOCKS-9-0.pddl"));
     SearchOptions o = options(SearchAlgorithm::AStar, "blind");
