@@ -156,6 +156,17 @@ class Engine {
     return id;
   }
 
+  // Registers and evaluates the initial state (h = kDeadEnd when the goal is relaxed-unreachable).
+  StateId register_initial_state() {
+    std::vector<Word> buffer(registry_.words(), 0);
+    for (FactId f : task_.init) StateRegistry::set(buffer, f);
+    bool inserted = false;
+    const StateId init = register_state(buffer, inserted);
+    nodes_[init].h = evaluate(init);
+    stats_.initial_h = nodes_[init].h;
+    return init;
+  }
+
   Cost evaluate(StateId id) {
     ++stats_.evaluated;
     return heuristic_->evaluate(registry_.state(id));
@@ -230,15 +241,11 @@ SearchResult Engine::astar() {
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
   std::uint64_t order = 0;
 
-  std::vector<Word> buffer(registry_.words(), 0);
-  for (FactId f : task_.init) StateRegistry::set(buffer, f);
-  bool inserted = false;
-  const StateId init = register_state(buffer, inserted);
-  const Cost h0 = evaluate(init);
-  stats_.initial_h = h0;
+  const StateId init = register_initial_state();
+  const Cost h0 = nodes_[init].h;
   if (h0 == Heuristic::kDeadEnd) return exhausted("astar");
-  nodes_[init].h = h0;
   open.push({h0, h0, order++, init});
+  bool inserted = false;
 
   std::vector<OperatorId> applicable;
   std::vector<Word> child;
@@ -304,15 +311,11 @@ SearchResult Engine::greedy() {
   const bool use_preferred = options_.preferred_operators;
   const char* name = lazy ? "lazy-gbfs" : "gbfs";
 
-  std::vector<Word> buffer(registry_.words(), 0);
-  for (FactId f : task_.init) StateRegistry::set(buffer, f);
-  bool inserted = false;
-  const StateId init = register_state(buffer, inserted);
-  const Cost h0 = evaluate(init);
-  stats_.initial_h = h0;
+  const StateId init = register_initial_state();
+  const Cost h0 = nodes_[init].h;
   if (h0 == Heuristic::kDeadEnd) return exhausted(name);
-  nodes_[init].h = h0;
   Cost best_h = h0;
+  bool inserted = false;
 
   std::vector<OperatorId> applicable;
   std::vector<char> is_preferred(task_.operators.size(), 0);

@@ -8,6 +8,7 @@
 #include <QtTest>
 #include <fstream>
 
+#include "support/cli_test_helpers.h"
 #include "support/pddl_test_helpers.h"
 #include "support/run_process.h"
 
@@ -16,13 +17,6 @@ using nesy::test::resource_path;
 using nesy::test::run_process;
 
 namespace {
-
-QJsonObject parse_json(const std::string& text) {
-  QJsonParseError error{};
-  const QJsonDocument doc = QJsonDocument::fromJson(QByteArray::fromStdString(text), &error);
-  if (error.error != QJsonParseError::NoError) qWarning("not JSON: %s", text.c_str());
-  return doc.object();
-}
 
 std::string domain() {
   return resource_path("domains/blocksworld.pddl");
@@ -36,13 +30,8 @@ std::string example(const std::string& name) {
 class TestCli : public QObject {
   Q_OBJECT
 
-  QTemporaryDir dir_;
-
-  std::string write(const char* name, const std::string& content) {
-    const std::string p = dir_.filePath(name).toStdString();
-    std::ofstream(p) << content;
-    return p;
-  }
+  nesy::test::TempFiles files_;
+  std::string write(const char* name, const std::string& content) { return files_.write(name, content); }
 
  private slots:
   void checkCleanExitsZero() {
@@ -71,7 +60,7 @@ class TestCli : public QObject {
         write("bad2.pddl", "(define (problem p) (:domain blocks)\n(:objects a - block)\n(:init)\n(:goal (clear a)))");
     const auto r = run_process({cli_path(), "check", domain(), bad, "--json"});
     QCOMPARE(r.exit_code, 1);
-    const QJsonArray diags = parse_json(r.out)["diagnostics"].toArray();
+    const QJsonArray diags = nesy::test::json_object(r.out)["diagnostics"].toArray();
     QVERIFY(!diags.isEmpty());
     const QJsonObject d = diags[0].toObject();
     QCOMPARE(d["severity"].toString(), QString("error"));
@@ -104,7 +93,7 @@ class TestCli : public QObject {
     QVERIFY(bad.out.find("(arm-empty)") != std::string::npos);
 
     const auto json = run_process({cli_path(), "validate", domain(), example("stack.pddl"), plan, "--json"});
-    const QJsonObject o = parse_json(json.out);
+    const QJsonObject o = nesy::test::json_object(json.out);
     QCOMPARE(o["valid"].toBool(), false);
     QCOMPARE(o["failed_step"].toInt(), 2);
     QCOMPARE(o["failed_literals"].toArray().at(0).toString(), QString("(arm-empty)"));
@@ -114,7 +103,7 @@ class TestCli : public QObject {
   void benchParseReportsFigures() {
     const auto r = run_process({cli_path(), "bench", "parse", "--megabytes", "0.05", "--runs", "1", "--json"});
     QCOMPARE(r.exit_code, 0);
-    const QJsonObject o = parse_json(r.out);
+    const QJsonObject o = nesy::test::json_object(r.out);
     QVERIFY(o["clean"].toBool());
     QVERIFY(o["bytes"].toInt() > 40000);
     QVERIFY(o["init_atoms"].toInt() > 500);

@@ -8,6 +8,7 @@
 #include <QtTest>
 #include <fstream>
 
+#include "support/cli_test_helpers.h"
 #include "support/pddl_test_helpers.h"
 #include "support/run_process.h"
 
@@ -16,10 +17,6 @@ using nesy::test::resource_path;
 using nesy::test::run_process;
 
 namespace {
-
-QJsonObject json_of(const std::string& text) {
-  return QJsonDocument::fromJson(QByteArray::fromStdString(text)).object();
-}
 
 std::string domain() {
   return resource_path("domains/blocksworld.pddl");
@@ -30,21 +27,16 @@ std::string domain() {
 class TestPlannerCli : public QObject {
   Q_OBJECT
 
-  QTemporaryDir dir_;
-
-  std::string write(const char* name, const std::string& content) {
-    const std::string p = dir_.filePath(name).toStdString();
-    std::ofstream(p) << content;
-    return p;
-  }
+  nesy::test::TempFiles files_;
+  std::string write(const char* name, const std::string& content) { return files_.write(name, content); }
 
  private slots:
   void solvedJsonAndPlanFile() {
-    const std::string plan_file = dir_.filePath("stack.plan").toStdString();
+    const std::string plan_file = files_.path("stack.plan");
     const auto r = run_process({cli_path(), "plan", domain(), resource_path("domains/examples/stack.pddl"), "--json",
                                 "--plan-file", plan_file});
     QCOMPARE(r.exit_code, 0);
-    const QJsonObject o = json_of(r.out);
+    const QJsonObject o = nesy::test::json_object(r.out);
     QCOMPARE(o["status"].toString(), QString("solved"));
     QCOMPARE(o["cost"].toInt(), 8);
     QCOMPARE(o["plan"].toArray().size(), 8);
@@ -70,7 +62,7 @@ class TestPlannerCli : public QObject {
                                 " (:goal (on-table red t7)))");
     const auto r = run_process({cli_path(), "plan", domain(), p, "--json"});
     QCOMPARE(r.exit_code, 3);
-    const QJsonObject o = json_of(r.out);
+    const QJsonObject o = nesy::test::json_object(r.out);
     QCOMPARE(o["status"].toString(), QString("unsolvable"));
     QVERIFY2(o["explanation"].toString().contains("(putdown red t7) needs (clear-table t7), which never holds"),
              r.out.c_str());
@@ -81,7 +73,7 @@ class TestPlannerCli : public QObject {
     const auto r = run_process({cli_path(), "plan", blocks + "domain.pddl", blocks + "probBLOCKS-9-0.pddl", "--json",
                                 "--max-expansions", "100"});
     QCOMPARE(r.exit_code, 4);
-    const QJsonObject o = json_of(r.out);
+    const QJsonObject o = nesy::test::json_object(r.out);
     QCOMPARE(o["status"].toString(), QString("limit"));
     QCOMPARE(o["limit"].toString(), QString("expansion"));
   }
@@ -99,7 +91,7 @@ class TestPlannerCli : public QObject {
                                 " (:init (arm-empty) (on-table a t1) (clear a)) (:goal (and)))");
     const auto r = run_process({cli_path(), "plan", domain(), p, "--json"});
     QCOMPARE(r.exit_code, 0);
-    const QJsonObject o = json_of(r.out);
+    const QJsonObject o = nesy::test::json_object(r.out);
     QCOMPARE(o["status"].toString(), QString("solved"));
     QVERIFY(o["plan"].toArray().isEmpty());
   }
@@ -117,7 +109,7 @@ class TestPlannerCli : public QObject {
                                 "--memory-limit", "200"});
     QCOMPARE(r.signal, 0);
     QCOMPARE(r.exit_code, 4);
-    const QJsonObject o = json_of(r.out);
+    const QJsonObject o = nesy::test::json_object(r.out);
     QCOMPARE(o["status"].toString(), QString("limit"));
     QCOMPARE(o["limit"].toString(), QString("memory"));
     qInfo("peak RSS %ld kB", r.max_rss_kb);

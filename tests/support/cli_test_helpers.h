@@ -1,0 +1,35 @@
+#pragma once
+
+// For suites that drive the `nesyplan` binary: files written into a per-suite temporary
+// folder, and the JSON the CLI prints.
+
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTemporaryDir>
+#include <fstream>
+#include <string>
+
+namespace nesy::test {
+
+class TempFiles {
+ public:
+  // Writes `content` to `name` in the folder and returns the file's path.
+  std::string write(const char* name, const std::string& content) {
+    const std::string p = path(name);
+    std::ofstream(p) << content;
+    return p;
+  }
+  [[nodiscard]] std::string path(const char* name) const { return dir_.filePath(name).toStdString(); }
+
+ private:
+  QTemporaryDir dir_;
+};
+
+inline QJsonObject json_object(const std::string& text) {
+  QJsonParseError error{};
+  const QJsonDocument doc = QJsonDocument::fromJson(QByteArray::fromStdString(text), &error);
+  if (error.error != QJsonParseError::NoError) qWarning("not JSON: %s", text.c_str());
+  return doc.object();
+}
+
+}  // namespace nesy::test
