@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -85,8 +86,10 @@ int run_plan(const PlanOptions& o) {
   planner::PlanResult r;
   r.search = planner::run_planner(name, *analysis.domain, *analysis.problem, planner_options, limits, &r);
   const planner::SearchResult& s = r.search;
-  const bool general_cost =
-      analysis.domain->has_requirement(":action-costs") && (!info->built_in || r.grounding.operators > 0);
+  // The grounder's and the validator's rule: costs are general as soon as one action
+  // increases (total-cost); declaring :action-costs alone does not make them so.
+  const bool general_cost = std::any_of(analysis.domain->actions.begin(), analysis.domain->actions.end(),
+                                        [](const pddl::Action& a) { return !a.effect.increases.empty(); });
 
   if (s.status == planner::SearchStatus::Solved && !o.plan_file.empty()) {
     std::ofstream out(o.plan_file);

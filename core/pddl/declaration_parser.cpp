@@ -104,13 +104,7 @@ std::vector<TypedName> Parser::typed_list(TokenKind element, std::string_view wh
     if (at(TokenKind::Variable)) hint = "a problem's objects are names without '?'";
     if (at(TokenKind::Number)) hint = "PDDL names must start with a letter";
     expected(element == TokenKind::Variable ? "a ?variable or ')'" : "a name or ')'", std::move(hint));
-    if (at(TokenKind::LParen)) {
-      const int before = depth_;
-      advance();
-      skip_to_depth(before);
-    } else {
-      advance();
-    }
+    skip_form_or_token();
   }
   assign({"object"});
   return items;

@@ -118,13 +118,7 @@ bool parse_header(Parser& p, std::string_view kind, std::string& name, Origin& n
       p.error("pddl.syntax.expected", p.cur().range, "expected '(define', found " + Parser::describe_token(p.cur()),
               "the text must contain only PDDL: remove any prose before '(define'");
     }
-    if (p.at(TokenKind::LParen)) {
-      const int before = p.depth();
-      p.advance();
-      p.skip_to_depth(before);
-    } else {
-      p.advance();
-    }
+    p.skip_form_or_token();
   }
   p.advance();  // '('
   p.advance();  // define
@@ -214,13 +208,7 @@ void for_each_section(Parser& p, std::string_view what, const std::vector<std::s
       if (p.at(TokenKind::Keyword)) hint = "sections are written '(" + std::string(p.cur().text) + " ...)'";
       p.expected("a section such as '(" + std::string(known.front()) + " ...)' in the " + std::string(what),
                  std::move(hint));
-      if (p.at(TokenKind::LParen)) {
-        const int before = p.depth();
-        p.advance();
-        p.skip_to_depth(before);
-      } else {
-        p.advance();
-      }
+      p.skip_form_or_token();
       continue;
     }
     const int before = p.depth();

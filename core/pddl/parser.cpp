@@ -109,6 +109,16 @@ void Parser::skip_to_depth(int target) {
   if (at(TokenKind::End) && depth_ > target) report_unclosed_at_end();
 }
 
+void Parser::skip_form_or_token() {
+  if (!at(TokenKind::LParen)) {
+    advance();
+    return;
+  }
+  const int before = depth_;
+  advance();
+  skip_to_depth(before);
+}
+
 void Parser::assume_closed() {
   if (depth_ <= kMaxOpeners && !openers_.empty()) openers_.pop_back();
   --depth_;

@@ -52,6 +52,8 @@ class Parser {
   // Consumes tokens until the depth is back to `target` (the form that was open at
   // `target + 1` has been closed), or the end of the text.
   void skip_to_depth(int target);
+  // Skips what cannot be parsed here: a whole (...) form when one starts, else one token.
+  void skip_form_or_token();
   // Treats the innermost open form as closed without consuming a ')': used when a
   // missing ')' is evident (a new section or form starts where ')' was expected).
   void assume_closed();
