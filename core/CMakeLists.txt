@@ -13,6 +13,8 @@ add_library(nesyplan_core STATIC
   pddl/domain_index.cpp
   pddl/domain_parser.cpp
   pddl/formula_parser.cpp
+  pddl/invariant_check.cpp
+  pddl/invariants.cpp
   pddl/lexer.cpp
   pddl/object_index.cpp
   pddl/parse_benchmark.cpp
@@ -26,6 +28,7 @@ add_library(nesyplan_core STATIC
   planner/deorder.cpp
   planner/fast_downward.cpp
   planner/grounding.cpp
+  platform/process_memory.cpp
   platform/subprocess.cpp
   planner/h2_mutexes.cpp
   planner/heuristic.cpp
@@ -35,6 +38,7 @@ add_library(nesyplan_core STATIC
   planner/relaxation_heuristic.cpp
   planner/search.cpp
   planner/search_result.cpp
+  planner/state_packer.cpp
   planner/state_registry.cpp
   pddl/synthetic_problem.cpp
 )

@@ -4,6 +4,8 @@
 #include "commands.h"
 #include "pddl/analysis.h"
 #include "pddl/diagnostic_format.h"
+#include "pddl/domain_index.h"
+#include "pddl/invariants.h"
 
 namespace nesy::cli {
 namespace {
@@ -12,7 +14,16 @@ struct CheckOptions {
   std::string domain;
   std::string problem;
   bool json = false;
+  bool invariants = false;
 };
+
+// The domain's state invariants, one per line: what the checker and the planner rely on.
+void print_invariants(const pddl::Domain& domain) {
+  const pddl::DomainIndex index(domain);
+  for (const pddl::Invariant& inv : pddl::find_invariants(index)) {
+    std::cout << "invariant: " << inv.text() << (inv.exactly_one ? " exactly one" : " at most one") << "\n";
+  }
+}
 
 int run_check(const CheckOptions& o) {
   pddl::Diagnostics read_errors;
@@ -25,6 +36,7 @@ int run_check(const CheckOptions& o) {
   pddl::Diagnostics all = read_errors;
   all.append(analysis.diagnostics);
 
+  if (o.invariants && analysis.domain && !all.has_errors()) print_invariants(*analysis.domain);
   if (o.json) {
     std::cout << pddl::diagnostics_to_json(all.items()) << "\n";
   } else {
@@ -54,6 +66,8 @@ Command add_check_command(CLI::App& app) {
   sub->add_option("DOMAIN", options->domain, "domain file")->required();
   sub->add_option("PROBLEM", options->problem, "problem file");
   sub->add_flag("--json", options->json, "print {\"diagnostics\":[...]} as JSON");
+  sub->add_flag("--invariants", options->invariants,
+                "also list the domain's state invariants (\"each block is in exactly one place\")");
   sub->footer("Exit status: 0 clean (warnings allowed), 1 errors, 2 usage.");
   return [options] { return run_check(*options); };
 }

@@ -111,11 +111,15 @@ int run_plan(const PlanOptions& o) {
                      {"search_cpu_s", s.stats.search_cpu_seconds},
                      {"total_time_s", r.total_seconds},
                      {"peak_search_memory_bytes", s.stats.peak_memory_bytes},
+                     {"peak_resident_growth_bytes", s.stats.peak_resident_growth_bytes},
+                     {"state_variables", s.stats.state_variables},
+                     {"state_bits", s.stats.state_bits},
                      {"planner", s.planner}};
     if (info->built_in) {
       j["grounding"] = {{"facts", r.grounding.facts},
                         {"operators", r.grounding.operators},
                         {"static_facts", r.grounding.static_facts},
+                        {"invariant_groups", r.grounding.groups},
                         {"seconds", r.grounding.seconds}};
     }
     if (r.schedule) {

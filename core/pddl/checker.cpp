@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "pddl/did_you_mean.h"
+#include "pddl/invariant_check.h"
 #include "pddl/object_index.h"
 #include "pddl/writer.h"
 
@@ -411,6 +412,7 @@ void check_domain(const Domain& domain, const std::string& file, Diagnostics& di
 
 void check_problem(const DomainIndex& index, const Problem& problem, const std::string& file, Diagnostics& diags) {
   const Domain& domain = index.domain();
+  const std::size_t errors_before = diags.error_count();
   if (!problem.domain_name.empty() && problem.domain_name != domain.name) {
     diags.error(
         "pddl.check.domain-mismatch", file, problem.domain_name_origin.range,
@@ -493,6 +495,10 @@ void check_problem(const DomainIndex& index, const Problem& problem, const std::
     if (used[id] || objects.is_constant(id)) continue;
     diags.warning("pddl.check.unused-object", file, objects.declaration(id).origin.range,
                   "object " + quoted(objects.declaration(id).name) + " appears in neither ':init' nor the goal");
+  }
+  // The state invariants compare atoms by name, so only once every name and type is right.
+  if (diags.error_count() == errors_before) {
+    check_invariants(index, objects, problem, find_invariants(index), file, diags);
   }
 }
 

@@ -8,6 +8,7 @@
 #include <functional>
 
 #include "pddl/domain_index.h"
+#include "pddl/invariants.h"
 #include "pddl/object_index.h"
 
 namespace nesy::planner {
@@ -63,6 +64,7 @@ class Grounder {
   std::string atom_text(const Tuple& t) const;
   std::vector<std::string> explain_unreachable(const Tuple& goal) const;
   std::size_t estimated_bytes() const;
+  std::vector<FactGroup> instantiate_invariants(std::size_t initial_facts) const;
 
   const pddl::Domain& domain_;
   const pddl::Problem& problem_;
@@ -334,6 +336,40 @@ std::vector<std::string> Grounder::explain_unreachable(const Tuple& goal) const 
   return reasons;
 }
 
+// The domain's invariants over the reachable facts: one group per invariant and value of
+// its parameters. Groups the initial state violates (the conservation laws among the
+// invariants, like "at most one clear block in all") and single facts are dropped.
+std::vector<FactGroup> Grounder::instantiate_invariants(std::size_t initial_facts) const {
+  std::vector<FactGroup> groups;
+  for (const pddl::Invariant& inv : pddl::find_invariants(index_)) {
+    std::vector<const pddl::InvariantPart*> part_of(predicate_names_.size(), nullptr);
+    for (const pddl::InvariantPart& p : inv.parts) part_of[predicate_id(p.predicate)] = &p;
+    absl::flat_hash_map<Tuple, std::size_t> group_of;  // invariant arguments -> index in `found`
+    std::vector<FactGroup> found;
+    std::vector<int> initially_true;
+    for (FactId f = 0; f < facts_.size(); ++f) {
+      const Tuple& t = facts_[f];
+      const pddl::InvariantPart* part = part_of[t[0]];
+      if (part == nullptr) continue;
+      Tuple args;
+      for (std::size_t o : part->order) args.push_back(t[o + 1]);
+      const auto [it, inserted] = group_of.emplace(std::move(args), found.size());
+      if (inserted) {
+        found.push_back({{}, inv.exactly_one});
+        initially_true.push_back(0);
+      }
+      found[it->second].facts.push_back(f);
+      initially_true[it->second] += f < initial_facts ? 1 : 0;
+    }
+    for (std::size_t g = 0; g < found.size(); ++g) {
+      if (initially_true[g] > 1 || found[g].facts.size() < 2) continue;
+      found[g].exactly_one = found[g].exactly_one && initially_true[g] == 1;
+      groups.push_back(std::move(found[g]));
+    }
+  }
+  return groups;
+}
+
 GroundingResult Grounder::run() {
   const auto start = std::chrono::steady_clock::now();
   GroundingResult result;
@@ -484,12 +520,15 @@ GroundingResult Grounder::run() {
     list->erase(std::unique(list->begin(), list->end()), list->end());
   }
 
+  task.groups = instantiate_invariants(initial_facts);
+
   task.stats.objects = objects_.size();
   task.stats.schemas = schemas.size();
   task.stats.facts = task.facts.size();
   task.stats.static_facts = static_true_.size();
   task.stats.operators = task.operators.size();
   task.stats.candidate_operators = candidates_;
+  task.stats.groups = task.groups.size();
   task.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.task = std::move(task);
   return result;

@@ -135,8 +135,10 @@ H2Pruning prune_with_h2(Task& task, std::size_t max_facts, double max_seconds) {
   rewrite(task.init);
   rewrite(task.goal);
   rewrite(task.goal_false);
-  for (auto& group : task.exactly_one_groups) rewrite(group);
+  for (FactGroup& group : task.groups) rewrite(group.facts);
+  std::erase_if(task.groups, [](const FactGroup& g) { return g.facts.size() < 2 && !g.exactly_one; });
   task.stats.facts = task.facts.size();
+  task.stats.groups = task.groups.size();
   task.stats.operators = task.operators.size();
   return result;
 }

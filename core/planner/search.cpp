@@ -7,6 +7,7 @@
 
 #include "planner/heuristic.h"
 #include "planner/state_registry.h"
+#include "platform/process_memory.h"
 
 namespace nesy::planner {
 namespace {
@@ -109,11 +110,12 @@ class Engine {
   Engine(const Task& task, const SearchOptions& options)
       : task_(task),
         options_(options),
-        registry_(task.fact_count()),
+        registry_(task),
         successors_(task, registry_.words()),
         heuristic_(make_heuristic(options.heuristic, task)),
         start_(std::chrono::steady_clock::now()),
-        start_cpu_(thread_cpu_seconds()) {}
+        start_cpu_(thread_cpu_seconds()),
+        start_resident_(platform::resident_bytes()) {}
 
   bool valid() const { return heuristic_ != nullptr; }
 
@@ -123,6 +125,9 @@ class Engine {
     r.stats.search_seconds = elapsed();
     r.stats.search_cpu_seconds = thread_cpu_seconds() - start_cpu_;
     r.stats.peak_memory_bytes = std::max(peak_memory_, memory());
+    r.stats.peak_resident_growth_bytes = std::max(peak_resident_growth_, resident_growth());
+    r.stats.state_variables = registry_.packer().variables();
+    r.stats.state_bits = registry_.packer().packed_bits();
     return r;
   }
 
@@ -130,6 +135,10 @@ class Engine {
   double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
 
   std::size_t memory() const { return registry_.memory_bytes() + nodes_.capacity() * sizeof(Node) + open_bytes_; }
+  std::size_t resident_growth() const {
+    const std::size_t now = platform::resident_bytes();
+    return now > start_resident_ ? now - start_resident_ : 0;
+  }
 
   // Checked at every expansion: a clock read and a few additions, nothing next to one
   // expansion's heuristic evaluations (a single expansion on depot p22 generates hundreds
@@ -141,7 +150,10 @@ class Engine {
     }
     const std::size_t bytes = memory();
     peak_memory_ = std::max(peak_memory_, bytes);
-    if (options_.limits.memory_bytes != 0 && bytes > options_.limits.memory_bytes) return LimitKind::Memory;
+    if ((stats_.expanded & 63) == 0) peak_resident_growth_ = std::max(peak_resident_growth_, resident_growth());
+    if (options_.limits.memory_bytes != 0 && std::max(bytes, peak_resident_growth_) > options_.limits.memory_bytes) {
+      return LimitKind::Memory;
+    }
     const double seconds = elapsed();
     if (options_.limits.time_seconds > 0 && seconds > options_.limits.time_seconds) return LimitKind::Time;
     if (options_.progress && (stats_.expanded & 0xFFF) == 0) {
@@ -162,14 +174,14 @@ class Engine {
     for (FactId f : task_.init) StateRegistry::set(buffer, f);
     bool inserted = false;
     const StateId init = register_state(buffer, inserted);
-    nodes_[init].h = evaluate(init);
+    nodes_[init].h = evaluate(buffer);
     stats_.initial_h = nodes_[init].h;
     return init;
   }
 
-  Cost evaluate(StateId id) {
+  Cost evaluate(std::span<const Word> state) {
     ++stats_.evaluated;
-    return heuristic_->evaluate(registry_.state(id));
+    return heuristic_->evaluate(state);
   }
 
   SearchResult solved(StateId goal, const char* name) {
@@ -220,8 +232,10 @@ class Engine {
   SearchStatistics stats_;
   std::size_t open_bytes_ = 0;
   std::size_t peak_memory_ = 0;
+  std::size_t peak_resident_growth_ = 0;
   std::chrono::steady_clock::time_point start_;
   double start_cpu_;
+  std::size_t start_resident_;
 };
 
 SearchResult Engine::astar() {
@@ -248,19 +262,19 @@ SearchResult Engine::astar() {
   bool inserted = false;
 
   std::vector<OperatorId> applicable;
-  std::vector<Word> child;
+  std::vector<Word> parent(registry_.words()), child;
   while (!open.empty()) {
     open_bytes_ = open.size() * sizeof(Entry);
     const Entry top = open.top();
     open.pop();
     Node& node = nodes_[top.state];
     if (node.closed || top.f > node.g + node.h) continue;  // stale entry
-    if (successors_.is_goal(registry_.state(top.state))) return solved(top.state, "astar");
+    registry_.get(top.state, parent);
+    if (successors_.is_goal(parent)) return solved(top.state, "astar");
     node.closed = true;
     ++stats_.expanded;
     if (const LimitKind limit = check_limits(top.f, top.h); limit != LimitKind::None) return stopped(limit, "astar");
 
-    const std::vector<Word> parent(registry_.state(top.state).begin(), registry_.state(top.state).end());
     const Cost g = nodes_[top.state].g;
     successors_.applicable(parent, applicable);
     for (OperatorId o : applicable) {
@@ -270,7 +284,7 @@ SearchResult Engine::astar() {
       const Cost child_g = g + (task_.unit_cost ? 1 : task_.operators[o].cost);
       Node& c = nodes_[id];
       if (inserted) {
-        const Cost h = evaluate(id);
+        const Cost h = evaluate(child);
         nodes_[id].h = h;
         if (h == Heuristic::kDeadEnd) {
           nodes_[id].closed = true;
@@ -319,11 +333,11 @@ SearchResult Engine::greedy() {
 
   std::vector<OperatorId> applicable;
   std::vector<char> is_preferred(task_.operators.size(), 0);
-  std::vector<Word> child;
+  std::vector<Word> state(registry_.words()), child;
 
-  // Expands `id` (already evaluated, h = nodes_[id].h): pushes its successors.
-  const auto expand = [&](StateId id) {
-    const std::vector<Word> parent(registry_.state(id).begin(), registry_.state(id).end());
+  // Expands `id` (already evaluated, h = nodes_[id].h), whose facts are `parent`: pushes
+  // its successors.
+  const auto expand = [&](StateId id, const std::vector<Word>& parent) {
     const Cost h = nodes_[id].h;
     const std::vector<OperatorId> pref = use_preferred ? heuristic_->preferred() : std::vector<OperatorId>{};
     for (OperatorId o : pref) is_preferred[o] = 1;
@@ -341,7 +355,7 @@ SearchResult Engine::greedy() {
       nodes_[c].parent = id;
       nodes_[c].op = o;
       nodes_[c].g = nodes_[id].g + (task_.unit_cost ? 1 : task_.operators[o].cost);
-      const Cost ch = evaluate(c);
+      const Cost ch = evaluate(child);
       nodes_[c].h = ch;
       if (ch == Heuristic::kDeadEnd) continue;
       if (ch < best_h) {
@@ -354,8 +368,9 @@ SearchResult Engine::greedy() {
     for (OperatorId o : pref) is_preferred[o] = 0;
   };
 
-  if (successors_.is_goal(registry_.state(init))) return solved(init, name);
-  expand(init);
+  registry_.get(init, state);
+  if (successors_.is_goal(state)) return solved(init, name);
+  expand(init, state);
   nodes_[init].closed = true;
   ++stats_.expanded;
   bool take_preferred = false;
@@ -375,13 +390,15 @@ SearchResult Engine::greedy() {
 
     StateId id = e.state;
     if (lazy && e.op != kNoOperator) {
-      successors_.apply(registry_.state(e.state), e.op, child);
+      registry_.get(e.state, state);
+      successors_.apply(state, e.op, child);
       id = register_state(child, inserted);
       if (!inserted) continue;
+      state.swap(child);
       nodes_[id].parent = e.state;
       nodes_[id].op = e.op;
       nodes_[id].g = nodes_[e.state].g + (task_.unit_cost ? 1 : task_.operators[e.op].cost);
-      nodes_[id].h = evaluate(id);
+      nodes_[id].h = evaluate(state);
       if (nodes_[id].h == Heuristic::kDeadEnd) continue;
       if (nodes_[id].h < best_h) {
         best_h = nodes_[id].h;
@@ -389,8 +406,10 @@ SearchResult Engine::greedy() {
       }
     } else if (nodes_[id].closed) {
       continue;
+    } else {
+      registry_.get(id, state);
     }
-    if (successors_.is_goal(registry_.state(id))) return solved(id, name);
+    if (successors_.is_goal(state)) return solved(id, name);
     nodes_[id].closed = true;
     ++stats_.expanded;
     if (const LimitKind limit = check_limits(best_h, nodes_[id].h); limit != LimitKind::None)
@@ -398,8 +417,8 @@ SearchResult Engine::greedy() {
     // Eager search evaluated this state when it was generated; its preferred operators
     // are those of the heuristic's last evaluation, so evaluate it again (as Fast
     // Downward does). Lazy search has just evaluated it.
-    if (!lazy && use_preferred) (void)evaluate(id);
-    expand(id);
+    if (!lazy && use_preferred) (void)evaluate(state);
+    expand(id, state);
   }
   return exhausted(name);
 }

@@ -15,8 +15,11 @@
 namespace nesy::planner {
 
 struct SearchLimits {
-  double time_seconds = 0;                    // 0: none
-  std::size_t memory_bytes = 0;               // the search's own tables (states, nodes, open list); 0: none
+  double time_seconds = 0;  // 0: none
+  // Bytes: the larger of the search's own tables (states, nodes, open list), counted at
+  // every expansion, and the growth of the process's resident set since the search
+  // began, sampled every 64 expansions. 0: no limit.
+  std::size_t memory_bytes = 0;
   std::uint64_t expansions = 0;               // 0: none
   const std::atomic<bool>* cancel = nullptr;  // polled; set it from any thread to stop
 };

@@ -13,28 +13,29 @@ std::size_t hash_words(std::span<const Word> s) {
 
 }  // namespace
 
-StateRegistry::StateRegistry(std::size_t facts)
-    : words_(std::max<std::size_t>(1, (facts + 63) / 64)), index_(0, Hash{this}, Eq{this}) {}
+StateRegistry::StateRegistry(const Task& task)
+    : packer_(task), packed_words_(packer_.packed_words()), scratch_(packed_words_), index_(0, Hash{this}, Eq{this}) {}
 
 std::size_t StateRegistry::Hash::operator()(StateId id) const {
-  return hash_words(registry->state(id));
+  return hash_words(registry->packed(id));
 }
 std::size_t StateRegistry::Hash::operator()(std::span<const Word> s) const {
   return hash_words(s);
 }
 
 bool StateRegistry::Eq::operator()(StateId a, std::span<const Word> s) const {
-  const auto x = registry->state(a);
+  const auto x = registry->packed(a);
   return std::equal(x.begin(), x.end(), s.begin());
 }
 
 StateId StateRegistry::insert(std::span<const Word> state, bool& inserted) {
-  if (const auto it = index_.find(state); it != index_.end()) {
+  packer_.pack(state, scratch_);
+  if (const auto it = index_.find(std::span<const Word>(scratch_)); it != index_.end()) {
     inserted = false;
     return *it;
   }
   const auto id = static_cast<StateId>(count_++);
-  pool_.insert(pool_.end(), state.begin(), state.end());
+  pool_.insert(pool_.end(), scratch_.begin(), scratch_.end());
   index_.insert(id);
   inserted = true;
   return id;

@@ -1,7 +1,8 @@
 #pragma once
 
-// Packed states (one bit per fact) stored back to back in one pool, deduplicated by an
-// open-addressing hash set of indices into that pool. A state is identified by its index.
+// Packed states (StatePacker's compact encoding) stored back to back in one pool,
+// deduplicated by an open-addressing hash set of indices into that pool. A state is
+// identified by its index; callers see one bit per fact.
 
 #include <absl/container/flat_hash_set.h>
 
@@ -9,23 +10,27 @@
 #include <span>
 #include <vector>
 
+#include "planner/state_packer.h"
+
 namespace nesy::planner {
 
 using StateId = std::uint32_t;
-using Word = std::uint64_t;
 
 class StateRegistry {
  public:
-  explicit StateRegistry(std::size_t facts);
+  explicit StateRegistry(const Task& task);
   StateRegistry(const StateRegistry&) = delete;  // the index's functors point back here
   StateRegistry& operator=(const StateRegistry&) = delete;
 
-  [[nodiscard]] std::size_t words() const { return words_; }
+  // Words of a one-bit-per-fact state, what insert() takes and get() fills.
+  [[nodiscard]] std::size_t words() const { return packer_.fact_words(); }
+  [[nodiscard]] const StatePacker& packer() const { return packer_; }
   [[nodiscard]] std::size_t size() const { return count_; }
-  [[nodiscard]] std::span<const Word> state(StateId id) const { return {pool_.data() + id * words_, words_}; }
 
   // Returns the id of `state`, registering it if new (`inserted` tells which).
   StateId insert(std::span<const Word> state, bool& inserted);
+  // The state with id `id`, one bit per fact, into `out` (words() long).
+  void get(StateId id, std::span<Word> out) const { packer_.unpack(packed(id), out); }
 
   // Bytes held by the pool and the index (capacity, not size: what is really allocated).
   [[nodiscard]] std::size_t memory_bytes() const;
@@ -35,6 +40,10 @@ class StateRegistry {
   static void clear(std::span<Word> s, std::uint32_t fact) { s[fact >> 6] &= ~(Word{1} << (fact & 63)); }
 
  private:
+  [[nodiscard]] std::span<const Word> packed(StateId id) const {
+    return {pool_.data() + id * packed_words_, packed_words_};
+  }
+
   struct Hash {
     const StateRegistry* registry;
     using is_transparent = void;
@@ -49,9 +58,11 @@ class StateRegistry {
     bool operator()(std::span<const Word> s, StateId a) const { return (*this)(a, s); }
   };
 
-  std::size_t words_;
+  StatePacker packer_;
+  std::size_t packed_words_;
   std::size_t count_ = 0;
   std::vector<Word> pool_;
+  std::vector<Word> scratch_;  // the packed form of the state being inserted
   absl::flat_hash_set<StateId, Hash, Eq> index_;
 };
 

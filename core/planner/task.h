@@ -30,7 +30,16 @@ struct GroundingStats {
   std::size_t static_facts = 0;         // true static facts folded into operators
   std::size_t operators = 0;            // reachable operators kept
   std::size_t candidate_operators = 0;  // instantiations tried (after type filtering)
+  std::size_t groups = 0;               // instances of the domain's invariants kept
   double seconds = 0;
+};
+
+// Facts of which at most one holds in every reachable state (exactly one when
+// `exactly_one`): one instance of a domain invariant (pddl/invariants.h), e.g. the places
+// of block red {(on red blue), (on red green), (on-table red t1), ..., (holding red)}.
+struct FactGroup {
+  std::vector<FactId> facts;  // sorted
+  bool exactly_one = false;
 };
 
 struct Task {
@@ -40,9 +49,9 @@ struct Task {
   std::vector<FactId> goal;        // must hold at the end
   std::vector<FactId> goal_false;  // must not hold at the end (negative goal literals)
   bool unit_cost = true;
-  // Sets of facts of which exactly one holds in every reachable state ("each block is
-  // in exactly one place"), found from the domain's actions.
-  std::vector<std::vector<FactId>> exactly_one_groups;
+  // Instances of the domain's invariants that the initial state satisfies; the state
+  // encoding packs each into one multi-valued variable.
+  std::vector<FactGroup> groups;
   GroundingStats stats;
 
   [[nodiscard]] std::size_t fact_count() const { return facts.size(); }

@@ -143,12 +143,15 @@ class TestPddlChecker : public QObject {
     Diagnostics diags;
     check_texts(blocksworld(),
                 problem_with(kObjects + " t3 - table", kInit + " (clear red_block)", "(clear red_block)"), diags);
-    QCOMPARE(diags.error_count(), std::size_t{0});
     QVERIFY2(find_code(diags, "pddl.check.goal-already-true"), dump(diags).c_str());
     QVERIFY(find_code(diags, "pddl.check.duplicate-fact"));
     const Diagnostic* unused = find_code(diags, "pddl.check.unused-object");
     QVERIFY(unused);
     QVERIFY(unused->message.find("'t3'") != std::string::npos);
+    // A section the problem never mentions is neither free nor occupied: the one error.
+    QCOMPARE(diags.error_count(), std::size_t{1});
+    const Diagnostic* nowhere = find_code(diags, "pddl.check.invariant");
+    QVERIFY2(nowhere && nowhere->message.find("(clear-table t3)") != std::string::npos, dump(diags).c_str());
   }
 
   void objectInNegatedGoalCountsAsUsed() {
@@ -156,7 +159,9 @@ class TestPddlChecker : public QObject {
     check_texts(blocksworld(),
                 problem_with(kObjects + " t3 - table", kInit, "(and (on red_block blue_block) (not (clear-table t3)))"),
                 diags);
-    QVERIFY2(diags.empty(), dump(diags).c_str());
+    // No unused-object warning for t3; only that :init says nothing about it.
+    QCOMPARE(diags.items().size(), std::size_t{1});
+    QVERIFY2(diags.items()[0].code == "pddl.check.invariant", dump(diags).c_str());
   }
 
   void goalNoActionCanAchieve() {

@@ -55,17 +55,19 @@ class TestPlannerCli : public QObject {
   }
 
   void unsolvableExitsThreeWithTheReason() {
-    const std::string p = write("t7.pddl",
-                                "(define (problem p) (:domain blocksworld)"
-                                " (:objects red - block t1 t7 - table)"
-                                " (:init (arm-empty) (on-table red t1) (clear red))"
-                                " (:goal (on-table red t7)))");
-    const auto r = run_process({cli_path(), "plan", domain(), p, "--json"});
+    // A lamp that is switched on only when wired, and wired only when the power is on:
+    // the power never is, which grounding finds without searching.
+    const std::string d = write("lamp-domain.pddl",
+                                "(define (domain lamp) (:requirements :strips)"
+                                " (:predicates (on ?x) (wired ?x) (powered))"
+                                " (:action wire :parameters (?x) :precondition (powered) :effect (wired ?x))"
+                                " (:action switch :parameters (?x) :precondition (wired ?x) :effect (on ?x)))");
+    const std::string p = write("lamp.pddl", "(define (problem p) (:domain lamp) (:objects a) (:init) (:goal (on a)))");
+    const auto r = run_process({cli_path(), "plan", d, p, "--json"});
     QCOMPARE(r.exit_code, 3);
     const QJsonObject o = nesy::test::json_object(r.out);
     QCOMPARE(o["status"].toString(), QString("unsolvable"));
-    QVERIFY2(o["explanation"].toString().contains("(putdown red t7) needs (clear-table t7), which never holds"),
-             r.out.c_str());
+    QVERIFY2(o["explanation"].toString().contains("(switch a) needs (wired a), which never holds"), r.out.c_str());
   }
 
   void limitExitsFour() {

@@ -3,12 +3,11 @@
 // dominates h^max, and dead ends are reported only where h* is infinite.
 
 #include <QtTest>
-#include <deque>
-#include <map>
 
 #include "planner/heuristic.h"
 #include "planner/state_registry.h"
 #include "support/planner_test_helpers.h"
+#include "support/state_space.h"
 
 using namespace nesy;
 using namespace nesy::planner;
@@ -17,20 +16,10 @@ namespace {
 
 constexpr Cost kInfinite = std::numeric_limits<Cost>::max();
 
-struct StateSpace {
+struct SolvedSpace {
   std::vector<std::vector<Word>> states;
   std::vector<Cost> distance;  // h*: cheapest cost to a goal state (kInfinite if none)
 };
-
-bool applicable(const Operator& op, const std::vector<Word>& s) {
-  for (FactId f : op.pre) {
-    if (!StateRegistry::test(s, f)) return false;
-  }
-  for (FactId f : op.neg_pre) {
-    if (StateRegistry::test(s, f)) return false;
-  }
-  return true;
-}
 
 bool is_goal(const Task& t, const std::vector<Word>& s) {
   for (FactId g : t.goal) {
@@ -39,40 +28,18 @@ bool is_goal(const Task& t, const std::vector<Word>& s) {
   return true;
 }
 
-// Breadth-first enumeration of every reachable state, then Bellman-Ford-style backward
-// relaxation of goal distances (tiny spaces: simplicity over speed).
-StateSpace explore(const Task& t) {
-  StateSpace space;
-  const std::size_t words = (t.fact_count() + 63) / 64;
-  std::map<std::vector<Word>, std::size_t> index;
-  std::vector<std::vector<std::pair<std::size_t, Cost>>> edges;
-  std::vector<Word> init(std::max<std::size_t>(1, words), 0);
-  for (FactId f : t.init) StateRegistry::set(init, f);
-  index[init] = 0;
-  space.states.push_back(init);
-  edges.emplace_back();
-  for (std::size_t i = 0; i < space.states.size(); ++i) {
-    for (const Operator& op : t.operators) {
-      if (!applicable(op, space.states[i])) continue;
-      std::vector<Word> next = space.states[i];
-      for (FactId f : op.del) StateRegistry::clear(next, f);
-      for (FactId f : op.add) StateRegistry::set(next, f);
-      auto [it, inserted] = index.emplace(next, space.states.size());
-      if (inserted) {
-        space.states.push_back(next);
-        edges.emplace_back();
-      }
-      edges[i].emplace_back(it->second, t.unit_cost ? 1 : op.cost);
-    }
-  }
-  space.distance.assign(space.states.size(), kInfinite);
-  for (std::size_t i = 0; i < space.states.size(); ++i) {
-    if (is_goal(t, space.states[i])) space.distance[i] = 0;
+// Every reachable state, then Bellman-Ford-style backward relaxation of goal distances.
+SolvedSpace explore(const Task& t) {
+  test::StateSpace all = test::enumerate_states(t);
+  SolvedSpace space;
+  space.distance.assign(all.states.size(), kInfinite);
+  for (std::size_t i = 0; i < all.states.size(); ++i) {
+    if (is_goal(t, all.states[i])) space.distance[i] = 0;
   }
   for (bool changed = true; changed;) {
     changed = false;
-    for (std::size_t i = 0; i < space.states.size(); ++i) {
-      for (const auto& [j, c] : edges[i]) {
+    for (std::size_t i = 0; i < all.states.size(); ++i) {
+      for (const auto& [j, c] : all.edges[i]) {
         if (space.distance[j] != kInfinite && space.distance[j] + c < space.distance[i]) {
           space.distance[i] = space.distance[j] + c;
           changed = true;
@@ -80,6 +47,7 @@ StateSpace explore(const Task& t) {
       }
     }
   }
+  space.states = std::move(all.states);
   return space;
 }
 
@@ -107,7 +75,7 @@ class TestPlannerHeuristics : public QObject {
     QFETCH(QString, problem);
     const auto l = test::load_files(domain.toStdString(), problem.toStdString());
     const Task t = test::ground_task(l);
-    const StateSpace space = explore(t);
+    const SolvedSpace space = explore(t);
     QVERIFY(space.states.size() > 20);
     auto lmcut = make_heuristic("lmcut", t);
     auto hmax = make_heuristic("hmax", t);
@@ -133,7 +101,7 @@ class TestPlannerHeuristics : public QObject {
   void inadmissibleHeuristicsAreZeroExactlyInGoals() {
     const auto l = test::load_files(test::blocks_path("domain.pddl"), test::blocks_path("probBLOCKS-4-1.pddl"));
     const Task t = test::ground_task(l);
-    const StateSpace space = explore(t);
+    const SolvedSpace space = explore(t);
     auto ff = make_heuristic("ff", t);
     auto add = make_heuristic("add", t);
     for (std::size_t i = 0; i < space.states.size(); ++i) {
@@ -142,7 +110,7 @@ class TestPlannerHeuristics : public QObject {
       QCOMPARE(add->evaluate(space.states[i]) == 0, goal);
       // FF's preferred operators are applicable in the state they were computed for.
       (void)ff->evaluate(space.states[i]);
-      for (OperatorId o : ff->preferred()) QVERIFY(applicable(t.operators[o], space.states[i]));
+      for (OperatorId o : ff->preferred()) QVERIFY(test::applicable(t.operators[o], space.states[i]));
     }
   }
 };
