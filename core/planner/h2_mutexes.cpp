@@ -27,6 +27,39 @@ bool contains(const std::vector<FactId>& sorted, FactId f) {
   return std::binary_search(sorted.begin(), sorted.end(), f);
 }
 
+// Why no operator ever adds `goal`: for the first few that could, the precondition that
+// never holds, or the two that never hold together.
+std::string never_added(const Task& task, FactId goal, const std::vector<char>& reached, const PairTable& pairs) {
+  constexpr std::size_t kMaxReasons = 3;
+  std::vector<std::string> reasons;
+  std::size_t adders = 0;
+  for (const Operator& op : task.operators) {
+    if (!contains(op.add, goal)) continue;
+    ++adders;
+    if (reasons.size() == kMaxReasons) continue;
+    std::string why;
+    for (std::size_t i = 0; i < op.pre.size() && why.empty(); ++i) {
+      if (!reached[op.pre[i]]) {
+        why = op.name + " needs " + task.facts[op.pre[i]] + ", which never holds";
+        break;
+      }
+      for (std::size_t j = i + 1; j < op.pre.size(); ++j) {
+        if (!pairs.get(op.pre[i], op.pre[j])) {
+          why = op.name + " needs " + task.facts[op.pre[i]] + " and " + task.facts[op.pre[j]] +
+                " at once, which never happens";
+          break;
+        }
+      }
+    }
+    if (!why.empty()) reasons.push_back(why);
+  }
+  if (adders == 0) return ": no action adds it";
+  std::string out = ":";
+  for (std::size_t i = 0; i < reasons.size(); ++i) out += (i > 0 ? ";" : "") + std::string(" ") + reasons[i];
+  if (adders > reasons.size()) out += " (and " + std::to_string(adders - reasons.size()) + " more actions)";
+  return out;
+}
+
 }  // namespace
 
 H2Pruning prune_with_h2(Task& task, std::size_t max_facts, double max_seconds) {
@@ -87,7 +120,7 @@ H2Pruning prune_with_h2(Task& task, std::size_t max_facts, double max_seconds) {
   for (std::size_t i = 0; i < task.goal.size(); ++i) {
     const FactId g = task.goal[i];
     if (!reached[g]) {
-      result.unreachable_goals.push_back(task.facts[g] + " can never hold");
+      result.unreachable_goals.push_back(task.facts[g] + " can never hold" + never_added(task, g, reached, pairs));
       continue;
     }
     for (std::size_t j = i + 1; j < task.goal.size(); ++j) {

@@ -170,6 +170,20 @@ class TestPlannerGrounding : public QObject {
              r.search.explanation.c_str());
   }
 
+  // Relaxed-reachable but never reachable: the explanation names the adder and the two
+  // preconditions that exclude each other (what the LLM is told).
+  void h2UnreachableGoalNamesTheMutexPrecondition() {
+    const auto l = load_texts(test::read_file(resource_path("domains/blocksworld.pddl")),
+                              "(define (problem p) (:domain blocksworld) (:objects red - block t1 - table)"
+                              " (:init (arm-empty) (on-table red t1) (clear red)) (:goal (on red red)))");
+    const PlanResult r = plan(l.domain, l.problem, SearchOptions{});
+    QCOMPARE(r.search.status, SearchStatus::Unsolvable);
+    QVERIFY2(r.search.explanation.find(
+                 "(on red red) can never hold: (stack red red) needs (clear red) and (holding red) at once") !=
+                 std::string::npos,
+             r.search.explanation.c_str());
+  }
+
   void memoryLimitStopsCleanly() {
     // 2,000 blocks on the table: stack has 4 million instantiations.
     std::string objects, init;
