@@ -74,11 +74,12 @@ int run_bench(const BenchOptions& o) {
       o.search == "astar" && (o.heuristic == "lmcut" || o.heuristic == "hmax" || o.heuristic == "blind");
 
   std::ostringstream csv;
-  csv << "instance,status,cost,expanded,generated,search_time_s,search_cpu_s,total_time_s,process_s,peak_rss_kb,valid,"
+  csv << "instance,status,cost,expanded,generated,search_time_s,search_cpu_s,total_time_s,process_s,process_cpu_s,peak_"
+         "rss_kb,valid,"
          "reference_optimal_cost,fd_lmcut_expansions,fd_lmcut_search_s\n";
   int solved = 0, valid = 0, cost_matches = 0, cost_compared = 0, fd_solved = 0, fd_solved_by_us = 0;
   int within_expansions = 0, within_time = 0;
-  double total_search = 0, max_process = 0;
+  double total_search = 0, max_process = 0, max_process_cpu = 0;
   const std::string self = platform::self_executable();
   std::cout << std::left << std::setw(22) << "instance" << std::setw(11) << "status" << std::setw(6) << "cost"
             << std::setw(11) << "expanded" << std::setw(10) << "CPU s" << std::setw(9) << "RSS MB"
@@ -101,6 +102,7 @@ int run_bench(const BenchOptions& o) {
     const double search_cpu_s = j.is_object() ? j.value("search_cpu_s", search_s) : 0;
     const double total_s = j.is_object() ? j.value("total_time_s", 0.0) : 0;
     max_process = std::max(max_process, r.seconds);  // the whole `nesyplan plan` process: start, parse, plan
+    max_process_cpu = std::max(max_process_cpu, r.cpu_seconds);
     bool plan_valid = false;
     if (status == "solved") {
       ++solved;
@@ -134,8 +136,8 @@ int run_bench(const BenchOptions& o) {
     }
     csv << instance << "," << status << "," << cost << "," << expanded << ","
         << (j.is_object() ? j.value("generated", 0) : 0) << "," << search_s << "," << search_cpu_s << "," << total_s
-        << "," << r.seconds << "," << r.max_rss_kb << "," << (plan_valid ? "yes" : "no") << "," << ref_cost << ","
-        << fd_exp << "," << fd_search << "\n";
+        << "," << r.seconds << "," << r.cpu_seconds << "," << r.max_rss_kb << "," << (plan_valid ? "yes" : "no") << ","
+        << ref_cost << "," << fd_exp << "," << fd_search << "\n";
     std::cout << std::left << std::setw(22) << instance << std::setw(11) << status << std::setw(6)
               << (status == "solved" ? std::to_string(cost) : "-") << std::setw(11) << expanded << std::setw(10)
               << std::fixed << std::setprecision(3) << search_cpu_s << std::setw(9) << std::setprecision(1)
@@ -147,7 +149,8 @@ int run_bench(const BenchOptions& o) {
   std::cout << "\n"
             << solved << "/" << problems.size() << " solved (" << o.search << ", " << o.heuristic << ", "
             << o.time_limit << " s each), " << valid << " plans valid, total search " << std::setprecision(2)
-            << total_search << " s; slowest whole process " << std::setprecision(3) << max_process << " s\n";
+            << total_search << " s; slowest whole process " << std::setprecision(3) << max_process << " s wall, "
+            << max_process_cpu << " s CPU\n";
   if (cost_compared > 0) std::cout << cost_matches << "/" << cost_compared << " costs equal the reference optimum\n";
   if (fd_solved > 0) {
     std::cout << fd_solved_by_us << "/" << fd_solved << " of the instances Fast Downward solves; of those, "

@@ -442,10 +442,16 @@ void check_problem(const DomainIndex& index, const Problem& problem, const std::
       if (id != AtomChecker::kNoObject) used[id] = 1;
     }
   };
+  std::vector<ResolvedAtom> resolved_init, resolved_goal;
+  resolved_init.reserve(problem.init.size());
+  const auto resolved = [&](const Atom& a) {
+    return ResolvedAtom{&a, atoms.predicate_id(), {atoms.ids().begin(), atoms.ids().end()}};
+  };
   for (const Atom& a : problem.init) {
     const bool ok = atoms.check(a, "':init'");
     mark_used();
     if (!ok) continue;
+    resolved_init.push_back(resolved(a));
     fact_key(key, atoms.predicate_id(), atoms.ids());
     if (!facts.insert(key).second) {
       diags.warning("pddl.check.duplicate-fact", file, a.origin.range, "fact " + to_pddl(a) + " is listed twice");
@@ -476,6 +482,7 @@ void check_problem(const DomainIndex& index, const Problem& problem, const std::
     const bool ok = atoms.check(*g, "the goal");
     mark_used();
     if (!ok || negated) continue;
+    resolved_goal.push_back(resolved(*g));
     fact_key(key, atoms.predicate_id(), atoms.ids());
     if (facts.contains(key)) {
       diags.warning("pddl.check.goal-already-true", file, g->origin.range,
@@ -498,7 +505,7 @@ void check_problem(const DomainIndex& index, const Problem& problem, const std::
   }
   // The state invariants compare atoms by name, so only once every name and type is right.
   if (diags.error_count() == errors_before) {
-    check_invariants(index, objects, problem, find_invariants(index), file, diags);
+    check_invariants(index, objects, problem, find_invariants(index), resolved_init, resolved_goal, file, diags);
   }
 }
 

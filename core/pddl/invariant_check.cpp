@@ -25,42 +25,69 @@ std::string group_text(const Invariant& inv, const std::vector<std::string>& arg
   return out;
 }
 
-void positive_goals(const Condition& c, bool negated, std::vector<const Atom*>& out) {
-  if (c.kind == Condition::Kind::And) {
-    for (const Condition& child : c.children) positive_goals(child, negated, out);
-  } else if (c.kind == Condition::Kind::Not) {
-    positive_goals(c.children.at(0), !negated, out);
-  } else if (c.kind == Condition::Kind::Atom && !negated) {
-    out.push_back(&c.atom);
-  }
-}
-
 bool same_atom(const Atom& a, const Atom& b) {
   return a.predicate == b.predicate && std::equal(a.args.begin(), a.args.end(), b.args.begin(), b.args.end(),
                                                   [](const Term& x, const Term& y) { return x.name == y.name; });
 }
 
-// Reports every atom that shares a group with an earlier one.
-void check_at_most_one(const Invariant& inv, const std::vector<const Atom*>& atoms, bool goal, const std::string& file,
-                       Diagnostics& diags) {
-  absl::flat_hash_map<std::vector<std::string>, const Atom*> first;
-  for (const Atom* a : atoms) {
-    const InvariantPart* part = inv.part(a->predicate);
+// The invariant's part for each predicate id (nullptr where the predicate is not in it).
+std::vector<const InvariantPart*> parts_by_predicate(const DomainIndex& index, const Invariant& inv) {
+  std::vector<const InvariantPart*> out(index.domain().predicates.size(), nullptr);
+  for (const InvariantPart& p : inv.parts) out[index.predicate_info(p.predicate)->id] = &p;
+  return out;
+}
+
+// The first atom seen of each group. Invariants over zero or one parameter (all of the
+// paper's domain) use a slot per object; more parameters, a hash map.
+class FirstAtoms {
+ public:
+  FirstAtoms(const Invariant& inv, std::size_t objects) : parameters_(inv.parameters) {
+    if (parameters_ <= 1) dense_.assign(parameters_ == 0 ? 1 : objects, nullptr);
+  }
+  // The earlier atom of `a`'s group, or nullptr (then `a` is recorded as the first).
+  const Atom* record(const InvariantPart& part, const ResolvedAtom& a) {
+    if (parameters_ <= 1) {
+      const Atom*& slot = dense_[parameters_ == 0 ? 0 : a.args[part.order[0]]];
+      if (slot != nullptr) return slot;
+      slot = a.atom;
+      return nullptr;
+    }
+    absl::InlinedVector<ObjectIndex::Id, 2> key;
+    for (std::size_t o : part.order) key.push_back(a.args[o]);
+    const auto [it, inserted] = sparse_.emplace(std::move(key), a.atom);
+    return inserted ? nullptr : it->second;
+  }
+  [[nodiscard]] bool seen(ObjectIndex::Id id) const { return dense_[parameters_ == 0 ? 0 : id] != nullptr; }
+
+ private:
+  std::size_t parameters_;
+  std::vector<const Atom*> dense_;
+  absl::flat_hash_map<absl::InlinedVector<ObjectIndex::Id, 2>, const Atom*> sparse_;
+};
+
+// Reports every atom that shares a group with an earlier one; returns the groups seen.
+FirstAtoms check_at_most_one(const Invariant& inv, const std::vector<const InvariantPart*>& parts,
+                             const std::vector<ResolvedAtom>& atoms, std::size_t objects, bool goal,
+                             const std::string& file, Diagnostics& diags) {
+  FirstAtoms first(inv, objects);
+  for (const ResolvedAtom& r : atoms) {
+    const InvariantPart* part = parts[r.predicate];
     if (part == nullptr) continue;
-    auto args = invariant_arguments(*part, *a);
-    const auto [it, inserted] = first.emplace(args, a);
-    if (inserted || same_atom(*it->second, *a)) continue;  // a repeated fact is warned about elsewhere
-    const std::string group = group_text(inv, args);
+    const Atom* other = first.record(*part, r);
+    if (other == nullptr || same_atom(*other, *r.atom)) continue;  // a repeated fact is warned about elsewhere
+    const Atom* a = r.atom;
+    const std::string group = group_text(inv, invariant_arguments(*part, *a));
     Diagnostic* d = goal ? diags.error("pddl.check.invariant", file, a->origin.range,
-                                       "the goal asks for both " + to_pddl(*it->second) + " and " + to_pddl(*a) +
+                                       "the goal asks for both " + to_pddl(*other) + " and " + to_pddl(*a) +
                                            ", but the domain's actions never let more than one of " + group + " hold",
                                        "keep the one that is meant")
                          : diags.error("pddl.check.invariant", file, a->origin.range,
-                                       to_pddl(*a) + " contradicts " + to_pddl(*it->second) +
+                                       to_pddl(*a) + " contradicts " + to_pddl(*other) +
                                            ": the domain's actions keep at most one of " + group + " true",
                                        "keep the one that is true in the scene");
-    if (d != nullptr) d->notes.push_back({file, it->second->origin.range, "the other one is here"});
+    if (d != nullptr) d->notes.push_back({file, other->origin.range, "the other one is here"});
   }
+  return first;
 }
 
 // The objects invariant parameter 0 ranges over: those every part accepts there, when
@@ -86,14 +113,10 @@ std::vector<ObjectIndex::Id> candidates(const DomainIndex& index, const ObjectIn
 // Exactly-one groups that :init leaves empty: a block that is nowhere, an arm that is
 // neither empty nor holding. Checked for invariants over zero or one parameter.
 void check_not_empty(const DomainIndex& index, const ObjectIndex& objects, const Problem& problem, const Invariant& inv,
-                     const std::string& file, Diagnostics& diags) {
+                     const FirstAtoms& init, const std::string& file, Diagnostics& diags) {
   if (!inv.exactly_one || inv.parameters > 1) return;
-  absl::flat_hash_map<std::vector<std::string>, int> count;
-  for (const Atom& a : problem.init) {
-    if (const InvariantPart* part = inv.part(a.predicate)) ++count[invariant_arguments(*part, a)];
-  }
   if (inv.parameters == 0) {
-    if (count.empty()) {
+    if (!init.seen(0)) {
       diags.error(
           "pddl.check.invariant", file, problem.origin.range,
           "none of " + group_text(inv, {}) + " holds in ':init', but the domain's actions keep exactly one true",
@@ -102,8 +125,8 @@ void check_not_empty(const DomainIndex& index, const ObjectIndex& objects, const
     return;
   }
   for (ObjectIndex::Id id : candidates(index, objects, inv)) {
+    if (init.seen(id)) continue;
     const TypedName& object = objects.declaration(id);
-    if (count.contains(std::vector<std::string>{object.name})) continue;
     diags.error("pddl.check.invariant", file, object.origin.range,
                 "none of " + group_text(inv, {object.name}) +
                     " holds in ':init', but the domain's actions keep exactly one of them true",
@@ -126,17 +149,14 @@ bool describes_objects(const Invariant& inv) {
 }  // namespace
 
 void check_invariants(const DomainIndex& domain, const ObjectIndex& objects, const Problem& problem,
-                      const std::vector<Invariant>& invariants, const std::string& file, Diagnostics& diags) {
-  std::vector<const Atom*> init;
-  init.reserve(problem.init.size());
-  for (const Atom& a : problem.init) init.push_back(&a);
-  std::vector<const Atom*> goal;
-  positive_goals(problem.goal, false, goal);
+                      const std::vector<Invariant>& invariants, const std::vector<ResolvedAtom>& init,
+                      const std::vector<ResolvedAtom>& goal, const std::string& file, Diagnostics& diags) {
   for (const Invariant& inv : invariants) {
     if (!describes_objects(inv)) continue;
-    check_at_most_one(inv, init, false, file, diags);
-    check_not_empty(domain, objects, problem, inv, file, diags);
-    check_at_most_one(inv, goal, true, file, diags);
+    const auto parts = parts_by_predicate(domain, inv);
+    const FirstAtoms in_init = check_at_most_one(inv, parts, init, objects.size(), false, file, diags);
+    check_not_empty(domain, objects, problem, inv, in_init, file, diags);
+    (void)check_at_most_one(inv, parts, goal, objects.size(), true, file, diags);
   }
 }
 

@@ -5,6 +5,9 @@
 // on two things. Each is a `pddl.check.invariant` error located at the atoms (or the
 // object) involved — the most common semantic slip of an LLM writing a problem.
 
+#include <absl/container/inlined_vector.h>
+
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -16,8 +19,17 @@
 
 namespace nesy::pddl {
 
-// Expects a problem whose names, arities and types check clean.
+// An atom whose predicate and arguments the checker has already resolved to ids: the
+// invariants group 10^5 of them (a 5 MB problem) without looking up a name again.
+struct ResolvedAtom {
+  const Atom* atom = nullptr;
+  std::uint32_t predicate = 0;  // DomainIndex::PredicateInfo::id
+  absl::InlinedVector<ObjectIndex::Id, 3> args;
+};
+
+// Expects atoms whose names, arities and types check clean.
 void check_invariants(const DomainIndex& domain, const ObjectIndex& objects, const Problem& problem,
-                      const std::vector<Invariant>& invariants, const std::string& file, Diagnostics& diagnostics);
+                      const std::vector<Invariant>& invariants, const std::vector<ResolvedAtom>& init,
+                      const std::vector<ResolvedAtom>& goal, const std::string& file, Diagnostics& diagnostics);
 
 }  // namespace nesy::pddl

@@ -19,7 +19,8 @@ struct SubprocessResult {
   std::string out;
   std::string err;
   long max_rss_kb = 0;
-  double seconds = 0;
+  double seconds = 0;      // wall clock
+  double cpu_seconds = 0;  // user + system time of the child (wait4): steady under load
   std::string error;
 };
 
