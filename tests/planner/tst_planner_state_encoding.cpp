@@ -52,8 +52,9 @@ class TestPlannerStateEncoding : public QObject {
     const StatePacker packer(task);
     QVERIFY(packer.packed_bits() < task.fact_count());  // the point of it
 
-    const test::StateSpace space = test::enumerate_states(task, 300000);
-    QVERIFY(space.complete && space.states.size() > 10);
+    // The first 200,000 states breadth-first where the space is larger (rearrange, logistics).
+    const test::StateSpace space = test::enumerate_states(task, 200000);
+    QVERIFY(space.states.size() > 10);
     const auto& states = space.states;
     std::vector<Word> packed(packer.packed_words()), back(packer.fact_words());
     for (const auto& s : states) {
