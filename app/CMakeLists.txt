@@ -5,8 +5,9 @@ add_executable(nesyplan
   cli/plan_command.cpp
   cli/bench_command.cpp
   cli/bench_planner.cpp
+  cli/llm_command.cpp
 )
-target_link_libraries(nesyplan PRIVATE nesyplan_core CLI11::CLI11)
+target_link_libraries(nesyplan PRIVATE nesyplan_core CLI11::CLI11 fmt::fmt)
 nesy_set_warnings(nesyplan)
 
 if(NESY_BUILD_GUI)

@@ -6,11 +6,17 @@ find_package(nlohmann_json 3 REQUIRED)       # nlohmann_json::nlohmann_json
 find_package(fmt REQUIRED)                   # fmt::fmt
 find_package(CLI11 REQUIRED)                 # CLI11::CLI11
 find_package(absl REQUIRED)                  # absl::flat_hash_map, absl::flat_hash_set
-find_package(CURL REQUIRED)                  # CURL::libcurl
+find_package(CURL REQUIRED)                  # headers; libcurl.so.4 is loaded at run time
+find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)  # headers; libcrypto.so.3 at run time (cassette SHA-256)
 find_package(ompl REQUIRED)                  # OMPL_INCLUDE_DIRS, OMPL_LIBRARIES (no target in 1.5.2)
 find_package(fcl 0.7 REQUIRED)               # fcl
 find_package(assimp 5 REQUIRED)              # assimp::assimp
 find_package(urdfdom REQUIRED)               # urdfdom::urdfdom_model
+
+# cpp-httplib: the tests' HTTP server on 127.0.0.1. Debian builds it as a library whose
+# ABI depends on the CPPHTTPLIB_*_SUPPORT macros; its pkg-config file carries them.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(httplib REQUIRED IMPORTED_TARGET cpp-httplib)  # PkgConfig::httplib
 
 # The slim Debian OpenCV subset (core, imgproc, imgcodecs) ships no CMake config.
 find_package(OpenCV 4 QUIET COMPONENTS core imgproc imgcodecs)

@@ -2,6 +2,22 @@
 add_library(nesyplan_core STATIC
   about/build_info.cpp
   about/resource_path.cpp
+  llm/cassette.cpp
+  llm/curl_library.cpp
+  llm/fingerprint.cpp
+  llm/http_backend.cpp
+  llm/http_retry.cpp
+  llm/openai_wire.cpp
+  llm/replay_backend.cpp
+  llm/accounting.cpp
+  llm/extract.cpp
+  llm/fault.cpp
+  llm/prompt_template.cpp
+  llm/prompt_values.cpp
+  llm/sim_describe.cpp
+  llm/sim_problem.cpp
+  llm/sim_program.cpp
+  llm/simulated_backend.cpp
   pddl/analysis.cpp
   pddl/ast.cpp
   pddl/checker.cpp
@@ -28,7 +44,9 @@ add_library(nesyplan_core STATIC
   planner/deorder.cpp
   planner/fast_downward.cpp
   planner/grounding.cpp
+  platform/atomic_write.cpp
   platform/process_memory.cpp
+  platform/shared_library.cpp
   platform/subprocess.cpp
   planner/h2_mutexes.cpp
   planner/heuristic.cpp
@@ -41,14 +59,26 @@ add_library(nesyplan_core STATIC
   planner/state_packer.cpp
   planner/state_registry.cpp
   pddl/synthetic_problem.cpp
+  world/atoms.cpp
+  world/cell.cpp
+  world/goal.cpp
+  world/json_reader.cpp
+  world/phrasing.cpp
+  world/problem.cpp
+  world/scenario.cpp
+  world/scene_file.cpp
+  world/world.cpp
 )
 # Public headers are included as "pddl/parse.h", "about/build_info.h", ...
 target_include_directories(nesyplan_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(nesyplan_core SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+# libcurl and libcrypto: headers only. The libraries are loaded on first use
+# (platform/shared_library.h): linked, they cost every process start ~20 ms.
+target_include_directories(nesyplan_core SYSTEM PRIVATE ${CURL_INCLUDE_DIRS} ${OPENSSL_INCLUDE_DIR})
 target_link_libraries(nesyplan_core
   PUBLIC nlohmann_json::nlohmann_json absl::flat_hash_map absl::flat_hash_set absl::hash
-  PRIVATE Eigen3::Eigen ${OMPL_LIBRARIES} fcl assimp::assimp urdfdom::urdfdom_model CURL::libcurl
-          opencv_core)
+  PRIVATE Eigen3::Eigen ${OMPL_LIBRARIES} fcl assimp::assimp urdfdom::urdfdom_model
+          opencv_core absl::strings fmt::fmt ${CMAKE_DL_LIBS})
 target_compile_definitions(nesyplan_core PRIVATE
   NESY_SOURCE_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources"
   NESY_INSTALLED_RESOURCE_DIR="${CMAKE_INSTALL_PREFIX}/share/nesyplan"

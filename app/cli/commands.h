@@ -19,5 +19,6 @@ Command add_check_command(CLI::App& app);
 Command add_validate_command(CLI::App& app);
 Command add_plan_command(CLI::App& app);
 Command add_bench_command(CLI::App& app);
+Command add_llm_command(CLI::App& app);
 
 }  // namespace nesy::cli

@@ -87,6 +87,17 @@ class TestPlannerCli : public QObject {
     QVERIFY2(r.err.find("[pddl.syntax.unbalanced]") != std::string::npos, r.err.c_str());
   }
 
+  // The cell's 20 ms budget per `nesyplan plan` process cannot afford libcurl's 30
+  // dependent libraries at start-up; the HTTP backend loads them on first use.
+  void startsWithoutNetworkLibraries() {
+    const auto r = run_process({"/usr/bin/ldd", cli_path()});
+    QCOMPARE(r.exit_code, 0);
+    QVERIFY2(r.out.find("libc.so") != std::string::npos, r.out.c_str());  // ldd did list the libraries
+    for (const char* library : {"libcurl", "libcrypto", "libssl", "libgnutls"}) {
+      QVERIFY2(r.out.find(library) == std::string::npos, (std::string(library) + " linked:\n" + r.out).c_str());
+    }
+  }
+
   void noGoalGivesAnEmptyPlan() {
     const std::string p = write("empty-goal.pddl",
                                 "(define (problem p) (:domain blocksworld) (:objects a - block t1 - table)"

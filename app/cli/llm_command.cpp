@@ -1,0 +1,200 @@
+// `nesyplan llm`: one prompt to a backend, the reply printed (DESIGN.md §5). For checking
+// that an endpoint, a key and a model work before a session depends on them, and for
+// recording cassettes by hand.
+
+#include <fmt/format.h>
+
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "commands.h"
+#include "llm/cassette.h"
+#include "llm/http_backend.h"
+#include "llm/replay_backend.h"
+#include "llm/simulated_backend.h"
+
+namespace nesy::cli {
+namespace {
+
+struct LlmOptions {
+  std::string backend = "http";  // http | replay:FILE | sim
+  llm::HttpSettings http;
+  bool model_given = false;
+  std::vector<std::string> headers;  // "Name: value"
+  std::vector<std::string> query;    // "name=value"
+  std::vector<std::string> images;
+  std::string system;
+  std::string record;
+  double timeout = 120;
+  int max_tokens = 1024;
+  double temperature = 0;
+  bool json_mode = false;
+  bool json = false;
+  std::string prompt;
+};
+
+// Every failure is one line on stderr and exit 1 (2 is CLI11's, for usage).
+int fail(const std::string& message) {
+  std::cerr << "nesyplan llm: error: " << message << "\n";
+  return kExitErrors;
+}
+
+std::string image_mime_type(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".jpg" || ext == ".jpeg") return "image/jpeg";
+  if (ext == ".webp") return "image/webp";
+  if (ext == ".gif") return "image/gif";
+  return "image/png";
+}
+
+// Splits "Name: value" / "name=value"; false when `separator` is missing or the name empty.
+bool split_pair(const std::string& text, char separator, std::pair<std::string, std::string>& out) {
+  const std::size_t at = text.find(separator);
+  if (at == std::string::npos || at == 0) return false;
+  std::string value = text.substr(at + 1);
+  if (separator == ':') value.erase(0, value.find_first_not_of(' '));
+  out = {text.substr(0, at), value};
+  return true;
+}
+
+int run_llm(LlmOptions o) {
+  for (const std::string& h : o.headers) {
+    std::pair<std::string, std::string> header;
+    if (!split_pair(h, ':', header)) return fail(fmt::format("--header '{}' is not 'Name: value'", h));
+    o.http.extra_headers.push_back(std::move(header));
+  }
+  for (const std::string& q : o.query) {
+    std::pair<std::string, std::string> parameter;
+    if (!split_pair(q, '=', parameter)) return fail(fmt::format("--query '{}' is not 'name=value'", q));
+    o.http.query.push_back(std::move(parameter));
+  }
+
+  llm::Request request;
+  request.purpose = "cli";
+  request.timeout_seconds = o.timeout;
+  request.max_tokens = o.max_tokens;
+  request.temperature = o.temperature;
+  request.json_mode = o.json_mode;
+  if (!o.system.empty()) request.messages.push_back({llm::Role::System, o.system, {}});
+  llm::Message user{llm::Role::User, o.prompt, {}};
+  for (const std::string& path : o.images) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return fail(fmt::format("cannot read image {}", path));
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    user.images.push_back({image_mime_type(path), bytes.str()});
+  }
+  request.messages.push_back(std::move(user));
+
+  std::shared_ptr<llm::Backend> backend;
+  std::string model = o.http.model;
+  if (o.backend == "http") {
+    backend = std::make_shared<llm::HttpBackend>(o.http);
+  } else if (o.backend.rfind("replay:", 0) == 0) {
+    const std::string path = o.backend.substr(7);
+    if (!o.record.empty()) return fail("--record with --llm replay would record the recording");
+    const llm::CassetteRead read = llm::read_cassette(path);
+    if (!read.cassette) return fail(read.error);
+    // Without --model, a cassette recorded with one model replays with that model.
+    if (const auto models = llm::cassette_models(*read.cassette); !o.model_given && models.size() == 1)
+      model = models[0];
+    backend = std::make_shared<llm::ReplayBackend>(*read.cassette, model, path);
+  } else if (o.backend == "sim") {
+    // The simulator answers the pipeline's prompts from a scene's ground truth, which a bare
+    // prompt does not carry; it says so itself (use `nesyplan run --llm sim` for a session).
+    backend = std::make_shared<llm::SimulatedBackend>();
+    model = llm::kSimulatedModel;
+  } else {
+    return fail(fmt::format("unknown backend '{}' (http, replay:FILE or sim)", o.backend));
+  }
+  if (!o.record.empty()) {
+    std::string error;
+    auto recorder = llm::RecordingBackend::open(backend, o.record, model, error);
+    if (!recorder) return fail(error);
+    backend = std::move(recorder);
+  }
+
+  const llm::Result result = backend->complete(request);
+  if (o.json) {
+    nlohmann::json out;
+    if (result.ok()) {
+      const llm::Response& r = *result.response;
+      out = {{"ok", true},
+             {"text", r.text},
+             {"finish_reason", r.finish_reason},
+             {"usage", {{"prompt_tokens", r.usage.prompt_tokens}, {"completion_tokens", r.usage.completion_tokens}}},
+             {"latency_seconds", r.latency_seconds},
+             {"model", r.model},
+             {"backend", r.backend},
+             {"simulated", r.simulated}};
+    } else {
+      out = {{"ok", false},
+             {"error",
+              {{"code", result.error.code},
+               {"message", result.error.message},
+               {"http_status", result.error.http_status},
+               {"attempts", result.error.attempts}}}};
+    }
+    std::cout << out.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+    return result.ok() ? kExitOk : kExitErrors;
+  }
+  if (!result.ok()) return fail(fmt::format("{}: {}", result.error.code, result.error.message));
+
+  const llm::Response& r = *result.response;
+  std::cout << r.text << (r.text.empty() || r.text.back() != '\n' ? "\n" : "");
+  std::cout << fmt::format("-- {} tokens ({} prompt + {} completion), {:.2f} s, {} via {}{}, finish_reason {}\n",
+                           r.usage.total(), r.usage.prompt_tokens, r.usage.completion_tokens, r.latency_seconds,
+                           r.model, r.backend, r.simulated ? " (simulated)" : "",
+                           r.finish_reason.empty() ? "none" : r.finish_reason);
+  if (r.finish_reason == "length")
+    std::cerr << "nesyplan llm: warning: the reply was cut at --max-tokens " << o.max_tokens << "\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+Command add_llm_command(CLI::App& app) {
+  auto o = std::make_shared<LlmOptions>();
+  CLI::App* sub = app.add_subcommand("llm", "Send one prompt to an LLM backend and print the reply");
+  sub->add_option("PROMPT", o->prompt, "the user message")->required();
+  sub->add_option("--llm", o->backend, "backend: http, replay:FILE.cassette.json or sim")->capture_default_str();
+  sub->add_option("--base-url", o->http.base_url, "endpoint prefix; /chat/completions is appended")
+      ->capture_default_str();
+  CLI::Option* model = sub->add_option("--model", o->http.model, "model name")->capture_default_str();
+  sub->add_option("--api-key-env", o->http.api_key_env, "environment variable holding the API key")
+      ->capture_default_str();
+  sub->add_option("--api-key-header", o->http.api_key_header,
+                  "header for the key: Authorization sends 'Bearer KEY', others (Azure: api-key) the bare key")
+      ->capture_default_str();
+  sub->add_option("--header", o->headers, "extra request header 'Name: value' (not for secrets)");
+  sub->add_option("--query", o->query, "URL query parameter name=value (Azure: api-version=2024-06-01)");
+  sub->add_option("--image", o->images, "attach an image (PNG, JPEG, ...) to the prompt");
+  sub->add_option("--system", o->system, "a system message before the prompt");
+  sub->add_option("--record", o->record, "append the exchange to this cassette");
+  sub->add_option("--timeout", o->timeout, "seconds for the whole request, retries included")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--max-tokens", o->max_tokens, "reply length limit")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--temperature", o->temperature, "sampling temperature")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 2.0));
+  sub->add_flag("--json-mode", o->json_mode, "ask for a JSON object (response_format json_object)");
+  sub->add_flag("--json", o->json, "print the reply or the error as one JSON object");
+  sub->footer(
+      "The API key is read from the environment variable named by --api-key-env, never from the\n"
+      "command line. Exit status: 0 reply printed, 1 LLM or input error, 2 usage.");
+  return [o, model] {
+    o->model_given = model->count() > 0;
+    return run_llm(*o);
+  };
+}
+
+}  // namespace nesy::cli

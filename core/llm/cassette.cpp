@@ -1,0 +1,137 @@
+#include "llm/cassette.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "platform/atomic_write.h"
+
+namespace nesy::llm {
+namespace {
+
+using nlohmann::json;
+
+nlohmann::ordered_json response_to_json(const Response& r) {
+  return {{"text", r.text},
+          {"finish_reason", r.finish_reason},
+          {"usage", {{"prompt_tokens", r.usage.prompt_tokens}, {"completion_tokens", r.usage.completion_tokens}}},
+          {"latency_seconds", r.latency_seconds},
+          {"model", r.model},
+          {"backend", r.backend},
+          {"simulated", r.simulated},
+          {"injected_fault", r.injected_fault}};
+}
+
+// Reads `key` of `object` as T; a missing optional key gives `fallback`, a wrong type throws.
+template <typename T>
+T field(const json& object, const char* key, const std::string& where, std::optional<T> fallback = std::nullopt) {
+  const auto it = object.find(key);
+  if (it == object.end()) {
+    if (fallback) return *fallback;
+    throw std::runtime_error(fmt::format("{}: missing \"{}\"", where, key));
+  }
+  try {
+    return it->get<T>();
+  } catch (const json::exception&) {
+    throw std::runtime_error(fmt::format("{}: \"{}\" has the wrong type", where, key));
+  }
+}
+
+Response response_from_json(const json& j, const std::string& where) {
+  if (!j.is_object()) throw std::runtime_error(where + " is not an object");
+  Response r;
+  r.text = field<std::string>(j, "text", where);
+  r.finish_reason = field<std::string>(j, "finish_reason", where, "");
+  if (const auto usage = j.find("usage"); usage != j.end()) {
+    r.usage.prompt_tokens = field<int>(*usage, "prompt_tokens", where + ".usage", 0);
+    r.usage.completion_tokens = field<int>(*usage, "completion_tokens", where + ".usage", 0);
+  }
+  r.latency_seconds = field<double>(j, "latency_seconds", where, 0.0);
+  r.model = field<std::string>(j, "model", where, "");
+  r.backend = field<std::string>(j, "backend", where, "");
+  r.simulated = field<bool>(j, "simulated", where, false);
+  r.injected_fault = field<std::string>(j, "injected_fault", where, "");
+  return r;
+}
+
+}  // namespace
+
+nlohmann::ordered_json cassette_to_json(const Cassette& cassette) {
+  nlohmann::ordered_json exchanges = nlohmann::ordered_json::array();
+  for (const Exchange& e : cassette.exchanges) {
+    exchanges.push_back({{"fingerprint", e.fingerprint},
+                         {"purpose", e.purpose},
+                         {"request", nlohmann::ordered_json(e.request)},
+                         {"response", response_to_json(e.response)}});
+  }
+  return {{"format", kCassetteFormat}, {"version", kCassetteVersion}, {"exchanges", std::move(exchanges)}};
+}
+
+Cassette cassette_from_json(const json& j) {
+  if (!j.is_object() || j.value("format", "") != kCassetteFormat)
+    throw std::runtime_error(fmt::format("not a cassette (no \"format\": \"{}\")", kCassetteFormat));
+  if (const int version = field<int>(j, "version", "cassette"); version != kCassetteVersion)
+    throw std::runtime_error(fmt::format("cassette version {} (this build reads {})", version, kCassetteVersion));
+  const auto exchanges = j.find("exchanges");
+  if (exchanges == j.end() || !exchanges->is_array()) throw std::runtime_error("cassette has no \"exchanges\" list");
+  Cassette cassette;
+  for (std::size_t i = 0; i < exchanges->size(); ++i) {
+    const json& e = (*exchanges)[i];
+    const std::string where = fmt::format("exchange {}", i + 1);
+    if (!e.is_object()) throw std::runtime_error(where + " is not an object");
+    Exchange exchange;
+    exchange.fingerprint = field<std::string>(e, "fingerprint", where);
+    exchange.purpose = field<std::string>(e, "purpose", where, "");
+    exchange.request = e.value("request", json::object());
+    if (const auto r = e.find("response"); r != e.end()) {
+      exchange.response = response_from_json(*r, where + ".response");
+    } else {
+      throw std::runtime_error(where + ": missing \"response\"");
+    }
+    cassette.exchanges.push_back(std::move(exchange));
+  }
+  return cassette;
+}
+
+std::vector<std::string> cassette_models(const Cassette& cassette) {
+  std::vector<std::string> models;
+  for (const Exchange& e : cassette.exchanges) {
+    const std::string model = e.request.is_object() ? e.request.value("model", "") : "";
+    if (std::find(models.begin(), models.end(), model) == models.end()) models.push_back(model);
+  }
+  return models;
+}
+
+CassetteRead read_cassette(const std::string& path) {
+  CassetteRead read;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    read.error = path + ": cannot open cassette";
+    return read;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  const json j = json::parse(text.str(), nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded()) {
+    read.error = path + ": cassette is not valid JSON";
+    return read;
+  }
+  try {
+    read.cassette = cassette_from_json(j);
+  } catch (const std::runtime_error& e) {
+    read.error = path + ": " + e.what();
+  }
+  return read;
+}
+
+std::string write_cassette(const std::string& path, const Cassette& cassette) {
+  // Indented, one field a line: cassettes are reviewed and diffed like code. Invalid UTF-8
+  // in a recorded prompt is replaced, so writing never throws.
+  return platform::write_file_atomically(
+      path, cassette_to_json(cassette).dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n");
+}
+
+}  // namespace nesy::llm

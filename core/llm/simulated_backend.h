@@ -1,0 +1,58 @@
+#pragma once
+
+// The simulated backend ("sim", DESIGN.md §3): answers the pipeline's five prompts from
+// the SimulationContext handed beside them — never from the prompt's prose — and injects
+// the paper's failure kinds at seeded, configurable rates. On a fix-* request it repairs
+// the fault it injected with a configurable probability. Every answer is marked simulated
+// and records its fault. Same seed and same request sequence → same answers.
+// docs/llm-simulator.md describes the behaviour and the defaults.
+
+#include <cstdint>
+#include <mutex>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "llm/chat.h"
+#include "llm/fault.h"
+#include "world/goal.h"
+#include "world/seeded_random.h"
+
+namespace nesy::llm {
+
+struct SimulatedConfig {
+  std::uint64_t seed = 1;
+  FaultRates rates = FaultRates::paper_defaults();
+  // Per reprompt: the chance that a fix-* answer removes the fault it is asked to fix.
+  // 0.4 ≈ the paper's stacking figures: 8 of 30 first answers failed and 1 was left after
+  // up to four replans, (1 - p)^4 ≈ 1/8.
+  double repair_probability = 0.4;
+};
+
+inline constexpr const char* kSimulatedModel = "nesyplan-sim";
+inline constexpr const char* kSimulatedBackend = "sim";
+
+class SimulatedBackend final : public Backend {
+ public:
+  // Throws std::invalid_argument for rates FaultRates::validate() refuses or a repair
+  // probability outside [0, 1].
+  explicit SimulatedBackend(SimulatedConfig config = {});
+
+  [[nodiscard]] Result complete(const Request& request) override;
+  [[nodiscard]] std::string name() const override { return kSimulatedBackend; }
+
+ private:
+  std::mutex mutex_;  // complete() may be called from several worker threads
+  SimulatedConfig config_;
+  world::SeededRandom random_;
+};
+
+// The task whose phrasing the operator typed. Case, runs of spaces and a trailing '.' or
+// '!' do not matter; anything else does (the simulator does not guess).
+[[nodiscard]] const world::Task* match_task(const std::vector<world::Task>& tasks, std::string_view goal_text);
+
+// The simulator's token estimate: a quarter of the characters, rounded up (OpenAI's rule
+// of thumb for English), and 85 per image (a low-detail image's price).
+[[nodiscard]] int estimate_tokens(std::string_view text);
+
+}  // namespace nesy::llm

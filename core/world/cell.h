@@ -1,0 +1,80 @@
+#pragma once
+
+// The fixed parts of the tabletop cell (DESIGN.md §2 core/world): the table with its six
+// sections t1…t6, the basket, two arms and the top-down camera. Blocks and where they
+// stand are the world state (world/world.h). The layout is in docs/decisions.md.
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "world/geometry.h"
+
+namespace nesy::world {
+
+// A place on the table a block can stand on. `pose` is the paper's: the tool pose that
+// places a 5 cm block there (position = the block's centre, orientation = the gripper's).
+struct TableSection {
+  std::string id;     // "t1" … "t6": the PDDL object name
+  std::string label;  // how an operator says it: "front right"
+  Pose pose;
+  friend bool operator==(const TableSection&, const TableSection&) = default;
+};
+
+// The basket is a PDDL `table` object too: a block put into it stands on its floor.
+struct Basket {
+  std::string id = "basket";
+  Pose pose;                    // like a section's: where a 5 cm block in it has its centre
+  Vec3 size{0.16, 0.16, 0.08};  // outer size, metres
+  friend bool operator==(const Basket&, const Basket&) = default;
+};
+
+struct Arm {
+  std::string id;    // "left", "right": the name the robot program uses
+  std::string urdf;  // relative to resources/
+  Pose base;
+  friend bool operator==(const Arm&, const Arm&) = default;
+};
+
+// Pinhole intrinsics of the colour stream, in pixels.
+struct CameraIntrinsics {
+  int width = 1280;
+  int height = 720;
+  double fx = 640;
+  double fy = 640;
+  double cx = 640;
+  double cy = 360;
+  friend bool operator==(const CameraIntrinsics&, const CameraIntrinsics&) = default;
+};
+
+struct Camera {
+  std::string id = "camera";
+  std::string model;  // "Intel RealSense D455"
+  CameraIntrinsics intrinsics;
+  Pose pose;  // optical frame: z along the viewing direction
+  friend bool operator==(const Camera&, const Camera&) = default;
+};
+
+struct Cell {
+  double table_height = 0.765;  // the table surface, metres above the world origin
+  std::vector<TableSection> sections;
+  Basket basket;
+  std::vector<Arm> arms;
+  Camera camera;
+  friend bool operator==(const Cell&, const Cell&) = default;
+
+  [[nodiscard]] const TableSection* section(std::string_view id) const;
+  [[nodiscard]] const Arm* arm(std::string_view id) const;
+  // Sections and the basket: the objects of PDDL type `table`.
+  [[nodiscard]] bool is_table_object(std::string_view id) const;
+  [[nodiscard]] std::vector<std::string> table_objects() const;  // t1 … t6, then the basket
+  // The pose where a 5 cm block standing on the section or in the basket has its centre.
+  [[nodiscard]] const Pose* place_pose(std::string_view table_object) const;
+};
+
+// The paper's cell in a 2×3 layout (docs/decisions.md): t1 t2 t3 the back row at
+// x = -0.40, t4 t5 t6 the front row at x = -0.625, left to right as the operator sees it
+// (y = -0.30, -0.525, -0.75); the basket right of t6; the arms left and right of the table.
+[[nodiscard]] Cell default_cell();
+
+}  // namespace nesy::world

@@ -1,0 +1,292 @@
+#include "world/scene_file.h"
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "platform/atomic_write.h"
+#include "world/json_reader.h"
+
+namespace nesy::world {
+
+using detail::JsonError;
+using detail::JsonNode;
+using Json = nlohmann::ordered_json;  // keeps the written keys in a readable order
+
+namespace {
+
+// How far a stored block pose may be from where its placement puts it.
+constexpr double kPoseTolerance = 0.005;
+
+Vec3 read_vec3(const JsonNode& n) {
+  const std::vector<double> v = n.numbers(3);
+  return {v[0], v[1], v[2]};
+}
+
+Pose read_pose(const JsonNode& n) {
+  n.only({"position", "orientation"});
+  Pose pose;
+  pose.position = read_vec3(n.at("position"));
+  const JsonNode q = n.at("orientation");
+  const std::vector<double> v = q.numbers(4);
+  pose.orientation = {v[0], v[1], v[2], v[3]};
+  const double norm = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3]);
+  if (std::abs(norm - 1) > 1e-3) q.fail("the orientation [x, y, z, w] is not a unit quaternion");
+  return pose;
+}
+
+std::string read_id(const JsonNode& n, std::set<std::string, std::less<>>& seen) {
+  const JsonNode id = n.at("id");
+  std::string s = id.string();
+  if (s.empty() || s.find_first_of(" ()\t\n;") != std::string::npos)
+    id.fail("'" + s + "' is not a usable name (it becomes a PDDL object: no spaces or parentheses)");
+  if (!seen.insert(s).second) id.fail("the name '" + s + "' is used twice");
+  return s;
+}
+
+Support resolve(const World& world, const JsonNode& n) {
+  const std::string name = n.string();
+  if (auto s = world.resolve(name)) return *s;
+  n.fail("unknown support '" + name + "': not a block, a table section or the basket");
+}
+
+void read_cell(const JsonNode& root, Cell& cell, std::set<std::string, std::less<>>& ids) {
+  const JsonNode table = root.at("table");
+  table.only({"height"});
+  cell.table_height = table.at("height").number();
+  for (const JsonNode& s : root.at("sections").items()) {
+    s.only({"id", "label", "pose"});
+    TableSection section;
+    section.id = read_id(s, ids);
+    section.label = s.at("label").string();
+    section.pose = read_pose(s.at("pose"));
+    cell.sections.push_back(std::move(section));
+  }
+  if (cell.sections.empty()) root.at("sections").fail("a scene needs at least one table section");
+  std::set<std::string, std::less<>> arm_ids;
+  for (const JsonNode& a : root.at("arms").items()) {
+    a.only({"id", "urdf", "base"});
+    cell.arms.push_back(Arm{read_id(a, arm_ids), a.at("urdf").string(), read_pose(a.at("base"))});
+  }
+  const JsonNode camera = root.at("camera");
+  camera.only({"id", "model", "intrinsics", "pose"});
+  cell.camera.id = camera.at("id").string();
+  cell.camera.model = camera.at("model").string();
+  const JsonNode k = camera.at("intrinsics");
+  k.only({"width", "height", "fx", "fy", "cx", "cy"});
+  cell.camera.intrinsics = {k.at("width").integer(), k.at("height").integer(), k.at("fx").number(),
+                            k.at("fy").number(),     k.at("cx").number(),      k.at("cy").number()};
+  if (cell.camera.intrinsics.width <= 0 || cell.camera.intrinsics.height <= 0)
+    k.fail("the image size must be positive");
+  cell.camera.pose = read_pose(camera.at("pose"));
+}
+
+// Objects in two passes: first every name, then the supports (a block may stand on one
+// listed after it).
+void read_objects(const JsonNode& root, World& world, std::set<std::string, std::less<>>& ids) {
+  const std::vector<JsonNode> objects = root.at("objects").items();
+  bool have_basket = false;
+  std::vector<std::pair<std::size_t, JsonNode>> block_nodes;
+  for (const JsonNode& o : objects) {
+    const JsonNode kind = o.at("kind");
+    const std::string k = kind.string();
+    if (k == "basket") {
+      o.only({"id", "kind", "pose", "size"});
+      if (have_basket) o.fail("a scene has one basket; this is a second one");
+      have_basket = true;
+      world.cell.basket.id = read_id(o, ids);
+      world.cell.basket.pose = read_pose(o.at("pose"));
+      world.cell.basket.size = read_vec3(o.at("size"));
+    } else if (k == "block") {
+      o.only({"id", "kind", "colour", "letter", "size", "on", "held_by", "pose"});
+      Block b;
+      b.id = read_id(o, ids);
+      b.colour = o.at("colour").string();
+      if (auto letter = o.find("letter")) b.letter = letter->string();
+      if (auto size = o.find("size")) {
+        b.size = size->number();
+        if (b.size <= 0 || b.size > 0.5) size->fail("a block's size is its edge in metres, in (0, 0.5]");
+      }
+      block_nodes.emplace_back(world.blocks.size(), o);
+      world.blocks.push_back(std::move(b));
+    } else {
+      kind.fail("unknown object kind '" + k + "' (expected 'block' or 'basket')");
+    }
+  }
+  if (!have_basket) root.at("objects").fail("the scene has no object of kind 'basket'");
+  for (const auto& [index, o] : block_nodes) {
+    Block& b = world.blocks[index];
+    const auto on = o.find("on");
+    const auto held = o.find("held_by");
+    if (on.has_value() == held.has_value()) o.fail("a block needs exactly one of 'on' and 'held_by'");
+    if (on) {
+      b.on = resolve(world, *on);
+    } else {
+      const std::string arm = held->string();
+      if (world.cell.arm(arm) == nullptr) held->fail("unknown arm '" + arm + "'");
+      b.on = Support::held(arm);
+    }
+  }
+  if (const Issues issues = check_world(world); !issues.empty()) root.at("objects").fail(issues.front().message);
+  // A stored pose must agree with the placement: a file whose poses and relations disagree
+  // would show one thing in the 3D view and plan another.
+  for (const auto& [index, o] : block_nodes) {
+    const auto stored = o.find("pose");
+    if (!stored) continue;
+    const Pose pose = read_pose(*stored);
+    const std::optional<Pose> derived = pose_of(world, world.blocks[index].id);
+    if (!derived) continue;
+    const Vec3 d{pose.position.x - derived->position.x, pose.position.y - derived->position.y,
+                 pose.position.z - derived->position.z};
+    const double error = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+    if (error > kPoseTolerance) {
+      std::ostringstream m;
+      m << "the stored position is " << error << " m from where standing on '" << world.blocks[index].on.id
+        << "' puts the block (" << derived->position.x << ", " << derived->position.y << ", " << derived->position.z
+        << ")";
+      stored->at("position").fail(m.str());
+    }
+  }
+}
+
+void read_tasks(const JsonNode& root, Scene& scene) {
+  std::set<std::string, std::less<>> ids;
+  for (const JsonNode& t : root.at("tasks").items()) {
+    t.only({"id", "domain", "phrasings", "goal"});
+    Task task;
+    task.id = read_id(t, ids);
+    const JsonNode domain = t.at("domain");
+    const auto kind = parse_task_kind(domain.string());
+    if (!kind) domain.fail("unknown domain '" + domain.string() + "' (expected pickplace, stack or rearrange)");
+    task.kind = *kind;
+    for (const JsonNode& p : t.at("phrasings").items()) {
+      task.phrasings.push_back(p.string());
+      if (task.phrasings.back().empty()) p.fail("an empty phrasing");
+    }
+    if (task.phrasings.empty()) t.at("phrasings").fail("a task needs at least one phrasing");
+    for (const JsonNode& g : t.at("goal").items()) {
+      g.only({"block", "on"});
+      const JsonNode block = g.at("block");
+      if (scene.world.block(block.string()) == nullptr) block.fail("unknown block '" + block.string() + "'");
+      task.goal.placements.push_back(GoalPlacement{block.string(), resolve(scene.world, g.at("on"))});
+    }
+    if (task.goal.placements.empty()) t.at("goal").fail("a task needs a goal");
+    if (const Issues issues = check_goal(scene.world, task.goal); !issues.empty())
+      t.at("goal").fail(issues.front().message);
+    scene.tasks.push_back(std::move(task));
+  }
+}
+
+double rounded(double v) {
+  return std::round(v * 1e6) / 1e6;
+}
+
+Json write_pose(const Pose& p) {
+  return Json{{"position", {rounded(p.position.x), rounded(p.position.y), rounded(p.position.z)}},
+              {"orientation", {p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w}}};
+}
+
+}  // namespace
+
+const Task* Scene::task(std::string_view id) const {
+  for (const Task& t : tasks) {
+    if (t.id == id) return &t;
+  }
+  return nullptr;
+}
+
+SceneLoad parse_scene(std::string_view text, const std::string& file) {
+  SceneLoad load;
+  nlohmann::json doc;
+  try {
+    doc = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    // nlohmann's message carries the line and column of the bad token.
+    load.error = file + ": not valid JSON: " + e.what();
+    return load;
+  }
+  try {
+    const JsonNode root(doc, "");
+    root.only({"format", "version", "name", "description", "table", "sections", "arms", "camera", "objects", "tasks"});
+    if (root.at("format").string() != kSceneFormat)
+      root.at("format").fail("expected \"" + std::string(kSceneFormat) + "\"");
+    const JsonNode version = root.at("version");
+    if (version.integer() > kSceneVersion)
+      version.fail("version " + std::to_string(version.integer()) + " is newer than this NeSyPlan reads (" +
+                   std::to_string(kSceneVersion) + ")");
+    if (version.integer() < 1) version.fail("expected version " + std::to_string(kSceneVersion));
+    Scene scene;
+    scene.name = root.at("name").string();
+    if (auto d = root.find("description")) scene.description = d->string();
+    std::set<std::string, std::less<>> ids;  // sections, the basket and blocks share the PDDL namespace
+    read_cell(root, scene.world.cell, ids);
+    read_objects(root, scene.world, ids);
+    read_tasks(root, scene);
+    load.scene = std::move(scene);
+  } catch (const JsonError& e) {
+    load.error = file + ": " + e.what();
+  }
+  return load;
+}
+
+SceneLoad load_scene(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return SceneLoad{std::nullopt, path + ": cannot open the scene file"};
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_scene(text.str(), path);
+}
+
+std::string write_scene(const Scene& scene) {
+  const Cell& cell = scene.world.cell;
+  Json root{{"format", kSceneFormat}, {"version", kSceneVersion}, {"name", scene.name}};
+  if (!scene.description.empty()) root["description"] = scene.description;
+  root["table"] = Json{{"height", rounded(cell.table_height)}};
+  root["sections"] = Json::array();
+  for (const TableSection& s : cell.sections)
+    root["sections"].push_back(Json{{"id", s.id}, {"label", s.label}, {"pose", write_pose(s.pose)}});
+  root["arms"] = Json::array();
+  for (const Arm& a : cell.arms)
+    root["arms"].push_back(Json{{"id", a.id}, {"urdf", a.urdf}, {"base", write_pose(a.base)}});
+  const CameraIntrinsics& k = cell.camera.intrinsics;
+  root["camera"] =
+      Json{{"id", cell.camera.id},
+           {"model", cell.camera.model},
+           {"intrinsics",
+            {{"width", k.width}, {"height", k.height}, {"fx", k.fx}, {"fy", k.fy}, {"cx", k.cx}, {"cy", k.cy}}},
+           {"pose", write_pose(cell.camera.pose)}};
+  Json objects = Json::array();
+  objects.push_back(
+      Json{{"id", cell.basket.id},
+           {"kind", "basket"},
+           {"pose", write_pose(cell.basket.pose)},
+           {"size", {rounded(cell.basket.size.x), rounded(cell.basket.size.y), rounded(cell.basket.size.z)}}});
+  for (const Block& b : scene.world.blocks) {
+    Json o{{"id", b.id}, {"kind", "block"}, {"colour", b.colour}};
+    if (!b.letter.empty()) o["letter"] = b.letter;
+    o["size"] = rounded(b.size);
+    if (b.on.kind == Support::Kind::Held)
+      o["held_by"] = b.on.id;
+    else
+      o["on"] = b.on.id;
+    if (const auto pose = pose_of(scene.world, b.id)) o["pose"] = write_pose(*pose);
+    objects.push_back(std::move(o));
+  }
+  root["objects"] = std::move(objects);
+  root["tasks"] = Json::array();
+  for (const Task& t : scene.tasks) {
+    Json goal = Json::array();
+    for (const GoalPlacement& p : t.goal.placements) goal.push_back(Json{{"block", p.block}, {"on", p.on.id}});
+    root["tasks"].push_back(
+        Json{{"id", t.id}, {"domain", std::string(to_string(t.kind))}, {"phrasings", t.phrasings}, {"goal", goal}});
+  }
+  return root.dump(2) + "\n";
+}
+
+bool save_scene(const Scene& scene, const std::string& path, std::string& error) {
+  error = platform::write_file_atomically(path, write_scene(scene));
+  return error.empty();
+}
+
+}  // namespace nesy::world

@@ -1,0 +1,457 @@
+// core/world: the paper's three scene files, world state ↔ PDDL atoms with every
+// invariant the domain implies, scene file errors that name the file and the JSON path,
+// and the seeded scenario generator whose every problem checks clean and is solved by the
+// real planner with a plan the validator accepts.
+
+#include <QTemporaryDir>
+#include <QtTest>
+#include <set>
+
+#include "pddl/analysis.h"
+#include "pddl/parse.h"
+#include "pddl/writer.h"
+#include "support/planner_test_helpers.h"
+#include "world/atoms.h"
+#include "world/phrasing.h"
+#include "world/problem.h"
+#include "world/scenario.h"
+#include "world/scene_file.h"
+
+using namespace nesy;
+using namespace nesy::world;
+using nesy::test::read_file;
+using nesy::test::resource_path;
+
+namespace {
+
+Scene load(const std::string& name) {
+  const SceneLoad l = load_scene(resource_path("scenes/" + name + ".scene.json"));
+  if (!l.ok()) qFatal("%s", l.error.c_str());
+  return *l.scene;
+}
+
+std::set<std::string> strings(const std::vector<pddl::Atom>& atoms) {
+  std::set<std::string> out;
+  for (const pddl::Atom& a : atoms) out.insert(pddl::to_pddl(a));
+  return out;
+}
+
+std::vector<pddl::Atom> parse_atoms(const std::string& text) {
+  // Atoms through the real parser: a problem whose :init is `text`.
+  const std::string problem = "(define (problem p) (:domain blocksworld) (:init " + text + ") (:goal (arm-empty)))";
+  pddl::Diagnostics d;
+  auto p = pddl::parse_problem(problem, "atoms.pddl", d);
+  if (!p || d.has_errors()) qFatal("bad test atoms: %s", text.c_str());
+  return p->init;
+}
+
+std::vector<pddl::Atom> condition_atoms(const pddl::Condition& c) {
+  if (c.kind == pddl::Condition::Kind::Atom) return {c.atom};
+  std::vector<pddl::Atom> out;
+  for (const pddl::Condition& child : c.children) {
+    for (pddl::Atom& a : condition_atoms(child)) out.push_back(std::move(a));
+  }
+  return out;
+}
+
+std::string domain_text() {
+  return read_file(resource_path("domains/blocksworld.pddl"));
+}
+
+// A text edit of a scene file: replace the first occurrence of `from`.
+std::string edited(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  if (at == std::string::npos) qFatal("edit anchor not found: %s", from.c_str());
+  return text.replace(at, from.size(), to);
+}
+
+}  // namespace
+
+class TestWorld : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void defaultCellHasThePapersSections() {
+    const Cell cell = default_cell();
+    QCOMPARE(cell.sections.size(), std::size_t{6});
+    const TableSection* t1 = cell.section("t1");
+    QVERIFY(t1 != nullptr);
+    QCOMPARE(t1->pose, (Pose{{-0.40, -0.30, 0.79}, {0.5, -0.5, -0.5, -0.5}}));
+    QCOMPARE(cell.section("t2")->pose.position.y, -0.525);
+    QCOMPARE(cell.section("t2")->pose.position.x, -0.40);
+    // 2×3: t4 is in front of t1, t6 is the front right; the basket continues the front row.
+    QCOMPARE(cell.section("t4")->pose.position.x, -0.625);
+    QCOMPARE(cell.section("t6")->pose.position.y, -0.75);
+    QCOMPARE(cell.section("t6")->label, std::string("front right"));
+    QCOMPARE(cell.basket.pose.position.y, -0.975);
+    QCOMPARE(cell.table_objects(), (std::vector<std::string>{"t1", "t2", "t3", "t4", "t5", "t6", "basket"}));
+    QCOMPARE(cell.arms.size(), std::size_t{2});
+    QVERIFY(cell.arm("left")->base.position.y > 0 && cell.arm("right")->base.position.y < -0.975);
+  }
+
+  void theThreeScenesLoadOnTheDefaultCell() {
+    for (const char* name : {"pickplace", "stack", "rearrange"}) {
+      const Scene s = load(name);
+      QCOMPARE(s.name, std::string(name));
+      QCOMPARE(s.world.cell, default_cell());
+      QVERIFY(check_world(s.world).empty());
+      QVERIFY(s.tasks.size() >= 2);
+      for (const Task& t : s.tasks) {
+        QVERIFY2(t.phrasings.size() >= 2, t.id.c_str());
+        QVERIFY(check_goal(s.world, t.goal).empty());
+      }
+    }
+    const Scene stack = load("stack");
+    QCOMPARE(stack.world.tower("t2"), (std::vector<std::string>{"green", "red", "blue"}));
+    QCOMPARE(stack.tasks.front().phrasings.front(),
+             std::string("stack red at the bottom, green in the middle, blue on top, on the right side"));
+    const Scene rearrange = load("rearrange");
+    QCOMPARE(rearrange.world.tower("t4"), (std::vector<std::string>{"blue", "y"}));
+    QCOMPARE(rearrange.world.tower("t5"), (std::vector<std::string>{"red", "z"}));
+    QCOMPARE(rearrange.world.tower("t6"), (std::vector<std::string>{"green", "x"}));
+    QCOMPARE(rearrange.world.block("x")->letter, std::string("X"));
+    const Scene pickplace = load("pickplace");
+    QCOMPARE(pickplace.world.free_sections(), (std::vector<std::string>{"t1", "t2", "t3"}));
+    QVERIFY(pickplace.world.block_on("basket") == nullptr);
+  }
+
+  void blockPosesFollowThePlacement() {
+    const Scene stack = load("stack");
+    const auto blue = pose_of(stack.world, "blue");
+    QVERIFY(blue.has_value());
+    QCOMPARE(blue->position.x, -0.40);
+    QCOMPARE(blue->position.y, -0.525);
+    QVERIFY(std::abs(blue->position.z - (0.79 + 2 * kBlockSize)) < 1e-12);
+    World held = stack.world;
+    held.block("blue")->on = Support::held("left");
+    QVERIFY(!pose_of(held, "blue").has_value());
+    QVERIFY(!pose_of(held, "nothing").has_value());
+  }
+
+  // The scenes' first tasks are the paper's demonstrations, which ship as example problems:
+  // world + structured goal must give exactly their :init and :goal.
+  void scenesGiveTheExampleProblems() {
+    const std::pair<const char*, const char*> cases[] = {
+        {"pickplace", "closest-into-basket"}, {"stack", "stack-right"}, {"rearrange", "alphabetical"}};
+    for (const auto& [name, task] : cases) {
+      const Scene s = load(name);
+      const Task* t = s.task(task);
+      QVERIFY(t != nullptr);
+      const std::string text = problem_pddl(s.world, t->goal, ProblemOptions{name, "blocksworld"});
+      const auto ours = test::load_texts(domain_text(), text);
+      const auto paper = test::load_files(resource_path("domains/blocksworld.pddl"),
+                                          resource_path(std::string("domains/examples/") + name + ".pddl"));
+      QCOMPARE(strings(ours.problem.init), strings(paper.problem.init));
+      QCOMPARE(strings(condition_atoms(ours.problem.goal)), strings(condition_atoms(paper.problem.goal)));
+    }
+  }
+
+  void scenesRoundTripThroughTheirFile() {
+    QTemporaryDir dir;
+    for (const char* name : {"pickplace", "stack", "rearrange"}) {
+      const Scene s = load(name);
+      const SceneLoad again = parse_scene(write_scene(s), "again.scene.json");
+      QVERIFY2(again.ok(), again.error.c_str());
+      QCOMPARE(*again.scene, s);
+      const std::string path = dir.filePath(QString(name) + ".scene.json").toStdString();
+      std::string error;
+      QVERIFY2(save_scene(s, path, error), error.c_str());
+      const SceneLoad saved = load_scene(path);
+      QVERIFY2(saved.ok(), saved.error.c_str());
+      QCOMPARE(*saved.scene, s);
+    }
+  }
+
+  void badScenesNameTheFileAndThePath_data() {
+    QTest::addColumn<QString>("from");
+    QTest::addColumn<QString>("to");
+    QTest::addColumn<QString>("expected");
+    QTest::newRow("unknown support") << "\"on\": \"green\""
+                                     << "\"on\": \"gren\""
+                                     << "stack.scene.json: /objects/2/on: unknown support 'gren'";
+    QTest::newRow("misspelt key") << "\"colour\": \"green\""
+                                  << "\"color\": \"green\""
+                                  << "/objects/1/color: unknown key 'color'";
+    QTest::newRow("wrong type") << "\"size\": 0.05"
+                                << "\"size\": \"5cm\""
+                                << "/objects/1/size: expected a number, found string";
+    QTest::newRow("two bases") << "\"on\": \"green\""
+                               << "\"on\": \"t2\""
+                               << "/objects: two blocks stand directly on 't2'";
+    QTest::newRow("on itself") << "\"on\": \"green\""
+                               << "\"on\": \"red\""
+                               << "/objects: block 'red' stands on itself";
+    QTest::newRow("no basket") << "\"kind\": \"basket\""
+                               << "\"kind\": \"bucket\""
+                               << "/objects/0/kind: unknown object kind 'bucket'";
+    QTest::newRow("pose disagrees") << "0.84"
+                                    << "0.99"
+                                    << "/objects/2/pose/position: the stored position is";
+    QTest::newRow("newer version") << "\"version\": 1"
+                                   << "\"version\": 7"
+                                   << "/version: version 7 is newer";
+    QTest::newRow("not JSON") << "\"version\": 1,"
+                              << "\"version\": 1"
+                              << "stack.scene.json: not valid JSON";
+    QTest::newRow("bad quaternion") << "\"orientation\": [\n          0.5,"
+                                    << "\"orientation\": [\n          0.9,"
+                                    << "/sections/0/pose/orientation: the orientation [x, y, z, w] is not a unit";
+    QTest::newRow("goal unknown block") << "\"block\": \"red\""
+                                        << "\"block\": \"purple\""
+                                        << "/tasks/0/goal/0/block: unknown block 'purple'";
+    QTest::newRow("goal two on one") << "\"block\": \"blue\",\n          \"on\": \"green\""
+                                     << "\"block\": \"blue\",\n          \"on\": \"red\""
+                                     << "/tasks/0/goal: the goal puts two blocks directly on 'red'";
+    QTest::newRow("unknown domain") << "\"domain\": \"stack\""
+                                    << "\"domain\": \"tower\""
+                                    << "/tasks/0/domain: unknown domain 'tower'";
+    QTest::newRow("spaces in a name") << "\"id\": \"green\""
+                                      << "\"id\": \"green block\""
+                                      << "/objects/1/id: 'green block' is not a usable name";
+    QTest::newRow("duplicate name") << "\"id\": \"t2\""
+                                    << "\"id\": \"t1\""
+                                    << "/sections/1/id: the name 't1' is used twice";
+  }
+
+  void badScenesNameTheFileAndThePath() {
+    QFETCH(QString, from);
+    QFETCH(QString, to);
+    QFETCH(QString, expected);
+    const std::string text =
+        edited(read_file(resource_path("scenes/stack.scene.json")), from.toStdString(), to.toStdString());
+    const SceneLoad l = parse_scene(text, "stack.scene.json");
+    QVERIFY(!l.ok());
+    QVERIFY2(l.error.find(expected.toStdString()) != std::string::npos, l.error.c_str());
+    QVERIFY2(l.error.rfind("stack.scene.json: ", 0) == 0, l.error.c_str());
+  }
+
+  void missingFileIsOneLine() {
+    const SceneLoad l = load_scene("/nonexistent/x.scene.json");
+    QVERIFY(!l.ok());
+    QCOMPARE(l.error, std::string("/nonexistent/x.scene.json: cannot open the scene file"));
+  }
+
+  void atomsRoundTrip() {
+    for (const char* name : {"pickplace", "stack", "rearrange"}) {
+      const Scene s = load(name);
+      const AtomsToWorld back = from_atoms(s.world, to_atoms(s.world));
+      QVERIFY(back.ok());
+      QCOMPARE(*back.world, s.world);
+    }
+    for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+      for (TaskKind kind : {TaskKind::PickPlace, TaskKind::Stack, TaskKind::Rearrange}) {
+        const World w = generate_scenario(kind, seed).scene.world;
+        const AtomsToWorld back = from_atoms(w, to_atoms(w));
+        QVERIFY(back.ok());
+        QCOMPARE(*back.world, w);
+      }
+    }
+    // A held block: (holding x), no (arm-empty), no (clear x), and what it stood on is clear.
+    World w = load("stack").world;
+    w.block("blue")->on = Support::held("left");
+    const auto atoms = strings(to_atoms(w));
+    QVERIFY(atoms.count("(holding blue)") == 1 && atoms.count("(arm-empty)") == 0);
+    QVERIFY(atoms.count("(clear red)") == 1 && atoms.count("(clear blue)") == 0);
+    const AtomsToWorld back = from_atoms(w, to_atoms(w));
+    QVERIFY(back.ok());
+    QCOMPARE(back.world->block("blue")->on, Support::held(""));  // the domain does not say which arm
+  }
+
+  void stackSceneAtoms() {
+    QCOMPARE(strings(to_atoms(load("stack").world)),
+             (std::set<std::string>{"(arm-empty)", "(on-table green t2)", "(on red green)", "(on blue red)",
+                                    "(clear blue)", "(clear-table t1)", "(clear-table t3)", "(clear-table t4)",
+                                    "(clear-table t5)", "(clear-table t6)", "(clear-table basket)"}));
+  }
+
+  void inconsistentAtomsAreReported_data() {
+    QTest::addColumn<QString>("atoms");
+    QTest::addColumn<QString>("code");
+    QTest::addColumn<QString>("message");
+    // Each case edits the consistent pickplace state: red t4, green t5, blue t6.
+    const QString free = "(clear-table t1) (clear-table t2) (clear-table t3) (clear-table basket) ";
+    const QString ok =
+        "(arm-empty) (on-table red t4) (on-table green t5) (on-table blue t6) (clear red) (clear green) (clear blue) " +
+        free;
+    QTest::newRow("two places") << ok + "(on red green)"
+                                << "world.two-places"
+                                << "block 'red' is in 2 places at once: (on-table red t4), (on red green)";
+    QTest::newRow("nowhere") << "(arm-empty) (on-table red t4) (on-table green t5) (clear red) (clear green) (clear "
+                                "blue) (clear-table t6) " +
+                                    free
+                             << "world.no-place"
+                             << "block 'blue' is nowhere";
+    QTest::newRow("clear but covered") << "(arm-empty) (on-table red t4) (on-table green t5) (on blue green) (clear "
+                                          "red) (clear green) (clear blue) (clear-table t6) " +
+                                              free
+                                       << "world.clear"
+                                       << "(clear green) is stated, but 'blue' stands on it";
+    QTest::newRow("clear missing")
+        << "(arm-empty) (on-table red t4) (on-table green t5) (on-table blue t6) (clear red) (clear green) " + free
+        << "world.clear"
+        << "(clear blue) is missing";
+    QTest::newRow("clear-table but occupied") << ok + "(clear-table t6)"
+                                              << "world.clear-table"
+                                              << "(clear-table t6) is stated, but 'blue' stands on it";
+    QTest::newRow("clear-table missing")
+        << "(arm-empty) (on-table red t4) (on-table green t5) (on-table blue t6) (clear red) (clear green) (clear "
+           "blue) (clear-table t1) (clear-table t2) (clear-table basket)"
+        << "world.clear-table"
+        << "(clear-table t3) is missing";
+    QTest::newRow("two bases") << "(arm-empty) (on-table red t4) (on-table green t4) (on-table blue t6) (clear red) "
+                                  "(clear green) (clear blue) (clear-table t5) " +
+                                      free
+                               << "world.two-bases"
+                               << "two blocks stand directly on 't4'";
+    QTest::newRow("two on a block") << "(arm-empty) (on-table red t4) (on green red) (on blue red) (clear green) "
+                                       "(clear blue) (clear-table t5) (clear-table t6) " +
+                                           free
+                                    << "world.two-on-block"
+                                    << "two blocks stand directly on 'red'";
+    QTest::newRow("cycle") << "(arm-empty) (on red green) (on green red) (on-table blue t6) (clear blue) (clear-table "
+                              "t4) (clear-table t5) " +
+                                  free
+                           << "world.cycle"
+                           << "stand on each other in a ring";
+    QTest::newRow("empty and holding") << "(arm-empty) (on-table red t4) (on-table green t5) (holding blue) (clear "
+                                          "red) (clear green) (clear-table t6) " +
+                                              free
+                                       << "world.arm"
+                                       << "(arm-empty) is stated, but a block is held";
+    QTest::newRow("neither")
+        << "(on-table red t4) (on-table green t5) (on-table blue t6) (clear red) (clear green) (clear blue) " + free
+        << "world.arm"
+        << "(arm-empty) is missing";
+    QTest::newRow("two held")
+        << "(on-table red t4) (holding green) (holding blue) (clear red) (clear-table t5) (clear-table t6) " + free
+        << "world.arm"
+        << "two blocks are held";
+    QTest::newRow("unknown block") << ok + "(clear purple)"
+                                   << "world.unknown-object"
+                                   << "(clear purple): 'purple' is not a block of the scene";
+    QTest::newRow("section as block") << ok + "(on red t1)"
+                                      << "world.unknown-object"
+                                      << "'t1' is not a block";
+    QTest::newRow("unknown predicate") << ok + "(ontable red t4)"
+                                       << "world.unknown-predicate"
+                                       << "'ontable' is not a blocksworld predicate";
+    QTest::newRow("arity") << ok + "(on-table red)"
+                           << "world.arity"
+                           << "'on-table' takes 2 arguments";
+  }
+
+  void inconsistentAtomsAreReported() {
+    QFETCH(QString, atoms);
+    QFETCH(QString, code);
+    QFETCH(QString, message);
+    const AtomsToWorld r = from_atoms(load("pickplace").world, parse_atoms(atoms.toStdString()));
+    QVERIFY(!r.ok());
+    bool found = false;
+    std::string all;
+    for (const Issue& i : r.issues) {
+      all += i.code + ": " + i.message + "\n";
+      found = found || (i.code == code.toStdString() && i.message.find(message.toStdString()) != std::string::npos);
+    }
+    QVERIFY2(found, all.c_str());
+  }
+
+  void diffNamesMissingAndExtraAtoms() {
+    const World w = load("stack").world;
+    World swapped = w;
+    swapped.block("red")->on = Support::block("blue");
+    swapped.block("blue")->on = Support::block("green");
+    const AtomDiff d = diff_atoms(to_atoms(w), to_atoms(swapped));
+    QCOMPARE(d.missing, (std::vector<std::string>{"(clear blue)", "(on blue red)", "(on red green)"}));
+    QCOMPARE(d.extra, (std::vector<std::string>{"(clear red)", "(on blue green)", "(on red blue)"}));
+    QVERIFY(diff_atoms(to_atoms(w), to_atoms(w)).empty());
+  }
+
+  void worldInvariants() {
+    World w = load("stack").world;
+    w.blocks.push_back(Block{"t3", "black", "", kBlockSize, Support::table("t1")});
+    w.blocks.push_back(Block{"grey", "grey", "", kBlockSize, Support::table("t9")});
+    w.blocks.push_back(Block{"white", "white", "", kBlockSize, Support::held("middle")});
+    std::set<std::string> codes;
+    for (const Issue& i : check_world(w)) codes.insert(i.code);
+    QCOMPARE(codes, (std::set<std::string>{"world.duplicate-id", "world.unknown-object"}));
+  }
+
+  void goals() {
+    const Scene s = load("stack");
+    const StructuredGoal& g = s.tasks.front().goal;
+    QCOMPARE(pddl::to_pddl(goal_condition(g)), std::string("(and (on-table red t6) (on green red) (on blue green))"));
+    StructuredGoal one{{GoalPlacement{"blue", Support::table("basket")}}};
+    QCOMPARE(pddl::to_pddl(goal_condition(one)), std::string("(on-table blue basket)"));
+    StructuredGoal bad{{GoalPlacement{"red", Support::block("green")}, GoalPlacement{"green", Support::block("red")},
+                        GoalPlacement{"blue", Support::block("blue")}, GoalPlacement{"red", Support::table("t1")},
+                        GoalPlacement{"pink", Support::table("t1")}}};
+    std::set<std::string> codes;
+    for (const Issue& i : check_goal(s.world, bad)) codes.insert(i.code);
+    QCOMPARE(codes, (std::set<std::string>{"world.cycle", "world.two-places", "world.unknown-object"}));
+  }
+
+  void phrasingsReadLikeAnOperator() {
+    const Scene s = load("stack");
+    const std::vector<std::string> p = phrase_goal(s.world, TaskKind::Stack, s.tasks.front().goal);
+    QCOMPARE(p.front(),
+             std::string("stack red at the bottom, green in the middle, blue on top, on the front right section"));
+    QVERIFY(std::find(p.begin(), p.end(), "put blue on green on red on t6") != p.end());
+    const Scene r = load("rearrange");
+    const std::vector<std::string> a = phrase_goal(r.world, TaskKind::Rearrange, r.task("alphabetical")->goal);
+    QCOMPARE(a.front(), std::string("put X, Y, Z in alphabetical order from left to right"));
+    QVERIFY(std::find(a.begin(), a.end(), "put X on blue, Y on red and Z on green") != a.end());
+    const Scene pp = load("pickplace");
+    QCOMPARE(phrase_goal(pp.world, TaskKind::PickPlace, pp.tasks.front().goal).front(),
+             std::string("put the blue block in the basket"));
+  }
+
+  void generatorIsDeterministicBySeed() {
+    for (TaskKind kind : {TaskKind::PickPlace, TaskKind::Stack, TaskKind::Rearrange}) {
+      std::set<std::string> distinct;
+      for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+        const Scenario a = generate_scenario(kind, seed);
+        const Scenario b = generate_scenario(kind, seed);
+        QCOMPARE(a.scene, b.scene);
+        QCOMPARE(a.problem_pddl, b.problem_pddl);
+        distinct.insert(pddl::to_pddl(goal_condition(a.task().goal)) + write_scene(a.scene));
+      }
+      QVERIFY2(distinct.size() >= 10, std::string(to_string(kind)).c_str());
+    }
+    // Pinned: seeds name benchmark sets, so a change to the generator must show up here.
+    QCOMPARE(generate_scenario(TaskKind::Stack, 7).task().phrasings.front(),
+             std::string("stack yellow at the bottom, red in the middle, blue on top, on the front centre section"));
+  }
+
+  void generatedProblemsCheckCleanAndSolve() {
+    planner::SearchOptions options;
+    options.limits.time_seconds = 120;  // a hang guard only
+    for (TaskKind kind : {TaskKind::PickPlace, TaskKind::Stack, TaskKind::Rearrange}) {
+      for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+        const Scenario s = generate_scenario(kind, seed);
+        const std::string row = s.scene.name;
+        QVERIFY2(check_world(s.scene.world).empty(), row.c_str());
+        QVERIFY2(check_goal(s.scene.world, s.task().goal).empty(), row.c_str());
+        QVERIFY2(s.task().phrasings.size() >= 3, row.c_str());
+        QCOMPARE(std::set<std::string>(s.task().phrasings.begin(), s.task().phrasings.end()).size(),
+                 s.task().phrasings.size());
+        const pddl::SourceText d{"blocksworld.pddl", domain_text()};
+        const pddl::SourceText p{row + ".pddl", s.problem_pddl};
+        const pddl::Analysis a = pddl::analyze(d, &p);
+        QVERIFY2(a.ok() && a.problem, (row + "\n" + test::dump(a.diagnostics) + s.problem_pddl).c_str());
+        QCOMPARE(strings(condition_atoms(a.problem->goal)), strings(s.expected_goal));
+        const planner::PlanResult r = planner::plan(*a.domain, *a.problem, options);
+        QVERIFY2(r.search.status == planner::SearchStatus::Solved, (row + ": " + r.search.explanation).c_str());
+        QVERIFY(!r.search.plan.empty());
+        const test::Loaded loaded{*a.domain, *a.problem};
+        QVERIFY2(test::validated_cost(loaded, r.search.plan).has_value(), row.c_str());
+        // The scenario's task kinds stay what they say.
+        if (kind == TaskKind::PickPlace) QCOMPARE(s.task().goal.placements.front().on, Support::table("basket"));
+        if (kind == TaskKind::Stack) QCOMPARE(s.task().goal.placements.size(), s.scene.world.blocks.size());
+        if (kind == TaskKind::Rearrange) QCOMPARE(s.scene.world.blocks.size(), std::size_t{6});
+      }
+    }
+  }
+};
+
+QTEST_APPLESS_MAIN(TestWorld)
+#include "tst_world.moc"
