@@ -6,6 +6,7 @@ add_executable(nesyplan
   cli/bench_command.cpp
   cli/bench_planner.cpp
   cli/llm_command.cpp
+  cli/script_command.cpp
 )
 target_link_libraries(nesyplan PRIVATE nesyplan_core CLI11::CLI11 fmt::fmt)
 nesy_set_warnings(nesyplan)

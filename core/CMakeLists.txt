@@ -59,6 +59,23 @@ add_library(nesyplan_core STATIC
   planner/state_packer.cpp
   planner/state_registry.cpp
   pddl/synthetic_problem.cpp
+  script/arity.cpp
+  script/builtins.cpp
+  script/effect_check.cpp
+  script/error.cpp
+  script/interpreter.cpp
+  script/lexer.cpp
+  script/object_label.cpp
+  script/parser.cpp
+  script/plan_state.cpp
+  script/program.cpp
+  script/range.cpp
+  script/recording_backend.cpp
+  script/rw_api.cpp
+  script/static_check.cpp
+  script/symbolic_backend.cpp
+  script/translator.cpp
+  script/value.cpp
   world/atoms.cpp
   world/cell.cpp
   world/goal.cpp

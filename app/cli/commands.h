@@ -20,5 +20,6 @@ Command add_validate_command(CLI::App& app);
 Command add_plan_command(CLI::App& app);
 Command add_bench_command(CLI::App& app);
 Command add_llm_command(CLI::App& app);
+Command add_script_command(CLI::App& app);
 
 }  // namespace nesy::cli

@@ -17,6 +17,8 @@
 #include "llm/http_backend.h"
 #include "llm/replay_backend.h"
 #include "llm/simulated_backend.h"
+#include "llm/simulation_context.h"
+#include "world/scene_file.h"
 
 namespace nesy::cli {
 namespace {
@@ -36,6 +38,11 @@ struct LlmOptions {
   bool json_mode = false;
   bool json = false;
   std::string prompt;
+  // The simulator's ground truth: what the pipeline would hand it beside the prompt.
+  std::string scene;
+  std::string purpose = "describe";
+  std::string goal;
+  std::uint64_t seed = 1;
 };
 
 // Every failure is one line on stderr and exit 1 (2 is CLI11's, for usage).
@@ -106,10 +113,22 @@ int run_llm(LlmOptions o) {
       model = models[0];
     backend = std::make_shared<llm::ReplayBackend>(*read.cassette, model, path);
   } else if (o.backend == "sim") {
-    // The simulator answers the pipeline's prompts from a scene's ground truth, which a bare
-    // prompt does not carry; it says so itself (use `nesyplan run --llm sim` for a session).
-    backend = std::make_shared<llm::SimulatedBackend>();
+    // The simulator answers the pipeline's prompts from a scene's ground truth, never from
+    // the prompt: without --scene it has nothing to answer from, and says so itself.
+    llm::SimulatedConfig config;
+    config.seed = o.seed;
+    backend = std::make_shared<llm::SimulatedBackend>(config);
     model = llm::kSimulatedModel;
+    if (!o.scene.empty()) {
+      world::SceneLoad load = world::load_scene(o.scene);
+      if (!load.ok()) return fail(load.error);
+      auto context = std::make_shared<llm::SimulationContext>();
+      context->world = load.scene->world;
+      context->tasks = load.scene->tasks;
+      context->goal_text = o.goal;
+      request.simulation = std::move(context);
+      request.purpose = o.purpose;
+    }
   } else {
     return fail(fmt::format("unknown backend '{}' (http, replay:FILE or sim)", o.backend));
   }
@@ -188,6 +207,12 @@ Command add_llm_command(CLI::App& app) {
       ->check(CLI::Range(0.0, 2.0));
   sub->add_flag("--json-mode", o->json_mode, "ask for a JSON object (response_format json_object)");
   sub->add_flag("--json", o->json, "print the reply or the error as one JSON object");
+  sub->add_option("--scene", o->scene, "sim: the scene file whose ground truth the simulator answers from");
+  sub->add_option("--purpose", o->purpose, "sim with --scene: the pipeline stage to answer (describe, formulate)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"describe", "formulate"}));
+  sub->add_option("--goal", o->goal, "sim, formulate: the operator's goal, one of the scene's phrasings");
+  sub->add_option("--seed", o->seed, "sim: the seed of its fault injection")->capture_default_str();
   sub->footer(
       "The API key is read from the environment variable named by --api-key-env, never from the\n"
       "command line. Exit status: 0 reply printed, 1 LLM or input error, 2 usage.");

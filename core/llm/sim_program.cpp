@@ -5,6 +5,8 @@
 #include <limits>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "pddl/writer.h"
 
 namespace nesy::llm {
@@ -42,18 +44,29 @@ std::string quoted(const std::string& s) {
   return "\"" + s + "\"";
 }
 
+// How the model names a block to the detector, as the translation prompt shows it.
+std::string label_of(const world::Block& b) {
+  if (!b.letter.empty()) return "block " + b.letter;
+  return b.colour.empty() ? b.id : b.colour + " block";
+}
+
+// Metres, to the millimetre, as a model writes them ("0.05", "0.1").
+std::string metres(double v) {
+  return fmt::format("{:g}", std::round(v * 1000.0) / 1000.0);
+}
+
 struct Line {
   std::string text;
-  std::string primitive;  // the rw primitive the line calls, "" for comments
+  std::string primitive;  // the rw primitive the line calls, "" for other lines
 };
 
 // Misspells the primitive of one random call line, as models do: rw.pick_up, rw.get_grasp_pos.
 bool misspell_one_call(std::vector<Line>& lines, world::SeededRandom& random) {
   static const std::vector<std::pair<std::string, std::vector<std::string>>> misspellings = {
-      {"pick", {"pick_up", "pickup", "grasp"}},
-      {"place", {"put", "place_at", "putdown"}},
+      {"detect_object", {"detect", "detect_objects", "find_object"}},
       {"get_grasp_pose", {"get_grasp_pos", "grasp_pose", "get_pick_pose"}},
-      {"get_place_pose", {"get_place_pos", "get_placement_pose", "place_pose_of"}}};
+      {"pick_up_object", {"pick_up", "pickup_object", "pick_object"}},
+      {"place_object", {"place", "put_object", "place_obj"}}};
   std::vector<std::size_t> calls;
   for (std::size_t i = 0; i < lines.size(); ++i) {
     if (!lines[i].primitive.empty()) calls.push_back(i);
@@ -67,6 +80,25 @@ bool misspell_one_call(std::vector<Line>& lines, world::SeededRandom& random) {
     return true;
   }
   return false;
+}
+
+// The section (or basket) a block put on `target` ends up above, and how far above the
+// section's pose its centre will be.
+struct PlaceTarget {
+  std::string table_object;
+  double raise = 0;
+};
+std::optional<PlaceTarget> place_target(const world::World& w, const world::Block& moving, const std::string& target) {
+  std::string table = target;
+  for (std::size_t guard = 0; !w.cell.is_table_object(table); ++guard) {
+    const world::Block* below = w.block(table);
+    if (below == nullptr || guard > w.blocks.size()) return std::nullopt;
+    table = below->on.id;
+  }
+  double height = 0;  // the blocks already standing there
+  for (const std::string& id : w.tower(table)) height += w.block(id)->size;
+  // A section's pose is a 5 cm block's centre standing on it.
+  return PlaceTarget{table, height + moving.size / 2 - world::kBlockSize / 2};
 }
 
 }  // namespace
@@ -85,16 +117,19 @@ SimulatedProgram simulated_program(const world::World& world, const pddl::Plan& 
       return {std::nullopt, "step " + pddl::to_pddl(step) + ": '" + a + "' takes two arguments"};
     }
     lines.push_back({"# " + pddl::to_pddl(step), ""});
+    const std::string& block = step.args.at(0);
+    world::Block* b = w.block(block);
+    if (b == nullptr) return {std::nullopt, "step " + pddl::to_pddl(step) + ": there is no block '" + block + "'"};
     if (a == "pickup" || a == "unstack") {
-      const std::string& block = step.args[0];
-      world::Block* b = w.block(block);
-      if (b == nullptr) return {std::nullopt, "step " + pddl::to_pddl(step) + ": there is no block '" + block + "'"};
       const bool placed_next = index + 1 < plan.steps.size() && plan.steps[index + 1].args.size() == 2 &&
                                (plan.steps[index + 1].action == "putdown" || plan.steps[index + 1].action == "stack");
       holding_arm =
           choose_arm(w, block, placed_next ? target_position(w, plan.steps[index + 1].args[1]) : std::nullopt);
-      Line grasp{"grasp_pose = rw.get_grasp_pose(" + quoted(block) + ")", "get_grasp_pose"};
-      Line pick{"rw.pick(" + quoted(holding_arm) + ", grasp_pose)", "pick"};
+      const std::string label = quoted(label_of(*b));
+      Line detect{"bbox = rw.detect_object(" + label + ")", "detect_object"};
+      Line grasp{"grasp_pose = rw.get_grasp_pose(" + label + ", bbox)", "get_grasp_pose"};
+      Line pick{"rw.pick_up_object(grasp_pose, arm=" + quoted(holding_arm) + ")", "pick_up_object"};
+      lines.push_back(detect);
       if (first_pick && fault == FaultKind::PoseBeforeGrasp) {
         // The pose is used one line before it is computed: a NameError in the sandbox.
         lines.push_back(pick);
@@ -107,13 +142,13 @@ SimulatedProgram simulated_program(const world::World& world, const pddl::Plan& 
       first_pick = false;
       b->on = world::Support::held(holding_arm);
     } else if (a == "putdown" || a == "stack") {
-      const std::string& block = step.args[0];
       const std::string& target = step.args[1];
-      world::Block* b = w.block(block);
-      if (b == nullptr) return {std::nullopt, "step " + pddl::to_pddl(step) + ": there is no block '" + block + "'"};
+      const auto where = place_target(w, *b, target);
+      if (!where) return {std::nullopt, "step " + pddl::to_pddl(step) + ": '" + target + "' stands on no section"};
       const std::string arm = holding_arm.empty() ? choose_arm(w, block, target_position(w, target)) : holding_arm;
-      lines.push_back({"place_pose = rw.get_place_pose(" + quoted(target) + ")", "get_place_pose"});
-      lines.push_back({"rw.place(" + quoted(arm) + ", place_pose)", "place"});
+      lines.push_back({"place_pose = " + where->table_object + ".copy()", ""});
+      if (std::abs(where->raise) > 1e-9) lines.push_back({"place_pose[2] += " + metres(where->raise), ""});
+      lines.push_back({"rw.place_object(place_pose, arm=" + quoted(arm) + ")", "place_object"});
       b->on = a == "stack" ? world::Support::block(target) : world::Support::table(target);
       holding_arm.clear();
     } else {

@@ -35,3 +35,10 @@ if(NESY_FUZZ_REGRESSIONS)
   add_test(NAME fuzz_pddl_regressions COMMAND fuzz_pddl ${NESY_FUZZ_REGRESSIONS})
   set_tests_properties(fuzz_pddl_regressions PROPERTIES LABELS fuzz)
 endif()
+
+# The robot-program sandbox (issue 5): lexer, parser, static check, interpreter + rw API.
+add_executable(fuzz_script fuzz_script.cpp)
+target_link_libraries(fuzz_script PRIVATE nesyplan_core)
+target_compile_options(fuzz_script PRIVATE -fsanitize=fuzzer ${NESY_FUZZ_SANITIZERS})
+target_link_options(fuzz_script PRIVATE -fsanitize=fuzzer -fsanitize=address,undefined)
+nesy_set_warnings(fuzz_script)

@@ -163,6 +163,28 @@ class TestLlmCli : public QObject {
     QCOMPARE(line_count(sim.err), std::size_t{1});
     QVERIFY2(contains(sim.err, "simulated backend"), sim.err.c_str());
   }
+
+  // With a scene, the simulator answers a stage from its ground truth, marked simulated.
+  void simulatorAnswersFromAScene() {
+    const std::string scene = std::string(NESY_RESOURCE_DIR) + "/scenes/stack.scene.json";
+    const auto describe = run_process({cli_path(), "llm", "--llm", "sim", "--scene", scene, "What is on the table?"});
+    QCOMPARE(describe.exit_code, 0);
+    QVERIFY2(contains(describe.out, "The red block is on the green block.") && contains(describe.out, "(simulated)"),
+             describe.out.c_str());
+    const auto formulate = run_process({cli_path(), "llm", "--llm", "sim", "--scene", scene, "--purpose", "formulate",
+                                        "--goal", "put blue on green on red on t6", "--json", "Write the problem"});
+    QCOMPARE(formulate.exit_code, 0);
+    QVERIFY2(contains(formulate.out, "(on-table red t6)") && contains(formulate.out, "\"simulated\":true"),
+             formulate.out.c_str());
+    // A goal that is none of the scene's phrasings is refused plainly, listing them.
+    const auto unknown = run_process({cli_path(), "llm", "--llm", "sim", "--scene", scene, "--purpose", "formulate",
+                                      "--goal", "make a pyramid", "x"});
+    QVERIFY2(contains(unknown.out, "understands only the goal phrasings") && contains(unknown.out, "reverse the tower"),
+             unknown.out.c_str());
+    const auto missing = run_process({cli_path(), "llm", "--llm", "sim", "--scene", "/nonexistent.scene.json", "x"});
+    QCOMPARE(missing.exit_code, 1);
+    QCOMPARE(line_count(missing.err), std::size_t{1});
+  }
 };
 
 QTEST_GUILESS_MAIN(TestLlmCli)

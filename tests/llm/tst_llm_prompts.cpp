@@ -74,8 +74,8 @@ class TestLlmPrompts : public QObject {
                       "semantic,\nthen return the corrected problem.") != std::string::npos);
     QVERIFY(text("describe").find("What objects are on the table?") != std::string::npos);
     // The primitive API lives in the translation template, once.
-    for (const char* primitive :
-         {"rw.get_grasp_pose(block)", "rw.get_place_pose(target)", "rw.pick(arm, pose)", "rw.place(arm, pose)"}) {
+    for (const char* primitive : {"rw.detect_object(label)", "rw.get_grasp_pose(label, bbox)",
+                                  "rw.pick_up_object(pose)", "rw.place_object(pose)"}) {
       QVERIFY2(text("translate").find(primitive) != std::string::npos, primitive);
       QVERIFY2(text("fix-program").find(primitive) == std::string::npos, primitive);
     }

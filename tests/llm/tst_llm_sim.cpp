@@ -18,6 +18,8 @@
 #include "pddl/analysis.h"
 #include "pddl/parse.h"
 #include "pddl/writer.h"
+#include "script/effect_check.h"
+#include "script/program.h"
 #include "support/planner_test_helpers.h"
 #include "world/atoms.h"
 #include "world/problem.h"
@@ -99,66 +101,28 @@ std::vector<pddl::Atom> goal_atoms_of(const pddl::Condition& c) {
   return out;
 }
 
-// A structural reading of a program (the sandbox is a later issue): every line a comment,
-// `NAME = rw.get_grasp_pose("B")`, `NAME = rw.get_place_pose("T")`, `rw.pick("ARM", NAME)`
-// or `rw.place("ARM", NAME)`, names assigned before use, each pick followed by a place
-// with the same arm. Returns the moves (block, target), or the first error.
-struct ProgramReading {
-  std::vector<std::pair<std::string, std::string>> moves;
-  std::string error;
+// A program run for real: the sandbox (core/script) executes it against the symbolic
+// tracker from the scene's world, and the effect check compares where it leaves each
+// block with the plan's final state. "" when it runs and matches; else the first error.
+struct ProgramRun {
+  std::string error;  // "" when it runs and matches; else the first error's text
+  std::string code;   // its failure code (code.name, code.primitive, ...)
 };
-
-ProgramReading read_program(const std::string& text, const std::set<std::string>& arms) {
-  static const std::regex assign(R"re(^(\w+) = rw\.(\w+)\("([\w-]+)"\)$)re");
-  static const std::regex call(R"re(^rw\.(\w+)\("(\w+)", (\w+)\)$)re");
-  ProgramReading out;
-  std::map<std::string, std::pair<std::string, std::string>> vars;  // name → (primitive, argument)
-  std::map<std::string, std::string> holding;                       // arm → block
-  std::istringstream in(text);
-  std::string line;
-  int number = 0;
-  const auto fail = [&](const std::string& m) {
-    out.error = "line " + std::to_string(number) + ": " + m;
-    return out;
-  };
-  while (std::getline(in, line)) {
-    ++number;
-    std::smatch m;
-    if (line.empty() || line[0] == '#' || line.rfind("print(", 0) == 0) continue;
-    if (std::regex_match(line, m, assign)) {
-      if (m[2] != "get_grasp_pose" && m[2] != "get_place_pose") return fail("unknown primitive rw." + m[2].str());
-      vars[m[1]] = {m[2], m[3]};
-    } else if (std::regex_match(line, m, call)) {
-      const std::string primitive = m[1], arm = m[2], var = m[3];
-      if (primitive != "pick" && primitive != "place") return fail("unknown primitive rw." + primitive);
-      if (arms.count(arm) == 0) return fail("unknown arm '" + arm + "'");
-      const auto v = vars.find(var);
-      if (v == vars.end()) return fail("'" + var + "' is used before it is assigned");
-      if (primitive == "pick") {
-        if (v->second.first != "get_grasp_pose") return fail("rw.pick needs a grasp pose");
-        if (holding.count(arm) != 0) return fail("arm " + arm + " already holds a block");
-        holding[arm] = v->second.second;
-      } else {
-        if (v->second.first != "get_place_pose") return fail("rw.place needs a place pose");
-        if (holding.count(arm) == 0) return fail("arm " + arm + " holds nothing");
-        out.moves.emplace_back(holding[arm], v->second.second);
-        holding.erase(arm);
-      }
-    } else {
-      return fail("not a primitive call: " + line);
-    }
+ProgramRun run(const std::string& program, const world::World& world, const pddl::Plan& plan) {
+  pddl::Diagnostics d;
+  const auto domain = pddl::parse_domain(domain_text(), "blocksworld.pddl", d);
+  if (!domain) qFatal("domain does not parse");
+  for (const script::ScriptError& e : script::check_robot_program(program, world.cell)) {
+    return {e.headline(), e.failure_code()};
   }
-  if (!holding.empty()) return fail("a block is still held at the end");
-  return out;
+  const script::EffectCheck check = script::check_effect(program, world, *domain, plan);
+  if (check.error) return {check.error->headline(), check.error->failure_code()};
+  if (!check.plan_error.empty()) return {check.plan_error, "plan"};
+  if (!check.ok()) return {check.mismatch_text(), script::kEffectMismatchCode};
+  return {};
 }
-
-// The (block, target) moves a plan makes.
-std::vector<std::pair<std::string, std::string>> plan_moves(const pddl::Plan& plan) {
-  std::vector<std::pair<std::string, std::string>> out;
-  for (const pddl::PlanStep& s : plan.steps) {
-    if (s.action == "putdown" || s.action == "stack") out.emplace_back(s.args[0], s.args[1]);
-  }
-  return out;
+std::string run_program(const std::string& program, const world::World& world, const pddl::Plan& plan) {
+  return run(program, world, plan).error;
 }
 
 pddl::Plan to_plan(const std::vector<std::string>& steps) {
@@ -168,12 +132,6 @@ pddl::Plan to_plan(const std::vector<std::string>& steps) {
   auto plan = pddl::parse_plan(text, "plan", d);
   if (!plan) qFatal("bad plan");
   return *plan;
-}
-
-std::set<std::string> arm_ids(const world::World& w) {
-  std::set<std::string> out;
-  for (const world::Arm& a : w.cell.arms) out.insert(a.id);
-  return out;
 }
 
 // |observed - n p| within 4 standard deviations of the binomial (plus one for p near 0).
@@ -312,9 +270,8 @@ class TestLlmSim : public QObject {
           QCOMPARE(t.injected_fault, std::string());
           const ExtractResult program = extract(t.text, Artifact::Program);
           QVERIFY2(program.ok(), t.text.c_str());
-          const ProgramReading reading = read_program(program.block->text, arm_ids(scene.world));
-          QVERIFY2(reading.error.empty(), (reading.error + "\n" + program.block->text).c_str());
-          QCOMPARE(reading.moves, plan_moves(c->plan));
+          const std::string error = run_program(program.block->text, scene.world, c->plan);
+          QVERIFY2(error.empty(), (error + "\n" + program.block->text).c_str());
           ++answers;
         }
       }
@@ -331,7 +288,7 @@ class TestLlmSim : public QObject {
                        "(pickup green t5)", "(putdown green t3)"});
     const std::string program = extract(ask(sim, request("translate", c)).text, Artifact::Program).block->text;
     std::vector<std::string> arms;
-    static const std::regex pick(R"re(rw\.pick\("(\w+)")re");
+    static const std::regex pick(R"re(rw\.pick_up_object\(grasp_pose, arm="(\w+)"\))re");
     for (auto it = std::sregex_iterator(program.begin(), program.end(), pick); it != std::sregex_iterator(); ++it)
       arms.push_back((*it)[1]);
     QCOMPARE(arms, (std::vector<std::string>{"right", "left", "right"}));
@@ -352,10 +309,11 @@ class TestLlmSim : public QObject {
                                       << "init differs";
     QTest::newRow("goal-order") << "goal-order"
                                 << "goal differs";
+    // What the sandbox's static check says, as the LLM will read it.
     QTest::newRow("pose-before-grasp") << "pose-before-grasp"
-                                       << "'grasp_pose' is used before it is assigned";
+                                       << "NameError: name 'grasp_pose' is";
     QTest::newRow("misspelled-primitive") << "misspelled-primitive"
-                                          << "unknown primitive";
+                                          << "AttributeError: module 'rw' has no attribute";
   }
 
   void eachFaultIsReallyInTheText() {
@@ -377,10 +335,9 @@ class TestLlmSim : public QObject {
           c->plan = to_plan(planner::plan(l.domain, l.problem, o).search.plan);
           const Response a = ask(sim, request("translate", c));
           QCOMPARE(a.injected_fault, kind.toStdString());
-          const ProgramReading reading =
-              read_program(extract(a.text, Artifact::Program).block->text, arm_ids(scene.world));
-          QVERIFY2(reading.error.find(want) != std::string::npos, (row + ": " + reading.error).c_str());
-          if (k == FaultKind::PoseBeforeGrasp) QVERIFY2(reading.error.rfind("line 2:", 0) == 0, reading.error.c_str());
+          const ProgramRun r = run(extract(a.text, Artifact::Program).block->text, scene.world, c->plan);
+          QVERIFY2(r.error.find(want) != std::string::npos, (row + ": " + r.error).c_str());
+          QCOMPARE(r.code, std::string(expected_failure(k)));  // the sandbox classifies it as promised
           continue;
         }
         const Response a = ask(sim, request("formulate", c));
@@ -435,9 +392,8 @@ class TestLlmSim : public QObject {
         QCOMPARE(strings(a.problem->init), strings(world::to_atoms(scene.world)));
         QCOMPARE(strings(goal_atoms_of(a.problem->goal)), strings(world::goal_atoms(scene.tasks.front().goal)));
       } else {
-        const ProgramReading r = read_program(extract(fixed.text, Artifact::Program).block->text, arm_ids(scene.world));
-        QVERIFY2(r.error.empty(), r.error.c_str());
-        QCOMPARE(r.moves, plan_moves(plan));
+        const std::string error = run_program(extract(fixed.text, Artifact::Program).block->text, scene.world, plan);
+        QVERIFY2(error.empty(), error.c_str());
       }
     }
   }

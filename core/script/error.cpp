@@ -1,0 +1,93 @@
+#include "script/error.h"
+
+#include <fmt/format.h>
+
+namespace nesy::script {
+
+namespace {
+
+// Frames shown at either end of a long traceback; deep recursion would otherwise bury the
+// headline under hundreds of identical lines.
+constexpr std::size_t kHeadFrames = 3;
+constexpr std::size_t kTailFrames = 4;
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  return s;
+}
+
+bool is_syntax(const std::string& type) {
+  return type == "SyntaxError" || type == "IndentationError";
+}
+
+}  // namespace
+
+ScriptError::ScriptError(std::string type, std::string message, int line, std::vector<TraceFrame> traceback)
+    : std::runtime_error(type + ": " + message),
+      type_(std::move(type)),
+      message_(std::move(message)),
+      line_(line),
+      traceback_(std::move(traceback)) {}
+
+std::string ScriptError::headline() const {
+  if (line_ <= 0) return type_ + ": " + message_;
+  return fmt::format("{}: {} (line {})", type_, message_, line_);
+}
+
+std::string ScriptError::failure_code() const {
+  if (is_syntax(type_)) return "code.syntax";
+  if (from_primitive) return "code.primitive";
+  // Asking the robot for a primitive it does not have (rw.pick_up, rw.place) is a primitive
+  // failure, as DESIGN.md's taxonomy counts it, not a type error.
+  if (type_ == "AttributeError" && message_.starts_with("module 'rw' has no attribute")) return "code.primitive";
+  if (type_ == "NameError" || type_ == "UnboundLocalError") return "code.name";
+  return "code.type";
+}
+
+std::string_view source_line(std::string_view source, int line) {
+  if (line <= 0) return {};
+  std::size_t start = 0;
+  for (int i = 1; i < line; ++i) {
+    const std::size_t nl = source.find('\n', start);
+    if (nl == std::string_view::npos) return {};
+    start = nl + 1;
+  }
+  const std::size_t end = source.find('\n', start);
+  std::string_view text = source.substr(start, end == std::string_view::npos ? std::string_view::npos : end - start);
+  // A quoted line is for orientation, not a way to echo a 10 MB literal back.
+  constexpr std::size_t kMaxQuoted = 200;
+  if (text.size() > kMaxQuoted) text = text.substr(0, kMaxQuoted);
+  return text;
+}
+
+std::string format_error(const ScriptError& error, std::string_view source, std::string_view file) {
+  std::string out;
+  const auto quote = [&](int line) {
+    const std::string_view text = trim(source_line(source, line));
+    if (!text.empty()) out += fmt::format("    {}\n", text);
+  };
+  if (is_syntax(error.type())) {
+    if (error.line() > 0) {
+      out += fmt::format("  File \"{}\", line {}\n", file, error.line());
+      quote(error.line());
+    }
+  } else if (!error.traceback().empty()) {
+    out += "Traceback (most recent call last):\n";
+    const auto& frames = error.traceback();
+    const bool elide = frames.size() > kHeadFrames + kTailFrames;
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      if (elide && i == kHeadFrames) {
+        out += fmt::format("  [... {} more frames ...]\n", frames.size() - kHeadFrames - kTailFrames);
+        i = frames.size() - kTailFrames;
+      }
+      out += fmt::format("  File \"{}\", line {}, in {}\n", file, frames[i].line, frames[i].function);
+      quote(frames[i].line);
+    }
+  }
+  out += error.headline();
+  out += '\n';
+  return out;
+}
+
+}  // namespace nesy::script

@@ -1,0 +1,40 @@
+#pragma once
+
+// What the rw API drives. The simulated executor, the symbolic tracker (effect check), the
+// UR driver and the tests' recording backend implement it; the rw module (rw_api.h) turns
+// program values into these calls and their failures into the program's RuntimeError.
+
+#include <array>
+#include <stdexcept>
+#include <string>
+
+#include "world/geometry.h"
+
+namespace nesy::script {
+
+// A primitive that cannot do what it was asked ("no block at the grasp pose ..."). The
+// program sees it as `RuntimeError: <what()>` at the calling line (code.primitive).
+class PrimitiveError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// What detect_object returns: opaque to the program, passed back to get_grasp_pose.
+struct Detection {
+  std::string label;            // as the program asked: "blue block"
+  std::string object;           // the backend's id of what it found ("blue"); may be empty
+  world::Pose pose;             // where the object was when it was detected
+  std::array<double, 4> box{};  // image box x_min, y_min, x_max, y_max in pixels (0 when unknown)
+};
+
+class RobotBackend {
+ public:
+  virtual ~RobotBackend() = default;
+  // `arm` is "left", "right", or "" to let the backend choose. All throw PrimitiveError.
+  virtual Detection detect_object(const std::string& label) = 0;
+  virtual world::Pose get_grasp_pose(const std::string& label, const Detection& bbox) = 0;
+  virtual void pick_up_object(const world::Pose& pose, const std::string& arm) = 0;
+  virtual void place_object(const world::Pose& pose, const std::string& arm) = 0;
+};
+
+}  // namespace nesy::script

@@ -1,0 +1,3 @@
+def move(label, target):
+    pass
+move("red")

@@ -1,0 +1,1 @@
+pose = rw.get_grasp_pose("blue block", "blue block")

@@ -1,0 +1,1 @@
+poses = [p for p in [t1, t2]]

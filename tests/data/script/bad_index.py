@@ -1,0 +1,2 @@
+pose = t1.copy()
+pose[7] += 0.05

@@ -1,0 +1,2 @@
+targets = {"x": t4}
+p = targets["y"]

@@ -1,0 +1,3 @@
+```python
+rw.place_object(t1)
+```

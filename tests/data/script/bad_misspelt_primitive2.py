@@ -1,0 +1,1 @@
+bbox = rw.detect("blue block")

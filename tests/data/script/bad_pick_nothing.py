@@ -1,0 +1,1 @@
+rw.pick_up_object(t3)

@@ -1,0 +1,1 @@
+rw.place_object(t1)

@@ -1,0 +1,2 @@
+bbox = rw.detect_object("blue block")
+rw.pick_up_object("blue block")

@@ -1,0 +1,5 @@
+bbox = rw.detect_object("blue block")
+pose = rw.get_grasp_pose("blue block", bbox)
+rw.pick_up_object(pose)
+rw.place_object(t1)
+rw.pick_up_object(pose)

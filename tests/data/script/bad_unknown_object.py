@@ -1,0 +1,1 @@
+bbox = rw.detect_object("purple block")

@@ -1,0 +1,1 @@
+rw.move_arm_home()

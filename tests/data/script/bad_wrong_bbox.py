@@ -1,0 +1,2 @@
+bbox = rw.detect_object("blue block")
+pose = rw.get_grasp_pose("red block", bbox)

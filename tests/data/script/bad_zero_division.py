@@ -1,0 +1,2 @@
+levels = 0
+step = 0.05 / levels

@@ -1,0 +1,1 @@
+print(rw.__class__)
