@@ -224,7 +224,13 @@ class TestPlannerSearch : public QObject {
     const PlanResult r = plan(l.domain, l.problem, o);
     QCOMPARE(r.search.status, SearchStatus::Limit);
     QCOMPARE(r.search.limit, LimitKind::Memory);
-    QVERIFY(r.search.stats.peak_memory_bytes > o.limits.memory_bytes);
+    // Whichever measure crossed it first: the search's tables, or the resident set's growth
+    // (under AddressSanitizer, with its shadow memory and redzones, that one comes first).
+    const auto& s = r.search.stats;
+    QVERIFY2(
+        std::max(s.peak_memory_bytes, s.peak_resident_growth_bytes) > o.limits.memory_bytes,
+        qPrintable(
+            QString("tables %1 B, resident growth %2 B").arg(s.peak_memory_bytes).arg(s.peak_resident_growth_bytes)));
     QVERIFY(r.search.explanation.find("memory") != std::string::npos);
   }
 
