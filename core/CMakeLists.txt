@@ -65,7 +65,6 @@ add_library(nesyplan_core STATIC
   script/error.cpp
   script/interpreter.cpp
   script/lexer.cpp
-  script/object_label.cpp
   script/parser.cpp
   script/plan_state.cpp
   script/program.cpp
@@ -80,6 +79,7 @@ add_library(nesyplan_core STATIC
   world/cell.cpp
   world/goal.cpp
   world/json_reader.cpp
+  world/object_label.cpp
   world/phrasing.cpp
   world/problem.cpp
   world/scenario.cpp

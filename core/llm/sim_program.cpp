@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "pddl/writer.h"
+#include "world/object_label.h"
 
 namespace nesy::llm {
 
@@ -42,12 +43,6 @@ std::string choose_arm(const world::World& w, const std::string& block, std::opt
 
 std::string quoted(const std::string& s) {
   return "\"" + s + "\"";
-}
-
-// How the model names a block to the detector, as the translation prompt shows it.
-std::string label_of(const world::Block& b) {
-  if (!b.letter.empty()) return "block " + b.letter;
-  return b.colour.empty() ? b.id : b.colour + " block";
 }
 
 // Metres, to the millimetre, as a model writes them ("0.05", "0.1").
@@ -95,10 +90,8 @@ std::optional<PlaceTarget> place_target(const world::World& w, const world::Bloc
     if (below == nullptr || guard > w.blocks.size()) return std::nullopt;
     table = below->on.id;
   }
-  double height = 0;  // the blocks already standing there
-  for (const std::string& id : w.tower(table)) height += w.block(id)->size;
   // A section's pose is a 5 cm block's centre standing on it.
-  return PlaceTarget{table, height + moving.size / 2 - world::kBlockSize / 2};
+  return PlaceTarget{table, w.stack_height(table) + moving.size / 2 - world::kBlockSize / 2};
 }
 
 }  // namespace
@@ -125,7 +118,7 @@ SimulatedProgram simulated_program(const world::World& world, const pddl::Plan& 
                                (plan.steps[index + 1].action == "putdown" || plan.steps[index + 1].action == "stack");
       holding_arm =
           choose_arm(w, block, placed_next ? target_position(w, plan.steps[index + 1].args[1]) : std::nullopt);
-      const std::string label = quoted(label_of(*b));
+      const std::string label = quoted(world::detection_label(w, *b));
       Line detect{"bbox = rw.detect_object(" + label + ")", "detect_object"};
       Line grasp{"grasp_pose = rw.get_grasp_pose(" + label + ", bbox)", "get_grasp_pose"};
       Line pick{"rw.pick_up_object(grasp_pose, arm=" + quoted(holding_arm) + ")", "pick_up_object"};

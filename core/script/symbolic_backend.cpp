@@ -6,7 +6,7 @@
 #include <cmath>
 #include <limits>
 
-#include "script/object_label.h"
+#include "world/object_label.h"
 
 namespace nesy::script {
 
@@ -62,13 +62,12 @@ SymbolicBackend::Column SymbolicBackend::column_at(const world::Pose& pose) cons
 
 double SymbolicBackend::resting_height(const std::string& table_object) const {
   const world::Pose* place = world_.cell.place_pose(table_object);
-  double top = place->position.z - world::kBlockSize / 2;  // the floor: a 5 cm block's centre is half a block up
-  for (const std::string& id : world_.tower(table_object)) top += world_.block(id)->size;
-  return top;
+  // The floor (a 5 cm block's centre is half a block up), then the blocks already there.
+  return place->position.z - world::kBlockSize / 2 + world_.stack_height(table_object);
 }
 
 Detection SymbolicBackend::detect_object(const std::string& label) {
-  const LabelMatch m = resolve_label(world_, label);
+  const world::LabelMatch m = world::resolve_label(world_, label);
   if (!m.block) throw PrimitiveError(fmt::format("detect_object: {}", m.error));
   const world::Block* b = world_.block(*m.block);
   if (b->on.kind == world::Support::Kind::Held) {
@@ -82,7 +81,7 @@ Detection SymbolicBackend::detect_object(const std::string& label) {
 }
 
 world::Pose SymbolicBackend::get_grasp_pose(const std::string& label, const Detection& bbox) {
-  const LabelMatch m = resolve_label(world_, label);
+  const world::LabelMatch m = world::resolve_label(world_, label);
   if (!m.block) throw PrimitiveError(fmt::format("get_grasp_pose: {}", m.error));
   if (*m.block != bbox.object) {
     throw PrimitiveError(

@@ -5,8 +5,8 @@
 #include <cctype>
 #include <cmath>
 
-#include "script/object_label.h"
 #include "script/value.h"
+#include "world/object_label.h"
 
 namespace nesy::script {
 
@@ -70,7 +70,7 @@ class Writer {
     const world::Support expected = from_block ? world::Support::block(from) : world::Support::table(from);
     if (!(b->on == expected)) return fmt::format("'{}' is not on '{}'", id, from);
     if (world_.block_on(id) != nullptr) return fmt::format("'{}' is not clear", id);
-    const std::string label = quoted(detection_label(world_, *b));
+    const std::string label = quoted(world::detection_label(world_, *b));
     out_ += fmt::format("bbox = rw.detect_object({})\n", label);
     out_ += fmt::format("grasp_pose = rw.get_grasp_pose({}, bbox)\n", label);
     out_ += "rw.pick_up_object(grasp_pose)\n";
@@ -102,8 +102,7 @@ class Writer {
       return fmt::format("{} is not clear", onto);
     }
     const world::Pose* section = world_.cell.place_pose(table_object);
-    double height = 0;  // the top of the stack above the floor
-    for (const std::string& t : world_.tower(table_object)) height += world_.block(t)->size;
+    const double height = world_.stack_height(table_object);  // the top of the stack above the floor
     // The section pose is a 5 cm block's centre; this block's centre is half its own size up.
     const double raise = micrometres(height + b->size / 2 - world::kBlockSize / 2);
     if (is_identifier(table_object)) {

@@ -22,6 +22,12 @@ const Block* World::block_on(std::string_view id) const {
   return nullptr;
 }
 
+double World::stack_height(std::string_view table_object) const {
+  double height = 0;
+  for (const std::string& id : tower(table_object)) height += block(id)->size;
+  return height;
+}
+
 std::vector<std::string> World::tower(std::string_view table_object) const {
   std::vector<std::string> out;
   std::string_view below = table_object;

@@ -50,6 +50,9 @@ struct World {
   [[nodiscard]] const Block* block_on(std::string_view id) const;
   // Bottom to top, starting at the block standing on the table object.
   [[nodiscard]] std::vector<std::string> tower(std::string_view table_object) const;
+  // The height of the blocks standing on `table_object` (their sizes summed): how far
+  // above its floor the next block goes.
+  [[nodiscard]] double stack_height(std::string_view table_object) const;
   // Sections with nothing on them, in cell order (the basket is not a section).
   [[nodiscard]] std::vector<std::string> free_sections() const;
   // What a name stands for as a support: a section or the basket (Table), a block (Block),

@@ -11,17 +11,17 @@
 
 #include "world/world.h"
 
-namespace nesy::script {
+namespace nesy::world {
 
 struct LabelMatch {
   std::optional<std::string> block;  // the block's id
   std::string error;                 // why not: "no object matches 'purple block'. Did you mean: 'blue block'?"
 };
 
-[[nodiscard]] LabelMatch resolve_label(const world::World& world, std::string_view label);
+[[nodiscard]] LabelMatch resolve_label(const World& world, std::string_view label);
 
 // The label the translator writes for a block: "blue block", "block X", or the id when
 // that would be ambiguous.
-[[nodiscard]] std::string detection_label(const world::World& world, const world::Block& block);
+[[nodiscard]] std::string detection_label(const World& world, const Block& block);
 
-}  // namespace nesy::script
+}  // namespace nesy::world

@@ -1,4 +1,4 @@
-#include "script/object_label.h"
+#include "world/object_label.h"
 
 #include <fmt/format.h>
 
@@ -8,7 +8,7 @@
 
 #include "pddl/did_you_mean.h"
 
-namespace nesy::script {
+namespace nesy::world {
 
 namespace {
 
@@ -38,41 +38,41 @@ std::string core_words(std::string_view label) {
   return out;
 }
 
-std::vector<const world::Block*> matching(const world::World& w, std::string_view label) {
+std::vector<const Block*> matching(const World& w, std::string_view label) {
   const std::string want = core_words(label);
-  std::vector<const world::Block*> out;
+  std::vector<const Block*> out;
   const auto collect = [&](auto pred) {
-    for (const world::Block& b : w.blocks) {
+    for (const Block& b : w.blocks) {
       if (pred(b)) out.push_back(&b);
     }
     return !out.empty();
   };
-  if (collect([&](const world::Block& b) { return lower(b.id) == lower(label) || core_words(b.id) == want; })) {
+  if (collect([&](const Block& b) { return lower(b.id) == lower(label) || core_words(b.id) == want; })) {
     return out;
   }
-  if (collect([&](const world::Block& b) { return !b.letter.empty() && lower(b.letter) == want; })) return out;
-  if (collect([&](const world::Block& b) { return b.letter.empty() && lower(b.colour) == want; })) return out;
-  collect([&](const world::Block& b) { return lower(b.colour) == want; });
+  if (collect([&](const Block& b) { return !b.letter.empty() && lower(b.letter) == want; })) return out;
+  if (collect([&](const Block& b) { return b.letter.empty() && lower(b.colour) == want; })) return out;
+  collect([&](const Block& b) { return lower(b.colour) == want; });
   return out;
 }
 
 }  // namespace
 
-LabelMatch resolve_label(const world::World& w, std::string_view label) {
+LabelMatch resolve_label(const World& w, std::string_view label) {
   LabelMatch m;
-  const std::vector<const world::Block*> found = matching(w, label);
+  const std::vector<const Block*> found = matching(w, label);
   if (found.size() == 1) {
     m.block = found[0]->id;
     return m;
   }
   if (found.size() > 1) {
     std::string ids;
-    for (const world::Block* b : found) ids += (ids.empty() ? "'" : ", '") + b->id + "'";
+    for (const Block* b : found) ids += (ids.empty() ? "'" : ", '") + b->id + "'";
     m.error = fmt::format("the label '{}' matches several objects ({}); name one of them", label, ids);
     return m;
   }
   std::vector<std::string> labels;
-  for (const world::Block& b : w.blocks) labels.push_back(detection_label(w, b));
+  for (const Block& b : w.blocks) labels.push_back(detection_label(w, b));
   const std::vector<std::string_view> views(labels.begin(), labels.end());
   const std::string close = pddl::closest_name(label, views);
   m.error = close.empty() ? fmt::format("no object matching '{}' is on the table", label)
@@ -80,11 +80,11 @@ LabelMatch resolve_label(const world::World& w, std::string_view label) {
   return m;
 }
 
-std::string detection_label(const world::World& w, const world::Block& b) {
+std::string detection_label(const World& w, const Block& b) {
   const std::string label = b.letter.empty() ? fmt::format("{} block", b.colour) : fmt::format("block {}", b.letter);
   if (b.colour.empty() && b.letter.empty()) return b.id;
-  const std::vector<const world::Block*> found = matching(w, label);
+  const std::vector<const Block*> found = matching(w, label);
   return found.size() == 1 && found[0] == &b ? label : b.id;
 }
 
-}  // namespace nesy::script
+}  // namespace nesy::world
