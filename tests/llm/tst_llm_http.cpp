@@ -11,6 +11,7 @@
 
 #include "llm/http_backend.h"
 #include "support/http_test_server.h"
+#include "support/llm_test_helpers.h"
 
 using nesy::llm::HttpBackend;
 using nesy::llm::HttpSettings;
@@ -27,14 +28,7 @@ constexpr const char* kKeyEnv = "NESY_TEST_LLM_KEY";
 constexpr const char* kKey = "sk-test-not-a-real-key-4242";
 
 HttpSettings settings_for(const HttpTestServer& server) {
-  HttpSettings s;
-  s.base_url = server.base_url();
-  s.model = "test-model";
-  s.api_key_env = kKeyEnv;
-  s.max_retries = 3;
-  s.backoff_base_seconds = 0.005;
-  s.backoff_cap_seconds = 0.02;
-  return s;
+  return nesy::test::test_http_settings(server, kKeyEnv, 3);
 }
 
 Request ask(const std::string& text) {
