@@ -5,6 +5,7 @@ add_executable(nesyplan
   cli/plan_command.cpp
   cli/bench_command.cpp
   cli/bench_planner.cpp
+  cli/bench_ik.cpp
   cli/llm_command.cpp
   cli/script_command.cpp
 )

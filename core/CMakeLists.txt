@@ -59,6 +59,7 @@ add_library(nesyplan_core STATIC
   planner/state_packer.cpp
   planner/state_registry.cpp
   pddl/synthetic_problem.cpp
+  robot/ur_kinematics.cpp
   script/arity.cpp
   script/builtins.cpp
   script/effect_check.cpp
@@ -94,7 +95,8 @@ target_include_directories(nesyplan_core SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_include_directories(nesyplan_core SYSTEM PRIVATE ${CURL_INCLUDE_DIRS} ${OPENSSL_INCLUDE_DIR})
 target_link_libraries(nesyplan_core
   PUBLIC nlohmann_json::nlohmann_json absl::flat_hash_map absl::flat_hash_set absl::hash
-  PRIVATE Eigen3::Eigen ${OMPL_LIBRARIES} fcl assimp::assimp urdfdom::urdfdom_model
+         Eigen3::Eigen  # robot/ur_kinematics.h takes and returns Eigen poses
+  PRIVATE ${OMPL_LIBRARIES} fcl assimp::assimp urdfdom::urdfdom_model
           opencv_core absl::strings fmt::fmt ${CMAKE_DL_LIBS})
 target_compile_definitions(nesyplan_core PRIVATE
   NESY_SOURCE_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources"

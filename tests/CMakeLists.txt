@@ -30,6 +30,7 @@ nesy_add_qtest(tst_pddl_robustness LABELS integration SOURCES pddl/tst_pddl_robu
 nesy_add_qtest(tst_pddl_bad_corpus LABELS unit SOURCES pddl/tst_pddl_bad_corpus.cpp)
 nesy_add_qtest(tst_pddl_invariants LABELS unit SOURCES pddl/tst_pddl_invariants.cpp)
 nesy_add_qtest(tst_world LABELS unit SOURCES world/tst_world.cpp)
+nesy_add_qtest(tst_robot_kinematics LABELS unit SOURCES robot/tst_robot_kinematics.cpp)
 nesy_add_qtest(tst_cli LABELS integration SOURCES pddl/tst_cli.cpp)
 add_dependencies(tst_cli nesyplan)
 nesy_add_qtest(tst_planner_deorder LABELS unit SOURCES planner/tst_planner_deorder.cpp)

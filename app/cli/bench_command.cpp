@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "about/resource_path.h"
+#include "bench_ik.h"
 #include "bench_planner.h"
 #include "commands.h"
 #include "pddl/parse_benchmark.h"
@@ -57,8 +58,10 @@ Command add_bench_command(CLI::App& app) {
   sub->add_option("--runs", parse->runs, "repetitions (the median is reported)")->check(CLI::Range(1, 1000));
   sub->add_flag("--json", parse->json, "print the figures as JSON");
   const auto planner = add_bench_planner_command(*bench);
-  return [parse, sub, planner] {
+  const auto ik = add_bench_ik_command(*bench);
+  return [parse, sub, planner, ik] {
     if (sub->parsed()) return run_parse_bench(*parse);
+    if (const int ik_rc = ik(); ik_rc >= 0) return ik_rc;
     const int rc = planner();
     return rc >= 0 ? rc : kExitUsage;
   };
