@@ -31,3 +31,4 @@ if(NESY_BUILD_GUI)
   add_subdirectory(widgets)
 endif()
 add_subdirectory(tests)
+add_subdirectory(tools)  # after tests: it wires the generator into tst_robot_model

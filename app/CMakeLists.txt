@@ -6,6 +6,7 @@ add_executable(nesyplan
   cli/bench_command.cpp
   cli/bench_planner.cpp
   cli/bench_ik.cpp
+  cli/bench_motion.cpp
   cli/llm_command.cpp
   cli/script_command.cpp
 )

@@ -2,6 +2,9 @@
 add_library(nesyplan_core STATIC
   about/build_info.cpp
   about/resource_path.cpp
+  exec/execution_trace.cpp
+  exec/motion_benchmark.cpp
+  exec/simulated_executor.cpp
   llm/cassette.cpp
   llm/curl_library.cpp
   llm/fingerprint.cpp
@@ -59,7 +62,15 @@ add_library(nesyplan_core STATIC
   planner/state_packer.cpp
   planner/state_registry.cpp
   pddl/synthetic_problem.cpp
+  robot/mesh.cpp
+  robot/robot_model.cpp
+  robot/cartesian_path.cpp
+  robot/cell_motion.cpp
+  robot/collision_world.cpp
+  robot/joint_motion_planner.cpp
+  robot/trajectory.cpp
   robot/ur_kinematics.cpp
+  robot/urdf_source.cpp
   script/arity.cpp
   script/builtins.cpp
   script/effect_check.cpp
@@ -96,6 +107,7 @@ target_include_directories(nesyplan_core SYSTEM PRIVATE ${CURL_INCLUDE_DIRS} ${O
 target_link_libraries(nesyplan_core
   PUBLIC nlohmann_json::nlohmann_json absl::flat_hash_map absl::flat_hash_set absl::hash
          Eigen3::Eigen  # robot/ur_kinematics.h takes and returns Eigen poses
+  # urdfdom::urdfdom_model brings console_bridge and TinyXML, which robot/urdf_source.cpp uses directly.
   PRIVATE ${OMPL_LIBRARIES} fcl assimp::assimp urdfdom::urdfdom_model
           opencv_core absl::strings fmt::fmt ${CMAKE_DL_LIBS})
 target_compile_definitions(nesyplan_core PRIVATE

@@ -11,7 +11,8 @@ packages=(
   qt6-base-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools libqt6opengl6-dev qt6-svg-dev
   libgl-dev libgl1-mesa-dri libglx-mesa0 libegl-mesa0 fonts-dejavu-core libxkbcommon-dev
   # core libraries
-  libeigen3-dev libompl-dev libfcl-dev libassimp-dev liburdfdom-dev libcurl4-openssl-dev libssl-dev
+  libeigen3-dev libompl-dev libfcl-dev libassimp-dev liburdfdom-dev libtinyxml-dev libconsole-bridge-dev
+  libcurl4-openssl-dev libssl-dev
   nlohmann-json3-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
   libcli11-dev libfmt-dev libcpp-httplib-dev libabsl-dev

@@ -6,6 +6,7 @@
 
 #include "about/resource_path.h"
 #include "bench_ik.h"
+#include "bench_motion.h"
 #include "bench_planner.h"
 #include "commands.h"
 #include "pddl/parse_benchmark.h"
@@ -59,9 +60,11 @@ Command add_bench_command(CLI::App& app) {
   sub->add_flag("--json", parse->json, "print the figures as JSON");
   const auto planner = add_bench_planner_command(*bench);
   const auto ik = add_bench_ik_command(*bench);
-  return [parse, sub, planner, ik] {
+  const auto motion = add_bench_motion_command(*bench);
+  return [parse, sub, planner, ik, motion] {
     if (sub->parsed()) return run_parse_bench(*parse);
     if (const int ik_rc = ik(); ik_rc >= 0) return ik_rc;
+    if (const int motion_rc = motion(); motion_rc >= 0) return motion_rc;
     const int rc = planner();
     return rc >= 0 ? rc : kExitUsage;
   };

@@ -37,7 +37,7 @@ std::string ScriptError::headline() const {
 
 std::string ScriptError::failure_code() const {
   if (is_syntax(type_)) return "code.syntax";
-  if (from_primitive) return "code.primitive";
+  if (from_primitive) return primitive_code;
   // Asking the robot for a primitive it does not have (rw.pick_up, rw.place) is a primitive
   // failure, as DESIGN.md's taxonomy counts it, not a type error.
   if (type_ == "AttributeError" && message_.starts_with("module 'rw' has no attribute")) return "code.primitive";

@@ -13,10 +13,17 @@
 namespace nesy::script {
 
 // A primitive that cannot do what it was asked ("no block at the grasp pose ..."). The
-// program sees it as `RuntimeError: <what()>` at the calling line (code.primitive).
+// program sees it as `RuntimeError: <what()>` at the calling line; the attempt's failure
+// code is `code()`: code.primitive, or a motion planner's motion.ik / motion.collision /
+// motion.timeout when the robot could not move there.
 class PrimitiveError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit PrimitiveError(const std::string& what, std::string code = "code.primitive")
+      : std::runtime_error(what), code_(std::move(code)) {}
+  [[nodiscard]] const std::string& code() const { return code_; }
+
+ private:
+  std::string code_;
 };
 
 // What detect_object returns: opaque to the program, passed back to get_grasp_pose.

@@ -85,6 +85,7 @@ auto primitive(Interpreter& in, F&& f) {
       in.raise("RuntimeError", e.what());
     } catch (ScriptError& error) {
       error.from_primitive = true;
+      error.primitive_code = e.code();
       throw;
     }
   }
