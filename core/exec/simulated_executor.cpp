@@ -40,8 +40,8 @@ double joint_gap(const robot::Joints& a, const robot::Joints& b) {
 
 }  // namespace
 
-SimulatedExecutor::SimulatedExecutor(world::World w, const robot::RobotModel& model, ExecutorSettings settings)
-    : tracker_(w, settings.tolerances), settings_(std::move(settings)) {
+SimulatedExecutor::SimulatedExecutor(world::World w, const robot::RobotModel& model, const ExecutorSettings& settings)
+    : tracker_(w, settings.tolerances), settings_(settings) {
   collision_ = std::make_unique<robot::CollisionWorld>(model, w.cell);
   collision_->set_world(w);
   motion_ = std::make_unique<robot::CellMotionPlanner>(*collision_, settings_.motion);

@@ -45,7 +45,7 @@ struct ExecutorSettings {
 
 class SimulatedExecutor : public script::RobotBackend {
  public:
-  SimulatedExecutor(world::World world, const robot::RobotModel& model, ExecutorSettings settings = {});
+  SimulatedExecutor(world::World world, const robot::RobotModel& model, const ExecutorSettings& settings = {});
   ~SimulatedExecutor() override;
 
   script::Detection detect_object(const std::string& label) override;

@@ -114,7 +114,21 @@ CellMotionPlanner::Goals CellMotionPlanner::goals(int arm, const Eigen::Isometry
     const Eigen::Isometry3d pose = turned(target, quarter * std::numbers::pi / 2);
     for (const Joints& solution : kin.inverse(to_base * pose)) {
       const std::optional<Joints> near = choose_nearest(std::span<const Joints>(&solution, 1), current, kin.limits());
-      if (near) candidates.push_back({*near, pose, squared_distance(*near, current)});
+      if (!near) continue;
+      candidates.push_back({*near, pose, squared_distance(*near, current)});
+      // The nearest joint values are not always reachable: with the gripper on, the arm
+      // collides with itself wherever q5 = ±π (the tool folds back onto the forearm), so a
+      // goal whose q5 lies across that wall from the current one cannot be reached by any
+      // motion, however near. Each joint's other turn (±2π, within the limits) is the same
+      // pose and a candidate too.
+      for (std::size_t i = 0; i < kUrJoints; ++i) {
+        for (const double turn : {-2 * std::numbers::pi, 2 * std::numbers::pi}) {
+          Joints q = *near;
+          q[i] += turn;
+          if (q[i] < kin.limits().lower[i] || q[i] > kin.limits().upper[i]) continue;
+          candidates.push_back({q, pose, squared_distance(q, current)});
+        }
+      }
     }
   }
   Goals out;
@@ -124,8 +138,8 @@ CellMotionPlanner::Goals CellMotionPlanner::goals(int arm, const Eigen::Isometry
                                           world_.arm_name(arm), describe_position(target), reach)};
     return out;
   }
-  std::sort(candidates.begin(), candidates.end(),
-            [](const Candidate& a, const Candidate& b) { return a.distance < b.distance; });
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.distance < b.distance; });
   // What to report if nothing works: the nearest candidate's problem, unless some candidate
   // collides at the gripper itself — that is about the target (inside the table, in a
   // block), not about one way of getting there.
@@ -185,9 +199,24 @@ MotionOutcome CellMotionPlanner::reach(int arm, const Eigen::Isometry3d& target,
   const double goal_ms = elapsed_ms(began);
   const Joints start = world_.joints(arm);
   const std::string& holding = world_.attached(arm);
-  for (ArmGoal& goal : g.goals) {
-    MotionResult transit = joints_.plan(arm, start, goal.above, {park_.at(arm)});
+  // First every goal by a direct motion (straight or through the park pose), which is
+  // cheap, then by sampling: the nearest goal may be one no motion reaches (across the
+  // wrist's wall), and its sampling timeout should not be paid when another goal is a
+  // straight move away.
+  MotionSettings no_sampling = settings_.motion;
+  no_sampling.timeout_s = 0;
+  JointMotionPlanner direct_only(world_, no_sampling);
+  std::vector<bool> tried_direct(g.goals.size(), false);
+  for (std::size_t attempt = 0; attempt < 2 * g.goals.size(); ++attempt) {
+    const int pass = attempt < g.goals.size() ? 0 : 1;
+    const std::size_t k = attempt % g.goals.size();
+    ArmGoal& goal = g.goals[k];
+    if (pass == 1 && !tried_direct[k]) continue;
+    MotionResult transit = pass == 0 ? direct_only.plan(arm, start, goal.above, {park_.at(arm)})
+                                     : joints_.plan(arm, start, goal.above, {park_.at(arm)});
     if (!transit) {
+      // Only a timeout is worth sampling for; a collision at the start or goal stays one.
+      if (pass == 0) tried_direct[k] = transit.failure.code == kMotionTimeout;
       outcome.failure = transit.failure;
       continue;
     }

@@ -152,7 +152,7 @@ std::optional<Contact> JointMotionPlanner::check_state(int arm, const Joints& q)
   return world_.arm_collision_at(arm, q);
 }
 
-std::optional<Contact> JointMotionPlanner::check_motion(int arm, const Joints& a, const Joints& b, double max_step) {
+std::optional<Contact> JointMotionPlanner::check_motion(int arm, Joints a, Joints b, double max_step) {
   const double step = max_step > 0 ? max_step : settings_.max_step;
   const std::size_t n = motion_steps(arm, a, b, step);
   std::optional<Contact> found = check_state(arm, b);
@@ -179,8 +179,7 @@ std::optional<Contact> JointMotionPlanner::check_path(int arm, const std::vector
   return std::nullopt;
 }
 
-MotionResult JointMotionPlanner::plan(int arm, const Joints& start, const Joints& goal,
-                                      const std::vector<Joints>& via) {
+MotionResult JointMotionPlanner::plan(int arm, Joints start, Joints goal, const std::vector<Joints>& via) {
   const auto began = Clock::now();
   const std::size_t checked_before = states_checked_;
   const std::string& name = world_.arm_name(arm);

@@ -54,11 +54,13 @@ class JointMotionPlanner {
   // motions through each `via` configuration (a park pose: far from everything) are tried.
   // Failures: motion.collision (start or goal in contact, naming the contact),
   // motion.timeout (no path in time, naming what blocks the direct motion).
-  MotionResult plan(int arm, const Joints& start, const Joints& goal, const std::vector<Joints>& via = {});
+  // start and goal are taken by value: a caller's reference into the collision world (its
+  // joints()) would change under the planner as it checks states.
+  MotionResult plan(int arm, Joints start, Joints goal, const std::vector<Joints>& via = {});
 
   // The first contact on the straight joint-space motion a → b (a included), checked at
   // the spacing above (or `max_step` when given), or nullopt when free. Leaves the arm at a.
-  std::optional<Contact> check_motion(int arm, const Joints& a, const Joints& b, double max_step = 0);
+  std::optional<Contact> check_motion(int arm, Joints a, Joints b, double max_step = 0);
   std::optional<Contact> check_path(int arm, const std::vector<Joints>& path, double max_step = 0);
 
   // How many states a motion a → b is checked at with the given spacing.

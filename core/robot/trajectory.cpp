@@ -95,7 +95,7 @@ struct Profile {
 
 }  // namespace
 
-JointDynamicsLimits ur5e_dynamics_limits() {
+JointDynamicsLimits ur5e_dynamics_limits() noexcept {
   constexpr double kPi = std::numbers::pi;
   return {{kPi, kPi, kPi, kPi, kPi, kPi}, {4, 4, 4, 6, 6, 6}};
 }

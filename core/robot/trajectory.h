@@ -23,7 +23,7 @@ struct JointDynamicsLimits {
 // UR5e: π rad/s on every joint (datasheet 180°/s); 4 rad/s² on base, shoulder and elbow and
 // 6 rad/s² on the wrists, a conservative choice (docs/robot.md "Time parameterisation"): UR
 // publishes no acceleration limit, the arm is torque-limited. A parameter, not a law.
-JointDynamicsLimits ur5e_dynamics_limits();
+JointDynamicsLimits ur5e_dynamics_limits() noexcept;
 
 struct TrajectoryPoint {
   double time = 0;

@@ -1,6 +1,9 @@
 #include "world/world.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
+#include <cmath>
 #include <set>
 #include <utility>
 
@@ -108,6 +111,26 @@ Issues check_world(const World& world) {
     if (b != nullptr && b->on.kind == Support::Kind::Block && b->on.id != b->id) {
       issues.push_back({"world.cycle", "block '" + start.id +
                                            "' rests on no table: the blocks under it stand on each other in a ring"});
+    }
+  }
+  if (!issues.empty()) return issues;
+  // Symbolically sound, but two sections (or a section and the basket) may be so close that
+  // what stands on them intersects: blocks that overlap in space.
+  std::vector<std::pair<const Block*, Pose>> placed;
+  for (const Block& b : world.blocks) {
+    if (const std::optional<Pose> p = pose_of(world, b.id)) placed.emplace_back(&b, *p);
+  }
+  for (std::size_t i = 0; i < placed.size(); ++i) {
+    for (std::size_t k = i + 1; k < placed.size(); ++k) {
+      const auto& [a, pa] = placed[i];
+      const auto& [b, pb] = placed[k];
+      const double reach = (a->size + b->size) / 2 - 1e-6;  // faces may touch
+      const Vec3 d{pa.position.x - pb.position.x, pa.position.y - pb.position.y, pa.position.z - pb.position.z};
+      if (std::fabs(d.x) < reach && std::fabs(d.y) < reach && std::fabs(d.z) < reach) {
+        issues.push_back({"world.overlap", fmt::format("blocks '{}' and '{}' overlap: their centres are {:.3f} m apart "
+                                                       "(their sections are too close for their size)",
+                                                       a->id, b->id, std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z))});
+      }
     }
   }
   return issues;

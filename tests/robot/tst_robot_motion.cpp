@@ -14,6 +14,7 @@
 #include "robot/joint_motion_planner.h"
 #include "robot/pose_conversion.h"
 #include "robot/robot_model.h"
+#include "support/robot_test_helpers.h"
 #include "world/cell.h"
 #include "world/seeded_random.h"
 #include "world/world.h"
@@ -23,25 +24,9 @@ using namespace nesy::robot;
 
 namespace {
 
-const RobotModel& model() {
-  static const RobotModel m = load_robot_model(default_robot_model_path());
-  return m;
-}
-
-world::Block block(std::string id, world::Support on) {
-  world::Block b;
-  b.id = id;
-  b.colour = id;
-  b.on = std::move(on);
-  return b;
-}
-
-world::World cell_with(std::vector<world::Block> blocks) {
-  world::World w;
-  w.cell = world::default_cell();
-  w.blocks = std::move(blocks);
-  return w;
-}
+const RobotModel& model() { return test::shipped_robot_model(); }
+constexpr auto block = test::colour_block;
+constexpr auto cell_with = test::default_cell_with;
 
 Eigen::Isometry3d section_pose(const world::World& w, const std::string& id, int level = 0) {
   Eigen::Isometry3d p = to_eigen(*w.cell.place_pose(id));

@@ -225,6 +225,32 @@ class TestWorld : public QObject {
     QVERIFY2(l.error.rfind("stack.scene.json: ", 0) == 0, l.error.c_str());
   }
 
+  void overlappingBlocksAreAnError() {
+    // Sections so close that the blocks standing on them intersect: sound as atoms, not as
+    // geometry. t4 moved 3 cm from t5, both occupied in the rearrange scene.
+    Scene s = load("rearrange");
+    TableSection* t4 = nullptr;
+    for (TableSection& t : s.world.cell.sections)
+      if (t.id == "t4") t4 = &t;
+    QVERIFY(t4 != nullptr);
+    const Pose* t5 = s.world.cell.place_pose("t5");
+    t4->pose.position.y = t5->position.y + 0.03;
+    const Issues issues = check_world(s.world);
+    QVERIFY(!issues.empty());
+    QCOMPARE(issues.front().code, std::string("world.overlap"));
+    QVERIFY2(issues.front().message.find("overlap: their centres are 0.030 m apart") != std::string::npos,
+             issues.front().message.c_str());
+    // Blocks saved at the old poses would be refused for disagreeing poses, so the scene is
+    // written anew: the loader itself must refuse the geometry.
+    const SceneLoad l = parse_scene(write_scene(s), "rearrange.scene.json");
+    QVERIFY(!l.ok());
+    QVERIFY2(l.error.find("rearrange.scene.json: /objects: blocks '") != std::string::npos, l.error.c_str());
+    QVERIFY2(l.error.find("overlap") != std::string::npos, l.error.c_str());
+    // Touching is not overlapping: one block size apart is fine.
+    t4->pose.position.y = t5->position.y + kBlockSize;
+    QVERIFY(check_world(s.world).empty());
+  }
+
   void missingFileIsOneLine() {
     const SceneLoad l = load_scene("/nonexistent/x.scene.json");
     QVERIFY(!l.ok());
