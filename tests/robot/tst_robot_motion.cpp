@@ -319,9 +319,9 @@ class TestRobotMotion : public QObject {
   }
 
   void cartesianLineStaysOnTheLine() {
-    const UrKinematics& kin = CollisionWorld(model(), world::default_cell()).kinematics(0);
     const world::World w = cell_with({});
     CollisionWorld cw(model(), w.cell);
+    const UrKinematics& kin = cw.kinematics(0);
     const Eigen::Isometry3d base_to = cw.mount(0).inverse() * section_pose(w, "t1");
     Eigen::Isometry3d above = base_to;
     above.translation().z() += 0.10;
