@@ -7,6 +7,7 @@ add_executable(nesyplan
   cli/bench_planner.cpp
   cli/bench_ik.cpp
   cli/bench_motion.cpp
+  cli/bench_perception.cpp
   cli/llm_command.cpp
   cli/script_command.cpp
 )

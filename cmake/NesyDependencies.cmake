@@ -18,11 +18,12 @@ find_package(urdfdom REQUIRED)               # urdfdom::urdfdom_model
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(httplib REQUIRED IMPORTED_TARGET cpp-httplib)  # PkgConfig::httplib
 
-# The slim Debian OpenCV subset (core, imgproc, imgcodecs) ships no CMake config.
-find_package(OpenCV 4 QUIET COMPONENTS core imgproc imgcodecs)
+# The slim Debian OpenCV subset (core, imgproc, imgcodecs, videoio) ships no CMake config.
+# videoio is for perception's VideoSource; it comes without highgui (never link highgui).
+find_package(OpenCV 4 QUIET COMPONENTS core imgproc imgcodecs videoio)
 if(NOT OpenCV_FOUND)
   find_path(OpenCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
-  foreach(m core imgproc imgcodecs)
+  foreach(m core imgproc imgcodecs videoio)
     find_library(OpenCV_${m}_LIB opencv_${m} REQUIRED)
     add_library(opencv_${m} SHARED IMPORTED)
     set_target_properties(opencv_${m} PROPERTIES IMPORTED_LOCATION ${OpenCV_${m}_LIB}

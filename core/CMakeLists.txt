@@ -5,18 +5,18 @@ add_library(nesyplan_core STATIC
   exec/execution_trace.cpp
   exec/motion_benchmark.cpp
   exec/simulated_executor.cpp
+  llm/accounting.cpp
   llm/cassette.cpp
   llm/curl_library.cpp
+  llm/extract.cpp
+  llm/fault.cpp
   llm/fingerprint.cpp
   llm/http_backend.cpp
   llm/http_retry.cpp
   llm/openai_wire.cpp
-  llm/replay_backend.cpp
-  llm/accounting.cpp
-  llm/extract.cpp
-  llm/fault.cpp
   llm/prompt_template.cpp
   llm/prompt_values.cpp
+  llm/replay_backend.cpp
   llm/sim_describe.cpp
   llm/sim_problem.cpp
   llm/sim_program.cpp
@@ -42,15 +42,30 @@ add_library(nesyplan_core STATIC
   pddl/plan_validator.cpp
   pddl/problem_parser.cpp
   pddl/source_text.cpp
+  pddl/synthetic_problem.cpp
   pddl/utf8.cpp
   pddl/writer.cpp
+  perception/camera_geometry.cpp
+  perception/colour_detector.cpp
+  perception/colour_table.cpp
+  perception/detector_query.cpp
+  perception/frame.cpp
+  perception/frame_files.cpp
+  perception/frame_sources.cpp
+  perception/glyph_reader.cpp
+  perception/grasp.cpp
+  perception/http_detector.cpp
+  perception/http_detector_wire.cpp
+  perception/http_post.cpp
+  perception/lifting.cpp
+  perception/perceived_atoms.cpp
+  perception/perception_benchmark.cpp
+  perception/rle.cpp
+  perception/sim_camera.cpp
+  perception/video_source.cpp
   planner/deorder.cpp
   planner/fast_downward.cpp
   planner/grounding.cpp
-  platform/atomic_write.cpp
-  platform/process_memory.cpp
-  platform/shared_library.cpp
-  platform/subprocess.cpp
   planner/h2_mutexes.cpp
   planner/heuristic.cpp
   planner/lm_cut.cpp
@@ -61,13 +76,16 @@ add_library(nesyplan_core STATIC
   planner/search_result.cpp
   planner/state_packer.cpp
   planner/state_registry.cpp
-  pddl/synthetic_problem.cpp
-  robot/mesh.cpp
-  robot/robot_model.cpp
+  platform/atomic_write.cpp
+  platform/process_memory.cpp
+  platform/shared_library.cpp
+  platform/subprocess.cpp
   robot/cartesian_path.cpp
   robot/cell_motion.cpp
   robot/collision_world.cpp
   robot/joint_motion_planner.cpp
+  robot/mesh.cpp
+  robot/robot_model.cpp
   robot/trajectory.cpp
   robot/ur_kinematics.cpp
   robot/urdf_source.cpp
@@ -107,9 +125,10 @@ target_include_directories(nesyplan_core SYSTEM PRIVATE ${CURL_INCLUDE_DIRS} ${O
 target_link_libraries(nesyplan_core
   PUBLIC nlohmann_json::nlohmann_json absl::flat_hash_map absl::flat_hash_set absl::hash
          Eigen3::Eigen  # robot/ur_kinematics.h takes and returns Eigen poses
+         opencv_core    # perception/frame.h: frames are cv::Mat
   # urdfdom::urdfdom_model brings console_bridge and TinyXML, which robot/urdf_source.cpp uses directly.
   PRIVATE ${OMPL_LIBRARIES} fcl assimp::assimp urdfdom::urdfdom_model
-          opencv_core absl::strings fmt::fmt ${CMAKE_DL_LIBS})
+          opencv_imgproc opencv_imgcodecs opencv_videoio absl::strings fmt::fmt ${CMAKE_DL_LIBS})
 target_compile_definitions(nesyplan_core PRIVATE
   NESY_SOURCE_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources"
   NESY_INSTALLED_RESOURCE_DIR="${CMAKE_INSTALL_PREFIX}/share/nesyplan"

@@ -68,6 +68,14 @@ nesy_add_qtest(tst_script_translator LABELS integration SOURCES script/tst_scrip
 nesy_add_qtest(tst_script_cli LABELS integration SOURCES script/tst_script_cli.cpp)
 add_dependencies(tst_script_cli nesyplan)
 nesy_add_qtest(tst_llm_sim LABELS unit SOURCES llm/tst_llm_sim.cpp)
+nesy_add_qtest(tst_perception_http LABELS integration SOURCES perception/tst_perception_http.cpp
+               LIBS nesy_http_test_server opencv_imgcodecs opencv_imgproc)
+nesy_add_qtest(tst_perception_sources LABELS unit SOURCES perception/tst_perception_sources.cpp
+               LIBS opencv_imgcodecs opencv_imgproc opencv_videoio)
+nesy_add_qtest(tst_perception_render LABELS unit SOURCES perception/tst_perception_render.cpp)
+nesy_add_qtest(tst_perception_detect LABELS integration SOURCES perception/tst_perception_detect.cpp)
+nesy_add_qtest(tst_perception_cli LABELS integration SOURCES perception/tst_perception_cli.cpp)
+add_dependencies(tst_perception_cli nesyplan)
 
 if(NESY_BUILD_GUI)
   add_subdirectory(gui)

@@ -7,6 +7,7 @@
 #include "about/resource_path.h"
 #include "bench_ik.h"
 #include "bench_motion.h"
+#include "bench_perception.h"
 #include "bench_planner.h"
 #include "commands.h"
 #include "pddl/parse_benchmark.h"
@@ -61,10 +62,12 @@ Command add_bench_command(CLI::App& app) {
   const auto planner = add_bench_planner_command(*bench);
   const auto ik = add_bench_ik_command(*bench);
   const auto motion = add_bench_motion_command(*bench);
-  return [parse, sub, planner, ik, motion] {
+  const auto perception = add_bench_perception_command(*bench);
+  return [parse, sub, planner, ik, motion, perception] {
     if (sub->parsed()) return run_parse_bench(*parse);
     if (const int ik_rc = ik(); ik_rc >= 0) return ik_rc;
     if (const int motion_rc = motion(); motion_rc >= 0) return motion_rc;
+    if (const int perception_rc = perception(); perception_rc >= 0) return perception_rc;
     const int rc = planner();
     return rc >= 0 ? rc : kExitUsage;
   };
