@@ -7,12 +7,10 @@ add_library(nesyplan_core STATIC
   exec/simulated_executor.cpp
   llm/accounting.cpp
   llm/cassette.cpp
-  llm/curl_library.cpp
   llm/extract.cpp
   llm/fault.cpp
   llm/fingerprint.cpp
   llm/http_backend.cpp
-  llm/http_retry.cpp
   llm/openai_wire.cpp
   llm/prompt_template.cpp
   llm/prompt_values.cpp
@@ -62,6 +60,7 @@ add_library(nesyplan_core STATIC
   perception/perception_benchmark.cpp
   perception/rle.cpp
   perception/sim_camera.cpp
+  perception/simulated_source.cpp
   perception/video_source.cpp
   planner/deorder.cpp
   planner/fast_downward.cpp
@@ -77,6 +76,10 @@ add_library(nesyplan_core STATIC
   planner/state_packer.cpp
   planner/state_registry.cpp
   platform/atomic_write.cpp
+  platform/curl_library.cpp
+  platform/curl_transfer.cpp
+  platform/http_error_body.cpp
+  platform/http_retry.cpp
   platform/process_memory.cpp
   platform/shared_library.cpp
   platform/subprocess.cpp

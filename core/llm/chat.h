@@ -34,10 +34,10 @@ struct Request {
   double temperature = 0.0;
   int max_tokens = 2048;
   std::vector<std::string> stop;
-  bool json_mode = false;            // response_format {"type": "json_object"}
-  double timeout_seconds = 120.0;    // whole request, retries included
+  bool json_mode = false;                     // response_format {"type": "json_object"}
+  double timeout_seconds = 120.0;             // whole request, retries included
   const std::atomic<bool>* cancel = nullptr;  // polled while waiting; true aborts
-  std::string purpose;               // the prompt's template name ("formulate", ...): logs, sim
+  std::string purpose;                        // the prompt's template name ("formulate", ...): logs, sim
   std::shared_ptr<const SimulationContext> simulation;
 };
 

@@ -3,17 +3,18 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdlib>
-#include <memory>
 #include <optional>
-#include <random>
 #include <thread>
 
 #include "about/build_info.h"
-#include "llm/curl_library.h"
-#include "llm/http_retry.h"
 #include "llm/openai_wire.h"
+#include "platform/curl_library.h"
+#include "platform/curl_transfer.h"
+#include "platform/http_error_body.h"
+#include "platform/http_retry.h"
 
 namespace nesy::llm {
 namespace {
@@ -21,68 +22,27 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 // libcurl's functions; complete() has made sure the library is loaded before any use.
-const CurlLibrary& curl_api() {
-  return *curl_library();
+const platform::CurlLibrary& curl_api() {
+  return *platform::curl_library();
 }
 
-struct CurlDeleter {
-  void operator()(CURL* h) const { curl_api().easy_cleanup(h); }
-  void operator()(CURLU* u) const { curl_api().url_cleanup(u); }
-  void operator()(curl_slist* s) const { curl_api().slist_free_all(s); }
-  void operator()(char* s) const { curl_api().free(s); }
-};
-using CurlHandle = std::unique_ptr<CURL, CurlDeleter>;
-using CurlUrl = std::unique_ptr<CURLU, CurlDeleter>;
-using CurlHeaders = std::unique_ptr<curl_slist, CurlDeleter>;
-using CurlString = std::unique_ptr<char, CurlDeleter>;
-
-// What one attempt's callbacks learn, beyond the CURLcode.
-struct Transfer {
-  std::string body;
-  std::size_t cap = 0;
+// What the progress callback learns, beyond the CURLcode.
+struct Cancellation {
   const std::atomic<bool>* cancel = nullptr;
-  bool cap_exceeded = false;
   bool cancelled = false;
 };
 
-std::size_t on_body(char* data, std::size_t size, std::size_t count, void* user) {
-  auto* t = static_cast<Transfer*>(user);
-  const std::size_t bytes = size * count;
-  // Refused before appending, so memory never holds more than the cap.
-  if (bytes > t->cap - t->body.size()) {
-    t->cap_exceeded = true;
-    return CURL_WRITEFUNC_ERROR;
-  }
-  t->body.append(data, bytes);
-  return bytes;
-}
-
 // libcurl calls this often while data flows and about once a second while it waits.
 int on_progress(void* user, curl_off_t, curl_off_t, curl_off_t, curl_off_t) {
-  auto* t = static_cast<Transfer*>(user);
-  if (t->cancel != nullptr && t->cancel->load()) t->cancelled = true;
-  return t->cancelled ? 1 : 0;
-}
-
-bool is_retryable_curl_error(CURLcode rc) {
-  switch (rc) {
-    case CURLE_COULDNT_CONNECT:
-    case CURLE_SEND_ERROR:
-    case CURLE_RECV_ERROR:
-    case CURLE_GOT_NOTHING:
-    case CURLE_PARTIAL_FILE:  // the connection dropped mid-reply
-    case CURLE_HTTP2:
-    case CURLE_HTTP2_STREAM:
-      return true;
-    default:
-      return false;
-  }
+  auto* c = static_cast<Cancellation*>(user);
+  if (c->cancel != nullptr && c->cancel->load()) c->cancelled = true;
+  return c->cancelled ? 1 : 0;
 }
 
 // The endpoint as curl parses it, and as it may be shown: scheme, host, port and path,
 // without user info or query, which may hold credentials.
 struct Endpoint {
-  CurlUrl url;
+  platform::CurlUrl url;
   std::string shown;
   std::string error;
 };
@@ -106,21 +66,13 @@ Endpoint make_endpoint(const HttpSettings& s) {
       return e;
     }
   }
-  const auto part = [&](CURLUPart which) {
-    char* text = nullptr;
-    if (curl_api().url_get(e.url.get(), which, &text, 0) != CURLUE_OK) return std::string();
-    const CurlString owned(text);
-    return std::string(text);
-  };
-  const std::string port = part(CURLUPART_PORT);
-  e.shown =
-      part(CURLUPART_SCHEME) + "://" + part(CURLUPART_HOST) + (port.empty() ? "" : ":" + port) + part(CURLUPART_PATH);
+  e.shown = platform::shown_url(e.url.get());
   return e;
 }
 
 // Request headers. The key goes straight from the environment into the list that curl
 // sends; nothing else sees it.
-CurlHeaders make_headers(const HttpSettings& s, bool& key_missing) {
+platform::CurlHeaders make_headers(const HttpSettings& s, bool& key_missing) {
   curl_slist* list = nullptr;
   const auto add = [&list](const std::string& line) { list = curl_api().slist_append(list, line.c_str()); };
   add("Content-Type: application/json");
@@ -137,15 +89,11 @@ CurlHeaders make_headers(const HttpSettings& s, bool& key_missing) {
     }
   }
   for (const auto& [name, value] : s.extra_headers) add(name + ": " + value);
-  return CurlHeaders(list);
+  return platform::CurlHeaders(list);
 }
 
 double seconds_between(Clock::time_point from, Clock::time_point to) {
   return std::chrono::duration<double>(to - from).count();
-}
-
-long to_millis(double seconds) {
-  return std::max(1L, static_cast<long>(seconds * 1000.0));
 }
 
 // Waits `seconds` in short slices, so a cancellation ends the wait at once.
@@ -164,9 +112,8 @@ Result failure(const char* code, std::string message, long http_status, int atte
   return r;
 }
 
-double unit_random() {
-  thread_local std::minstd_rand engine{std::random_device{}()};
-  return std::uniform_real_distribution<double>(0.0, 1.0)(engine);
+platform::RetryBackoff backoff(const HttpSettings& s) {
+  return {s.backoff_base_seconds, s.backoff_cap_seconds, s.retry_after_cap_seconds};
 }
 
 }  // namespace
@@ -183,43 +130,29 @@ Result HttpBackend::complete(const Request& request) {
   const auto is_cancelled = [&] { return request.cancel != nullptr && request.cancel->load(); };
 
   std::string load_error;
-  if (curl_library(&load_error) == nullptr) {
+  if (platform::curl_library(&load_error) == nullptr) {
     return failure(kTransportError, "the HTTP backend needs libcurl: " + load_error, 0, 0);
   }
   const Endpoint endpoint = make_endpoint(settings_);
   if (!endpoint.error.empty()) return failure(kTransportError, endpoint.error, 0, 0);
-  const CurlHandle curl(curl_api().easy_init());
+  const platform::CurlHandle curl(curl_api().easy_init());
   if (!curl) return failure(kTransportError, "cannot initialise libcurl", 0, 0);
   bool key_missing = false;
-  const CurlHeaders headers = make_headers(settings_, key_missing);
+  const platform::CurlHeaders headers = make_headers(settings_, key_missing);
   const std::string body = wire::chat_request_body(request, settings_.model);
   const std::string user_agent = "nesyplan/" + about::version();
 
-  Transfer transfer;
-  transfer.cap = settings_.max_response_bytes;
-  transfer.cancel = request.cancel;
+  platform::CappedBody reply;
+  reply.cap = settings_.max_response_bytes;
+  Cancellation cancellation;
+  cancellation.cancel = request.cancel;
   char curl_message[CURL_ERROR_SIZE] = {};
 
   CURL* h = curl.get();
-  curl_api().easy_setopt(h, CURLOPT_CURLU, endpoint.url.get());
-  curl_api().easy_setopt(h, CURLOPT_PROTOCOLS_STR, "http,https");
-  curl_api().easy_setopt(h, CURLOPT_HTTPHEADER, headers.get());
-  curl_api().easy_setopt(h, CURLOPT_POST, 1L);
-  curl_api().easy_setopt(h, CURLOPT_POSTFIELDS, body.data());
-  curl_api().easy_setopt(h, CURLOPT_POSTFIELDSIZE_LARGE, static_cast<curl_off_t>(body.size()));
-  curl_api().easy_setopt(h, CURLOPT_USERAGENT, user_agent.c_str());
-  curl_api().easy_setopt(h, CURLOPT_ACCEPT_ENCODING, "");  // whatever this libcurl can decompress
-  curl_api().easy_setopt(h, CURLOPT_NOSIGNAL, 1L);         // timeouts without SIGALRM: we run on worker threads
-  curl_api().easy_setopt(h, CURLOPT_SSL_VERIFYPEER, 1L);
-  curl_api().easy_setopt(h, CURLOPT_SSL_VERIFYHOST, 2L);
-  curl_api().easy_setopt(h, CURLOPT_ERRORBUFFER, curl_message);
-  curl_api().easy_setopt(h, CURLOPT_WRITEFUNCTION, on_body);
-  curl_api().easy_setopt(h, CURLOPT_WRITEDATA, &transfer);
+  platform::set_post_options(h, {endpoint.url.get(), headers.get(), &body, user_agent, curl_message, &reply});
   curl_api().easy_setopt(h, CURLOPT_NOPROGRESS, 0L);
   curl_api().easy_setopt(h, CURLOPT_XFERINFOFUNCTION, on_progress);
-  curl_api().easy_setopt(h, CURLOPT_XFERINFODATA, &transfer);
-  // Refuses an announced oversize reply before its body arrives; on_body catches the rest.
-  curl_api().easy_setopt(h, CURLOPT_MAXFILESIZE_LARGE, static_cast<curl_off_t>(settings_.max_response_bytes));
+  curl_api().easy_setopt(h, CURLOPT_XFERINFODATA, &cancellation);
 
   const std::string& url = endpoint.shown;
   const auto cancelled = [&](int attempts) { return failure(kCancelled, "request cancelled", 0, attempts); };
@@ -232,12 +165,8 @@ Result HttpBackend::complete(const Request& request) {
     if (is_cancelled()) return cancelled(attempt - 1);
     const double remaining = has_deadline ? seconds_between(Clock::now(), deadline) : 0;
     if (has_deadline && remaining <= 0) return timed_out(attempt - 1);
-    curl_api().easy_setopt(h, CURLOPT_TIMEOUT_MS, has_deadline ? to_millis(remaining) : 0L);
-    curl_api().easy_setopt(h, CURLOPT_CONNECTTIMEOUT_MS,
-                           to_millis(has_deadline ? std::min(remaining, settings_.connect_timeout_seconds)
-                                                  : settings_.connect_timeout_seconds));
-    transfer.body.clear();
-    transfer.cap_exceeded = false;
+    platform::set_attempt_timeouts(h, has_deadline, remaining, settings_.connect_timeout_seconds);
+    reply.reset();
     curl_message[0] = '\0';
 
     const CURLcode rc = curl_api().easy_perform(h);
@@ -247,8 +176,8 @@ Result HttpBackend::complete(const Request& request) {
     Result outcome;
     bool retry = false;
     std::optional<double> retry_after;
-    if (transfer.cancelled) return cancelled(attempt);
-    if (transfer.cap_exceeded || rc == CURLE_FILESIZE_EXCEEDED) {
+    if (cancellation.cancelled) return cancelled(attempt);
+    if (reply.cap_exceeded || rc == CURLE_FILESIZE_EXCEEDED) {
       return failure(kTransportError,
                      fmt::format("response from {} exceeded {} bytes", url, settings_.max_response_bytes), status,
                      attempt);
@@ -260,14 +189,10 @@ Result HttpBackend::complete(const Request& request) {
     } else if (rc == CURLE_OPERATION_TIMEDOUT) {
       return timed_out(attempt);
     } else if (rc != CURLE_OK) {
-      const std::string detail = curl_message[0] != '\0' ? curl_message : curl_api().easy_strerror(rc);
-      outcome = failure(kTransportError,
-                        rc == CURLE_PARTIAL_FILE ? fmt::format("reply from {} truncated: {}", url, detail)
-                                                 : fmt::format("cannot reach {}: {}", url, detail),
-                        status, attempt);
-      retry = is_retryable_curl_error(rc);
+      outcome = failure(kTransportError, platform::transfer_failure_message(rc, url, curl_message), status, attempt);
+      retry = platform::is_retryable_curl_error(rc);
     } else if (status >= 200 && status < 300) {
-      Result parsed = wire::parse_chat_reply(transfer.body);
+      Result parsed = wire::parse_chat_reply(reply.body);
       if (!parsed.ok()) {
         parsed.error.message = fmt::format("{} (from {})", parsed.error.message, url);
         parsed.error.http_status = static_cast<int>(status);
@@ -281,13 +206,13 @@ Result HttpBackend::complete(const Request& request) {
       response.latency_seconds = seconds_between(start, Clock::now());
       return parsed;
     } else {
-      const std::string server = wire::server_error_message(transfer.body);
+      const std::string server = platform::server_error_message(reply.body);
       std::string message = fmt::format("HTTP {} from {}", status, url);
       if (!server.empty()) message += ": " + server;
       if ((status == 401 || status == 403) && key_missing)
         message += fmt::format(" (environment variable {} is not set)", settings_.api_key_env);
       outcome = failure(kTransportError, std::move(message), status, attempt);
-      retry = is_retryable_status(status);
+      retry = platform::is_retryable_status(status);
       curl_off_t after = 0;
       if (curl_api().easy_getinfo(h, CURLINFO_RETRY_AFTER, &after) == CURLE_OK && after > 0)
         retry_after = static_cast<double>(after);
@@ -298,7 +223,8 @@ Result HttpBackend::complete(const Request& request) {
       outcome.error.message += fmt::format(" ({} attempts)", attempt);
       return outcome;
     }
-    const double wait = retry_delay_seconds(settings_, attempt, unit_random(), retry_after);
+    const double wait =
+        platform::retry_delay_seconds(backoff(settings_), attempt, platform::retry_jitter(), retry_after);
     if (has_deadline && Clock::now() + std::chrono::duration<double>(wait) >= deadline) {
       outcome.error.message += fmt::format(" ({} attempts; no time left in the {:g} s timeout for another)", attempt,
                                            request.timeout_seconds);

@@ -22,9 +22,4 @@ namespace nesy::llm::wire {
 // error saying what is wrong with it. Transport fields (latency, backend) are left unset.
 [[nodiscard]] Result parse_chat_reply(std::string_view body);
 
-// The server's own explanation in an error body, as one line: `{"error":{"message":...}}`
-// (OpenAI, Azure, llama.cpp), `{"error":"..."}` (Ollama) or `{"message":...}` (vLLM).
-// Empty when the body carries none.
-[[nodiscard]] std::string server_error_message(std::string_view body);
-
 }  // namespace nesy::llm::wire

@@ -1,7 +1,9 @@
 #include "perception/colour_detector.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <opencv2/imgproc.hpp>
@@ -22,7 +24,66 @@ constexpr double kMinSquareness = 0.7;     // shorter / longer minAreaRect side
 constexpr double kMinSolidity = 0.6;       // the colour's own pixels / the filled region (a letter takes ~20 %)
 constexpr double kAreaLow = 0.5;           // region area / expected face area
 constexpr double kAreaHigh = 1.6;
-constexpr int kMinSideVotes = 6;  // pixels of one colour before a hidden level is believed
+constexpr int kMinSideVotes = 6;            // pixels of a hidden level's side before its colour is read
+constexpr double kMinSideOwn = 0.3;         // mean weight of the level's own colour in its unmixed pixels
+constexpr double kSideMargin = 8;           // residual² per pixel the runner-up colour must be worse by
+constexpr double kSideResidualCap = 900;    // residual² per pixel at most (a stray pixel is not a verdict)
+constexpr double kNeighbourCost = 60;       // per pixel, × the weight the neighbours' colours take in it
+const cv::Vec3d kTableGrey(120, 128, 134);  // the table, when too little of it shows to measure
+
+// `o` as a convex mix of `parts` (up to 4 colours): the least-squares weights (≥ 0, sum 1)
+// and the squared residual. Every subset's affine least-squares fit, the feasible best.
+struct Mixture {
+  std::array<double, 4> weights{};
+  double residual = std::numeric_limits<double>::infinity();
+};
+
+Mixture convex_mix(const cv::Vec3d& o, const std::vector<cv::Vec3d>& parts) {
+  Mixture best;
+  const std::size_t n = std::min<std::size_t>(parts.size(), 4);
+  for (unsigned subset = 1; subset < (1U << n); ++subset) {
+    std::vector<std::size_t> idx;
+    for (std::size_t i = 0; i < n; ++i)
+      if ((subset >> i) & 1U) idx.push_back(i);
+    const std::size_t m = idx.size() - 1;  // free weights
+    // o − p0 ≈ Σ w_i (p_i − p0), i ≥ 1.
+    const cv::Vec3d y = o - parts[idx[0]];
+    std::array<double, 3> w{};
+    if (m > 0) {
+      if (m > 3) continue;
+      std::array<cv::Vec3d, 3> a;
+      for (std::size_t i = 0; i < m; ++i) a[i] = parts[idx[i + 1]] - parts[idx[0]];
+      cv::Matx33d ata = cv::Matx33d::eye();
+      cv::Vec3d aty(0, 0, 0);
+      for (std::size_t i = 0; i < m; ++i) {
+        aty[static_cast<int>(i)] = a[i].dot(y);
+        for (std::size_t k = 0; k < m; ++k) ata(static_cast<int>(i), static_cast<int>(k)) = a[i].dot(a[k]);
+      }
+      cv::Vec3d sol;
+      if (!cv::solve(ata, aty, sol, cv::DECOMP_CHOLESKY))
+        continue;  // singular: parts in line, a smaller subset covers it
+      for (std::size_t i = 0; i < m; ++i) w[i] = sol[static_cast<int>(i)];
+    }
+    double sum = 0;
+    bool feasible = true;
+    for (std::size_t i = 0; i < m; ++i) {
+      if (w[i] < -1e-9) feasible = false;
+      sum += w[i];
+    }
+    if (!feasible || sum > 1 + 1e-9) continue;
+    cv::Vec3d fit = parts[idx[0]];
+    for (std::size_t i = 0; i < m; ++i) fit += w[i] * (parts[idx[i + 1]] - parts[idx[0]]);
+    const cv::Vec3d e = o - fit;
+    const double r = e.dot(e);
+    if (r < best.residual) {
+      best.residual = r;
+      best.weights = {};
+      best.weights[idx[0]] = 1 - sum;
+      for (std::size_t i = 0; i < m; ++i) best.weights[idx[i + 1]] = w[i];
+    }
+  }
+  return best;
+}
 
 cv::Mat kernel(int size) {
   return cv::getStructuringElement(cv::MORPH_RECT, cv::Size(size, size));
@@ -48,7 +109,6 @@ double closeness(double value, double ideal, double limit) {
 // What the detector computed once per frame.
 struct Views {
   cv::Mat classes;  // classify_colours of the median-filtered colour image
-  cv::Mat shaded;   // the same, admitting shaded white sides
   cv::Mat points;   // world_points, or empty without depth
   cv::Mat height;   // CV_32FC1 metres above the table, NaN without a reading; empty without depth
   cv::Mat level;    // CV_8UC1: k where the height is k blocks ± tolerance, else 0; empty without depth
@@ -62,7 +122,6 @@ class Scan {
     v_.classes = classify_colours(smooth);
     has_depth_ = !frame.depth.empty();
     if (!has_depth_) return;
-    v_.shaded = classify_colours(smooth, true);
     v_.points = world_points(frame);
     v_.height.create(frame.depth.size(), CV_32FC1);
     v_.level = cv::Mat::zeros(frame.depth.size(), CV_8UC1);
@@ -207,7 +266,7 @@ class Scan {
 
   // The blocks under a visible top face: their own tops are covered, but the tower's side
   // facing the image centre shows. Pixels inside the column's footprint at level j's
-  // heights vote for level j's colour.
+  // heights are level j's side; its colour is read by unmixing them (side_colour).
   void hidden_below(const Detection& top, std::vector<Detection>& out) {
     if (!top.box3d) return;
     const Box3d& box = *top.box3d;
@@ -226,14 +285,11 @@ class Scan {
                                    static_cast<int>(top.box.x_max - top.box.x_min) + 2 * reach,
                                    static_cast<int>(top.box.y_max - top.box.y_min) + 2 * reach) &
                           image;
-    const std::size_t colours = colour_table().size();
-    // votes[j][k]: pixels of colour k at level j; pixels[j][k]: where.
-    std::vector<std::vector<std::vector<cv::Point>>> pixels(static_cast<std::size_t>(top_level),
-                                                            std::vector<std::vector<cv::Point>>(colours + 1));
+    // level_pixels[j − 1]: where level j's side shows.
+    std::vector<std::vector<cv::Point>> level_pixels(static_cast<std::size_t>(top_level));
     for (int r = area.y; r < area.y + area.height; ++r) {
       const cv::Vec3f* p = v_.points.ptr<cv::Vec3f>(r);
       const float* h = v_.height.ptr<float>(r);
-      const std::uint8_t* cls = v_.shaded.ptr<std::uint8_t>(r);
       for (int c = area.x; c < area.x + area.width; ++c) {
         if (!std::isfinite(h[c])) continue;
         const double dx = p[c][0] - box.pose.position.x, dy = p[c][1] - box.pose.position.y;
@@ -244,28 +300,38 @@ class Scan {
         if (j < 1 || j >= top_level) continue;
         const double within = in_blocks - (j - 1);
         if (within < 0.06 || within > 0.94) continue;  // the seam between two blocks
-        pixels[static_cast<std::size_t>(j - 1)][cls[c]].emplace_back(c, r);
+        level_pixels[static_cast<std::size_t>(j - 1)].emplace_back(c, r);
+      }
+    }
+    // The level's colour. A side near the image centre is a strip of a few pixels, every one
+    // of them blurred with its neighbours: the table (or the side of the block below) on one
+    // side, the side of the block above on the other. Its pixels do not fall in the top-face
+    // ranges (orange reads brown, purple pink), so each pixel is unmixed instead: explained as
+    // a convex mix of a candidate colour at side shade and the neighbours' colours, and the
+    // candidate that explains the level best wins, if clearly.
+    const cv::Vec3d table = table_colour(area);
+    std::vector<std::string> colour_of(static_cast<std::size_t>(top_level) + 1);  // by level, "" unknown
+    colour_of[static_cast<std::size_t>(top_level)] = top.colour;
+    // Top-down first (the block above known), then again with the block below known too.
+    for (int pass = 0; pass < 2; ++pass) {
+      for (int j = top_level - 1; j >= 1; --j) {
+        const std::string below = j == 1 ? std::string() : colour_of[static_cast<std::size_t>(j - 1)];
+        colour_of[static_cast<std::size_t>(j)] =
+            side_colour(level_pixels[static_cast<std::size_t>(j - 1)], table,
+                        colour_of[static_cast<std::size_t>(j + 1)], pass == 0 ? std::string() : below);
       }
     }
     for (int j = top_level - 1; j >= 1; --j) {
-      const auto& level = pixels[static_cast<std::size_t>(j - 1)];
-      std::size_t best = 0;
-      std::size_t total = 0;
-      for (std::size_t k = 1; k <= colours; ++k) {
-        total += level[k].size();
-        if (!level[k].empty() && (best == 0 || level[k].size() > level[best].size())) best = k;
-      }
+      const std::vector<cv::Point>& level = level_pixels[static_cast<std::size_t>(j - 1)];
       Detection d;
       d.mask = cv::Mat::zeros(frame_.colour.size(), CV_8UC1);
-      const bool read =
-          best != 0 && static_cast<int>(level[best].size()) >= kMinSideVotes && level[best].size() * 2 > total;
-      if (read) {
-        d.colour = colour_table()[best - 1].name;
-        for (const cv::Point& px : level[best]) d.mask.at<std::uint8_t>(px) = 255;
+      d.colour = colour_of[static_cast<std::size_t>(j)];
+      if (!d.colour.empty()) {
+        for (const cv::Point& px : level) d.mask.at<std::uint8_t>(px) = 255;
         d.box = box_of(d.mask);
-        d.score = 0.45 + 0.3 * std::min(1.0, static_cast<double>(level[best].size()) / 40);
+        d.score = 0.45 + 0.3 * std::min(1.0, static_cast<double>(level.size()) / 40);
       } else {
-        d.box = top.box;  // nothing of it shows: it is where the tower is
+        d.box = top.box;  // nothing of it shows clearly: it is where the tower is
         d.score = 0.3;
       }
       d.label = block_label(d.colour, "");
@@ -274,6 +340,78 @@ class Scan {
       d.box3d = b;
       out.push_back(std::move(d));
     }
+  }
+
+  // The bare table's colour around a tower: the median of the pixels at table height.
+  [[nodiscard]] cv::Vec3d table_colour(const cv::Rect& area) const {
+    std::array<std::vector<int>, 3> channels;
+    for (int r = area.y; r < area.y + area.height; ++r) {
+      const float* h = v_.height.ptr<float>(r);
+      const cv::Vec3b* bgr = frame_.colour.ptr<cv::Vec3b>(r);
+      for (int c = area.x; c < area.x + area.width; ++c) {
+        if (!std::isfinite(h[c]) || std::abs(h[c]) > 0.004) continue;
+        for (int k = 0; k < 3; ++k) channels[static_cast<std::size_t>(k)].push_back(bgr[c][k]);
+      }
+    }
+    if (channels[0].size() < 20) return kTableGrey;
+    cv::Vec3d out;
+    for (int k = 0; k < 3; ++k) {
+      std::vector<int>& v = channels[static_cast<std::size_t>(k)];
+      std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+      out[k] = v[v.size() / 2];
+    }
+    return out;
+  }
+
+  // The colour word of a side strip's pixels, or "" when too few or no candidate explains them
+  // clearly better than its runner-up. `above` / `below`: the neighbouring levels' colours
+  // ("" unknown; below "" at the bottom means the table is the other neighbour).
+  [[nodiscard]] std::string side_colour(const std::vector<cv::Point>& level, const cv::Vec3d& table,
+                                        const std::string& above, const std::string& below) const {
+    if (static_cast<int>(level.size()) < kMinSideVotes) return "";
+    const std::optional<cv::Vec3d> up = above.empty() ? std::nullopt : reference_bgr(above);
+    const std::optional<cv::Vec3d> down = below.empty() ? std::nullopt : reference_bgr(below);
+    std::vector<cv::Vec3d> observed;
+    observed.reserve(level.size());
+    for (const cv::Point& px : level) observed.push_back(cv::Vec3d(frame_.colour.at<cv::Vec3b>(px)));
+    struct Fit {
+      double residual = std::numeric_limits<double>::infinity();
+      double own = 0;
+    };
+    const std::vector<ColourRange>& table_words = colour_table();
+    std::vector<Fit> fits(table_words.size());
+    for (std::size_t k = 0; k < table_words.size(); ++k) {
+      const std::optional<cv::Vec3d> ref = reference_bgr(table_words[k].name);
+      if (!ref) continue;
+      for (const double shade : {0.55, 0.6, 0.65}) {
+        std::vector<cv::Vec3d> parts{*ref * shade, table};
+        if (up) parts.push_back(*up * shade);
+        if (down) parts.push_back(*down * shade);
+        Fit f;
+        f.residual = 0;
+        for (const cv::Vec3d& o : observed) {
+          const Mixture m = convex_mix(o, parts);
+          f.residual += std::min(m.residual, kSideResidualCap);
+          f.own += m.weights[0];
+        }
+        // What the neighbours have to explain costs too: a candidate that needs half of every
+        // pixel from the block above (red under yellow passing for orange) is less likely
+        // than one that explains the strip by itself.
+        f.residual += kNeighbourCost * (static_cast<double>(observed.size()) - f.own);
+        f.own /= static_cast<double>(observed.size());
+        if (f.residual < fits[k].residual) fits[k] = f;
+      }
+    }
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < fits.size(); ++k)
+      if (fits[k].residual < fits[best].residual) best = k;
+    double second = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < fits.size(); ++k)
+      if (k != best) second = std::min(second, fits[k].residual);
+    const double n = static_cast<double>(observed.size());
+    if (fits[best].own < kMinSideOwn) return "";
+    if (second - fits[best].residual < kSideMargin * n) return "";
+    return table_words[best].name;
   }
 
   std::optional<Detection> find_basket() {

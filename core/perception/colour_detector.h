@@ -14,9 +14,11 @@
 //    without depth at the depths a face of 1…max_levels blocks could have — square
 //    (minAreaRect sides within 30 %) and filling their rectangle;
 //  - blocks under others: their top face is hidden, but the camera sees the side of a
-//    tower that faces the image centre; with depth, the pixels in a tower's column at
-//    level j's heights vote for level j's colour. Such a detection has a lower score, the
-//    visible side as its mask and no letter (a letter is only printed on top);
+//    tower that faces the image centre; with depth, each pixel of level j's thin side strip
+//    is unmixed into a candidate colour at side shade, the table and the neighbouring
+//    blocks, and the best-fitting candidate wins only by a clear margin (else no colour).
+//    Such a detection has a lower score, the visible side as its mask and no letter (a
+//    letter is only printed on top);
 //  - the letter: glyph_reader.h on the face;
 //  - the basket: its colour, an outline of its size, and with depth its rim height.
 

@@ -44,6 +44,19 @@ const ColourRange& basket_colour() {
   return basket;
 }
 
+std::optional<cv::Vec3d> reference_bgr(std::string_view word) {
+  // sim_camera.cpp's kColourTable (docs/perception.md "Block colours"), B, G, R.
+  static const std::vector<std::pair<std::string_view, cv::Vec3d>> references = {
+      {"red", {40, 40, 210}},     {"green", {60, 170, 40}},   {"blue", {200, 90, 30}},    {"yellow", {40, 210, 225}},
+      {"orange", {30, 130, 235}}, {"purple", {160, 50, 130}}, {"white", {225, 225, 225}}, {"pink", {180, 130, 235}},
+      {"cyan", {210, 200, 40}},   {"brown", {40, 75, 130}},
+  };
+  for (const auto& [name, bgr] : references) {
+    if (name == word) return bgr;
+  }
+  return std::nullopt;
+}
+
 const ColourRange* find_colour(std::string_view word) {
   for (const ColourRange& c : colour_table()) {
     if (c.name == word) return &c;

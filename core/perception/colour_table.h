@@ -12,6 +12,7 @@
 // the chromatic colours.
 
 #include <opencv2/core.hpp>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -33,6 +34,11 @@ struct ColourRange {
 [[nodiscard]] const std::vector<ColourRange>& colour_table();
 // The entry for a colour word ("red"), or nullptr.
 [[nodiscard]] const ColourRange* find_colour(std::string_view word);
+
+// The BGR a block of that colour word shows lit straight on at table height (the centre of
+// its range in colour_table(), the renderer's colour), or nullopt for a word not in the table.
+// The detector unmixes thin, blurred side strips with it (colour_detector.cpp).
+[[nodiscard]] std::optional<cv::Vec3d> reference_bgr(std::string_view word);
 
 // The basket's colour: not a block colour word, so not in colour_table().
 [[nodiscard]] const ColourRange& basket_colour();

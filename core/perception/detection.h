@@ -26,13 +26,13 @@ struct Box3d {
 };
 
 struct Detection {
-  std::string label;    // the query it answers, or the detector's own label
-  double score = 0;     // 0…1
-  Box2d box;            // in the frame's colour image
-  cv::Mat mask;         // CV_8UC1, frame-sized, 255 inside; may be empty (box only)
+  std::string label;           // the query it answers, or the detector's own label
+  double score = 0;            // 0…1
+  Box2d box;                   // in the frame's colour image
+  cv::Mat mask;                // CV_8UC1, frame-sized, 255 inside; may be empty (box only)
   std::optional<Box3d> box3d;  // from depth + mask (lifting.h); nullopt without depth
-  std::string colour;   // what the detector read: "blue"; "" when unknown
-  std::string letter;   // "X", or "" for none / unread
+  std::string colour;          // what the detector read: "blue"; "" when unknown
+  std::string letter;          // "X", or "" for none / unread
 };
 
 class Detector {

@@ -6,9 +6,9 @@
 #include <cstdlib>
 #include <stdexcept>
 
-#include "llm/openai_wire.h"
 #include "perception/http_detector_wire.h"
 #include "perception/http_post.h"
+#include "platform/http_error_body.h"
 
 namespace nesy::perception {
 namespace {
@@ -49,7 +49,7 @@ std::vector<Detection> HttpDetector::detect(const Frame& frame, const std::strin
 
   if (reply.status < 200 || reply.status >= 300) {
     // The LLM backend's reader knows the usual error bodies, FastAPI's {"detail": …} too.
-    const std::string server = llm::wire::server_error_message(reply.body);
+    const std::string server = platform::server_error_message(reply.body);
     std::string message = fmt::format("HTTP {} from {}", reply.status, reply.shown_url);
     if (!server.empty()) message += ": " + server;
     if ((reply.status == 401 || reply.status == 403) && key_missing)

@@ -1,11 +1,11 @@
 #pragma once
 
 // One POST with the LLM backend's transport policy (llm/http_backend.h), for perception's
-// HTTP detector: libcurl loaded at run time (llm/curl_library.h), retries with jittered
-// back-off on 429/5xx and dropped connections (llm/http_retry.h), one deadline over all
-// attempts, a cap on the reply's size, TLS verified. The chat backend keeps its own copy
-// because its errors are values (llm::Result); here every failure is a std::runtime_error,
-// which is what Detector::detect promises.
+// HTTP detector: libcurl loaded at run time (platform/curl_library.h), retries with jittered
+// back-off on 429/5xx and dropped connections (platform/http_retry.h), one deadline over all
+// attempts, a cap on the reply's size, TLS verified (platform/curl_transfer.h). The chat
+// backend keeps its own retry loop because its errors are values (llm::Result) and it can be
+// cancelled; here every failure is a std::runtime_error, which is what Detector::detect promises.
 
 #include <cstddef>
 #include <string>

@@ -24,7 +24,9 @@ using namespace nesy;
 
 namespace {
 
-const robot::RobotModel& model() { return test::shipped_robot_model(); }
+const robot::RobotModel& model() {
+  return test::shipped_robot_model();
+}
 constexpr auto block = test::colour_block;
 
 std::set<std::string> atom_strings(const world::World& w) {

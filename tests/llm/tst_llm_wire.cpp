@@ -5,10 +5,10 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "llm/http_retry.h"
 #include "llm/openai_wire.h"
+#include "platform/http_error_body.h"
+#include "platform/http_retry.h"
 
-using nesy::llm::HttpSettings;
 using nesy::llm::Result;
 using nlohmann::json;
 namespace wire = nesy::llm::wire;
@@ -18,13 +18,13 @@ class TestLlmWire : public QObject {
 
  private slots:
   void serverMessagesInTheirSeveralShapes() {
-    const auto message = [](const json& body) { return wire::server_error_message(body.dump()); };
+    const auto message = [](const json& body) { return nesy::platform::server_error_message(body.dump()); };
     QCOMPARE(message({{"error", {{"message", "Incorrect API key"}, {"type", "x"}}}}), std::string("Incorrect API key"));
     QCOMPARE(message({{"error", "model llava not found"}}), std::string("model llava not found"));  // Ollama
     QCOMPARE(message({{"object", "error"}, {"message", "max_tokens too large"}}),
              std::string("max_tokens too large"));  // vLLM
     QCOMPARE(message({{"detail", "Not Found"}}), std::string("Not Found"));
-    QCOMPARE(wire::server_error_message("<html>502 Bad Gateway</html>"), std::string());
+    QCOMPARE(nesy::platform::server_error_message("<html>502 Bad Gateway</html>"), std::string());
     QCOMPARE(message({{"error", {{"message", "line one\n  line two"}}}}), std::string("line one line two"));
     QVERIFY(message({{"error", {{"message", std::string(1000, 'x')}}}}).size() <= 303);  // cut, with "..."
   }
@@ -62,26 +62,26 @@ class TestLlmWire : public QObject {
   }
 
   void retryableStatuses() {
-    for (const long status : {429L, 500L, 502L, 503L, 504L}) QVERIFY(nesy::llm::is_retryable_status(status));
+    for (const long status : {429L, 500L, 502L, 503L, 504L}) QVERIFY(nesy::platform::is_retryable_status(status));
     for (const long status : {200L, 400L, 401L, 403L, 404L, 408L, 422L, 501L})
-      QVERIFY(!nesy::llm::is_retryable_status(status));
+      QVERIFY(!nesy::platform::is_retryable_status(status));
   }
 
   void backOffIsExponentialJitteredAndCapped() {
-    HttpSettings s;
+    nesy::platform::RetryBackoff s;
     s.backoff_base_seconds = 1;
     s.backoff_cap_seconds = 30;
     s.retry_after_cap_seconds = 60;
     for (int retry = 1; retry <= 8; ++retry) {
       const double ceiling = std::min(30.0, std::pow(2.0, retry - 1));
-      QCOMPARE(nesy::llm::retry_delay_seconds(s, retry, 0.0), ceiling / 2);  // the least jitter
-      QCOMPARE(nesy::llm::retry_delay_seconds(s, retry, 1.0), ceiling);      // the most
-      const double middle = nesy::llm::retry_delay_seconds(s, retry, 0.5);
+      QCOMPARE(nesy::platform::retry_delay_seconds(s, retry, 0.0), ceiling / 2);  // the least jitter
+      QCOMPARE(nesy::platform::retry_delay_seconds(s, retry, 1.0), ceiling);      // the most
+      const double middle = nesy::platform::retry_delay_seconds(s, retry, 0.5);
       QVERIFY(middle > ceiling / 2 && middle < ceiling);
     }
-    QCOMPARE(nesy::llm::retry_delay_seconds(s, 1000, 1.0), 30.0);       // no overflow
-    QCOMPARE(nesy::llm::retry_delay_seconds(s, 1, 0.3, 7.0), 7.0);      // Retry-After replaces it
-    QCOMPARE(nesy::llm::retry_delay_seconds(s, 1, 0.3, 3600.0), 60.0);  // shortened to the cap
+    QCOMPARE(nesy::platform::retry_delay_seconds(s, 1000, 1.0), 30.0);       // no overflow
+    QCOMPARE(nesy::platform::retry_delay_seconds(s, 1, 0.3, 7.0), 7.0);      // Retry-After replaces it
+    QCOMPARE(nesy::platform::retry_delay_seconds(s, 1, 0.3, 3600.0), 60.0);  // shortened to the cap
   }
 };
 

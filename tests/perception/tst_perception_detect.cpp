@@ -278,6 +278,49 @@ class TestPerceptionDetect : public QObject {
         figures.atoms_exact, figures.scenes);
   }
 
+  void thin_side_strips_keep_their_colour() {
+    // Benchmark scenes (nesyplan bench perception, its noise) where a block under another
+    // shows only a 2–3 px side strip near the image centre, blurred with the table and the
+    // block above: read by the top-face ranges, purple became pink and orange brown.
+    struct Case {
+      world::TaskKind kind;
+      std::uint64_t seed;
+      const char* hidden;  // the colour under the tower's top
+    };
+    for (const Case& c : {Case{world::TaskKind::Stack, 35, "purple"}, Case{world::TaskKind::PickPlace, 37, "orange"},
+                          Case{world::TaskKind::Stack, 56, "orange"},  // under yellow: not red mixed with it
+                          Case{world::TaskKind::PickPlace, 193, "orange"}}) {
+      world::ScenarioOptions so;
+      so.min_blocks = 2;
+      so.max_blocks = 6;
+      so.max_initial_height = 4;
+      const world::World w = world::generate_scenario(c.kind, c.seed, so).scene.world;
+      SimulatedCameraOptions options;
+      options.noise.depth_sigma = 0.0015;
+      options.noise.depth_dropout = 0.005;
+      options.noise.colour_sigma = 2;
+      options.noise.blur_kernel = 3;
+      options.noise.seed = c.seed;
+      const RenderedFrame rendered = SimulatedCamera(options).render(w);
+      ColourDetector detector(ColourDetectorOptions::for_cell(w.cell));
+      const std::string what = std::string(world::to_string(c.kind)) + " seed " + std::to_string(c.seed);
+      const std::vector<Detection> all = detector.detect_all(rendered.frame);
+      const PerceivedAtoms perceived = perceive_atoms(all, w.cell, &w);
+      const std::set<std::string> expected = perceivable(world::to_atoms(w));
+      const std::set<std::string> got = texts(perceived);
+      QVERIFY2(got == expected, (what + ": perceived " + joined(got) + "\nexpected " + joined(expected)).c_str());
+      QVERIFY2(!detector.detect(rendered.frame, std::string(c.hidden) + " block").empty(),
+               (what + ": " + c.hidden).c_str());
+      std::set<std::string> present;
+      for (const world::Block& b : w.blocks) present.insert(b.colour);
+      for (const ColourRange& range : colour_table()) {
+        if (present.contains(range.name)) continue;
+        QVERIFY2(detector.detect(rendered.frame, range.name + " block").empty(),
+                 (what + ": absent " + range.name).c_str());
+      }
+    }
+  }
+
   void absent_colours_and_unknown_words_give_nothing() {
     const world::World w = load("pickplace").world;
     SimulatedCamera camera;

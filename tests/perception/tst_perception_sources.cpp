@@ -11,6 +11,8 @@
 #include <stdexcept>
 
 #include "perception/frame_sources.h"
+#include "perception/simulated_source.h"
+#include "world/scenario.h"
 
 namespace fs = std::filesystem;
 using nesy::perception::Frame;
@@ -279,6 +281,35 @@ class TestPerceptionSources : public QObject {
     QVERIFY2(contains(e, "not_a_video.avi: cannot be opened"), e.c_str());
     e = error_of([&] { VideoSource(97, test_camera()); });  // no /dev/video97 here
     QVERIFY2(contains(e, "video device 97 does not open"), e.c_str());
+  }
+
+  void simulatedSourceRendersTheWorldAsItIsNow() {
+    // The same interface over the renderer: each frame shows the provider's current world.
+    nesy::world::World w = nesy::world::generate_scenario(nesy::world::TaskKind::Stack, 3).scene.world;
+    nesy::perception::SimulatedCameraOptions options;
+    options.width = 640;
+    options.height = 360;
+    nesy::perception::SimulatedSource source([&] { return w; }, options);
+    std::unique_ptr<nesy::perception::FrameSource> as_source = std::make_unique<nesy::perception::SimulatedSource>(
+        [&] { return w; }, options, nesy::perception::SimulatedSource::RequestProvider{}, 0.5);
+    QCOMPARE(as_source->describe(), std::string("simulated: 640x360, noise off"));
+    const auto a = source.next();
+    QVERIFY(a && a->simulated && a->colour.cols == 640 && a->colour.rows == 360);
+    QVERIFY(!nesy::perception::check_frame(*a, true));
+    const int visible_before = cv::countNonZero(source.last_instances() == 1);
+    // Move block 0 to the basket: the next frame sees it elsewhere.
+    w.blocks.erase(w.blocks.begin() + 1, w.blocks.end());
+    w.blocks[0].on = nesy::world::Support::table("basket");
+    const auto b = source.next();
+    QVERIFY(b);
+    QVERIFY(cv::countNonZero(source.last_instances() == 1) > 0);
+    QVERIFY(cv::norm(a->colour, b->colour, cv::NORM_L1) > 0);
+    QVERIFY(b->timestamp > a->timestamp);
+    (void)visible_before;
+    const auto c = as_source->next();
+    const auto d = as_source->next();
+    QVERIFY(c && d);
+    QCOMPARE(d->timestamp - c->timestamp, 0.5);
   }
 };
 

@@ -24,7 +24,9 @@ using namespace nesy::robot;
 
 namespace {
 
-const RobotModel& model() { return test::shipped_robot_model(); }
+const RobotModel& model() {
+  return test::shipped_robot_model();
+}
 constexpr auto block = test::colour_block;
 constexpr auto cell_with = test::default_cell_with;
 

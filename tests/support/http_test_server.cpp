@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <chrono>
 #include <condition_variable>
 #include <deque>
 #include <mutex>
@@ -116,6 +117,10 @@ HttpTestServer::HttpTestServer() : state_(std::make_unique<State>()) {
   if (s.port <= 0) throw std::runtime_error("test server: cannot bind 127.0.0.1");
   // Bound already: connections made before the thread accepts wait in the backlog.
   s.thread = std::thread([&s] { s.server.listen_after_bind(); });
+  // Until the loop runs, server.stop() does nothing, and a server stopped that early (a test
+  // that never sends a request) would then listen forever and hang its destructor's join.
+  for (int i = 0; i < 5000 && !s.server.is_running(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  if (!s.server.is_running()) throw std::runtime_error("test server: the listening thread did not start");
 }
 
 HttpTestServer::~HttpTestServer() {

@@ -1,18 +1,18 @@
-#include "llm/curl_library.h"
+#include "platform/curl_library.h"
 
 #include "platform/shared_library.h"
 
-namespace nesy::llm {
+namespace nesy::platform {
 namespace {
 
 struct Loaded {
-  platform::SharedLibrary library{"libcurl.so.4"};
+  SharedLibrary library{"libcurl.so.4"};
   CurlLibrary api;
   bool ok = false;
 
   Loaded() {
     CurlLibrary& a = api;
-    platform::SharedLibrary& l = library;
+    SharedLibrary& l = library;
     ok = l.loaded() && l.resolve(a.global_init, "curl_global_init") && l.resolve(a.easy_init, "curl_easy_init") &&
          l.resolve(a.easy_cleanup, "curl_easy_cleanup") && l.resolve(a.easy_setopt, "curl_easy_setopt") &&
          l.resolve(a.easy_perform, "curl_easy_perform") && l.resolve(a.easy_getinfo, "curl_easy_getinfo") &&
@@ -40,4 +40,4 @@ const CurlLibrary* curl_library(std::string* error) {
   return &loaded.api;
 }
 
-}  // namespace nesy::llm
+}  // namespace nesy::platform

@@ -9,7 +9,7 @@
 
 #include <string>
 
-namespace nesy::llm {
+namespace nesy::platform {
 
 struct CurlLibrary {
   decltype(&::curl_global_init) global_init = nullptr;
@@ -33,4 +33,4 @@ struct CurlLibrary {
 // when it cannot be loaded, with the reason in `error`.
 [[nodiscard]] const CurlLibrary* curl_library(std::string* error = nullptr);
 
-}  // namespace nesy::llm
+}  // namespace nesy::platform
