@@ -83,7 +83,8 @@ int run_perception_bench(const PerceptionBenchOptions& o) {
                              r.center_err_mm_mean)
               << fmt::format("  atoms exact     {:.1f}% of scenes\n", 100 * r.atoms_exact_rate)
               << fmt::format("  absent colours  {} hits in {} queries\n", r.absent_colour_hits, r.absent_colour_queries)
-              << fmt::format("  renderer        {:.0f} frames/s at 640x360 (noise on)\n", r.render_fps)
+              << fmt::format("  renderer        {:.0f} frames/s at 640x360 (noise {})\n", r.render_fps,
+                             o.noise ? "on" : "off")
               << fmt::format("  detector        {:.1f} ms per frame (mean)\n", r.detect_ms_mean)
               << fmt::format("  clean           {}\n", clean ? "yes" : "NO");
     if (o.list_failures) {
