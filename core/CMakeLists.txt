@@ -2,6 +2,7 @@
 add_library(nesyplan_core STATIC
   about/build_info.cpp
   about/resource_path.cpp
+  exec/cell_view.cpp
   exec/execution_trace.cpp
   exec/motion_benchmark.cpp
   exec/simulated_executor.cpp

@@ -10,9 +10,12 @@
 #include <set>
 
 #include "../script/script_test_helpers.h"
+#include "exec/cell_view.h"
 #include "exec/motion_benchmark.h"
 #include "exec/simulated_executor.h"
 #include "pddl/writer.h"
+#include "perception/camera_geometry.h"
+#include "perception/sim_camera.h"
 #include "robot/robot_model.h"
 #include "script/program.h"
 #include "script/translator.h"
@@ -171,6 +174,35 @@ class TestExecSimulated : public QObject {
     QCOMPARE(r.error->failure_code(), std::string("code.primitive"));
     QVERIFY2(r.error->message().find("too low") != std::string::npos, r.error->message().c_str());
     QVERIFY(ex.world().block("blue")->on.kind == world::Support::Kind::Held);  // still in the gripper
+  }
+
+  void armsAppearInTheCameraView() {
+    // The camera shows the arms where the executor has them: parked outside the view, then
+    // the gripper above t2 after taking the top block there.
+    const world::World w = test::scene_world("stack");  // blue on red on green at t2
+    exec::SimulatedExecutor ex(w, model());
+    perception::SimulatedCamera camera;
+    const auto shape_pixels = [&] {
+      const perception::RenderedFrame f = camera.render(ex.world(), exec::robot_render_request(ex.collision_world()));
+      const perception::CameraGeometry g(f.frame.intrinsics, f.frame.camera_pose);
+      world::Vec3 above = w.cell.place_pose("t2")->position;
+      above.z += 0.25;
+      const auto p = g.pixel_of(above);
+      if (!p) qFatal("t2 is out of the camera's view");
+      const cv::Rect window(p->x - 20, p->y - 20, 41, 41);
+      return cv::countNonZero(f.instances(window) == perception::kShapeInstance);
+    };
+    QCOMPARE(shape_pixels(), 0);
+    const script::RunResult r = script::run_robot_program(
+        "bbox = rw.detect_object('blue block')\n"
+        "rw.pick_up_object(rw.get_grasp_pose('blue block', bbox))\n",
+        ex, w.cell);
+    QVERIFY2(r.ok(), r.error ? r.error->headline().c_str() : "");
+    QVERIFY(shape_pixels() > 800);  // the gripper and wrist fill the window over t2
+    const perception::RenderRequest request = exec::robot_render_request(ex.collision_world());
+    QCOMPARE(request.held.size(), std::size_t{1});
+    QVERIFY(request.held.contains("blue"));
+    QVERIFY(request.shapes.size() > 20);
   }
 
   void benchmarkBookkeeping() {
