@@ -144,7 +144,11 @@ class Scan {
     std::vector<Detection> out = top_faces();
     if (has_depth_) {
       const std::size_t visible = out.size();
-      for (std::size_t i = 0; i < visible; ++i) hidden_below(out[i], out);
+      // A copy: hidden_below appends to `out`, which may move its elements.
+      for (std::size_t i = 0; i < visible; ++i) {
+        const Detection top = out[i];
+        hidden_below(top, out);
+      }
     }
     std::stable_sort(out.begin(), out.end(), [](const Detection& a, const Detection& b) { return a.score > b.score; });
     if (std::optional<Detection> basket = find_basket()) out.push_back(std::move(*basket));

@@ -42,7 +42,10 @@ VideoSource::VideoSource(int device, world::Camera camera, VideoOptions options)
                                 v.camera.intrinsics.height};
   bool opened = false;
   try {
-    opened = v.capture.open(device, cv::CAP_ANY, params);
+    // V4L2 only: a cell's cameras (UVC webcams, a RealSense's colour stream) are V4L2
+    // devices on Linux, and probing every backend (GStreamer, FireWire through libusb) is
+    // slow and leaks inside those libraries.
+    opened = v.capture.open(device, cv::CAP_V4L2, params);
   } catch (const cv::Exception&) {
     opened = false;
   }
@@ -61,7 +64,9 @@ VideoSource::VideoSource(const std::filesystem::path& file, world::Camera camera
   v.load_depth_list();
   bool opened = false;
   try {
-    opened = v.capture.open(file.string(), cv::CAP_ANY);
+    // FFmpeg reads every container a cell records (AVI, MP4, MKV); probing every backend
+    // would load GStreamer's plugins, which open FireWire cameras through libusb for a file.
+    opened = v.capture.open(file.string(), cv::CAP_FFMPEG);
   } catch (const cv::Exception&) {
     opened = false;
   }
