@@ -36,6 +36,15 @@ Eigen::Isometry3d section_pose(const world::World& w, const std::string& id, int
   return p;
 }
 
+// Two tool poses over a section, `half` either side of its centre and `lift` above it.
+std::pair<Eigen::Isometry3d, Eigen::Isometry3d> either_side(const world::World& w, const std::string& section,
+                                                            const Eigen::Vector3d& half, double lift) {
+  Eigen::Isometry3d a = section_pose(w, section), b = a;
+  a.translation() += half + Eigen::Vector3d(0, 0, lift);
+  b.translation() += -half + Eigen::Vector3d(0, 0, lift);
+  return {a, b};
+}
+
 // The arm's joints that put the tool at `tcp` (world), collision or not.
 std::optional<Joints> ik(const CollisionWorld& cw, int arm, const Eigen::Isometry3d& tcp) {
   return cw.kinematics(arm).nearest_inverse(cw.mount(arm).inverse() * tcp, Joints{0, -1.57, 1.57, -1.57, -1.57, 0});
@@ -165,11 +174,7 @@ class TestRobotMotion : public QObject {
     CellMotionPlanner cell(cw);
     JointMotionPlanner& planner = cell.joint_planner();
     const int left = cw.arm_index("left"), right = cw.arm_index("right");
-    Eigen::Isometry3d a = section_pose(empty, "t1"), b = a;
-    a.translation().x() += 0.20;
-    b.translation().x() -= 0.20;
-    a.translation().z() += 0.02;
-    b.translation().z() += 0.02;
+    const auto [a, b] = either_side(empty, "t1", {0.20, 0, 0}, 0.02);
     const auto qa = ik(cw, left, a), qb = ik(cw, left, b);
     QVERIFY(qa && qb);
     int found = 0, placed = 0;
@@ -214,11 +219,7 @@ class TestRobotMotion : public QObject {
     const int left = cw.arm_index("left"), right = cw.arm_index("right");
     cw.set_joints(right, cell.park(right));
     // Low on either side of the tower, on the line through it (back row: x -0.40; tower at y -0.30).
-    Eigen::Isometry3d from = section_pose(w, "t1"), to = from;
-    from.translation().y() += 0.12;
-    to.translation().y() -= 0.12;
-    from.translation().z() += 0.03;
-    to.translation().z() += 0.03;
+    const auto [from, to] = either_side(w, "t1", {0, 0.12, 0}, 0.03);
     const auto qa = ik(cw, left, from), qb = ik(cw, left, to);
     QVERIFY(qa && qb);
     QVERIFY(!cw.arm_collision_at(left, *qa));
@@ -274,11 +275,7 @@ class TestRobotMotion : public QObject {
     MotionSettings hurried;
     hurried.timeout_s = 1e-5;
     JointMotionPlanner rushed(cw, hurried);
-    Eigen::Isometry3d from = section_pose(tower, "t1"), to = from;
-    from.translation().y() += 0.12;
-    to.translation().y() -= 0.12;
-    from.translation().z() += 0.03;
-    to.translation().z() += 0.03;
+    const auto [from, to] = either_side(tower, "t1", {0, 0.12, 0}, 0.03);
     const auto qa = ik(cw, left, from), qb = ik(cw, left, to);
     QVERIFY(qa && qb);
     r = rushed.plan(left, *qa, *qb);
