@@ -9,6 +9,7 @@
 #include "pddl/diagnostic.h"
 #include "pddl/parse.h"
 #include "planner/planner.h"
+#include "robot/joint_math.h"
 #include "script/program.h"
 #include "script/symbolic_backend.h"
 #include "script/translator.h"
@@ -55,14 +56,10 @@ std::pair<double, double> path_lengths(const robot::CollisionWorld& cw, const ro
   for (std::size_t i = 1; i < m.waypoints.size(); ++i) {
     const robot::Joints& a = m.waypoints[i - 1];
     const robot::Joints& b = m.waypoints[i];
-    double d = 0;
-    for (std::size_t j = 0; j < robot::kUrJoints; ++j) d += (b[j] - a[j]) * (b[j] - a[j]);
-    joints += std::sqrt(d);
+    joints += robot::distance(a, b);
     Eigen::Vector3d last = kin.tool_pose(a).translation();
     for (int k = 1; k <= 8; ++k) {
-      robot::Joints q;
-      for (std::size_t j = 0; j < robot::kUrJoints; ++j) q[j] = a[j] + (b[j] - a[j]) * k / 8.0;
-      const Eigen::Vector3d p = kin.tool_pose(q).translation();
+      const Eigen::Vector3d p = kin.tool_pose(robot::lerp(a, b, k / 8.0)).translation();
       tool += (p - last).norm();
       last = p;
     }

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "robot/joint_math.h"
 #include "robot/pose_conversion.h"
 
 namespace nesy::exec {
@@ -24,18 +25,6 @@ std::string stronger(const std::string& a, const std::string& b) {
     return 0;
   };
   return rank(b) > rank(a) ? b : a;
-}
-
-const world::Block* held_by(const world::World& w, const std::string& arm) {
-  for (const world::Block& b : w.blocks)
-    if (b.on.kind == world::Support::Kind::Held && b.on.id == arm) return &b;
-  return nullptr;
-}
-
-double joint_gap(const robot::Joints& a, const robot::Joints& b) {
-  double m = 0;
-  for (std::size_t i = 0; i < robot::kUrJoints; ++i) m = std::max(m, std::abs(a[i] - b[i]));
-  return m;
 }
 
 }  // namespace
@@ -163,7 +152,7 @@ robot::CellMotionPlanner::Goals SimulatedExecutor::goals_with_others_parked(int 
 
 void SimulatedExecutor::park_others(int arm) {
   for (int other = 0; other < collision_->arm_count(); ++other) {
-    if (other == arm || joint_gap(collision_->joints(other), motion_->park(other)) < 1e-9) continue;
+    if (other == arm || robot::max_abs_difference(collision_->joints(other), motion_->park(other)) < 1e-9) continue;
     robot::MotionOutcome outcome = motion_->move_to(other, motion_->park(other), "park");
     if (!outcome) {
       throw PrimitiveError(
@@ -221,7 +210,7 @@ void SimulatedExecutor::pick(const world::Pose& pose, const std::string& request
     const std::string& name = collision_->arm_name(arm);
     script::SymbolicBackend trial = tracker_;
     trial.pick_up_object(pose, name);  // is there a clear block at the pose? (throws if not)
-    const std::string block = held_by(trial.world(), name)->id;
+    const std::string block = trial.world().held_by(name)->id;
     const std::string label = fmt::format("'{}'", block);
 
     robot::CellMotionPlanner::Goals g = goals_with_others_parked(arm, target);
@@ -271,8 +260,8 @@ void SimulatedExecutor::place(const world::Pose& pose, const std::string& reques
   int arm = -1;
   std::string block;
   for (int a = 0; a < collision_->arm_count(); ++a) {
-    const world::Block* held = held_by(tracker_.world(), collision_->arm_name(a));
-    if (held != nullptr && held_by(trial.world(), collision_->arm_name(a)) == nullptr) {
+    const world::Block* held = tracker_.world().held_by(collision_->arm_name(a));
+    if (held != nullptr && trial.world().held_by(collision_->arm_name(a)) == nullptr) {
       arm = a;
       block = held->id;
     }
@@ -347,7 +336,7 @@ bool SimulatedExecutor::hand_over(int from, int to, const world::Pose& target, s
     if (goals_with_others_parked(from, where).goals.empty()) continue;
     // The receiving arm will hold nothing when it grasps there.
     if (goals_with_others_parked(to, where).goals.empty()) continue;
-    const std::string block = held_by(w, collision_->arm_name(from))->id;
+    const std::string block = w.held_by(collision_->arm_name(from))->id;
     trace_.steps.back().log.push_back(fmt::format("hand-over: the {} arm puts '{}' on {} for the {} arm",
                                                   collision_->arm_name(from), block, spot.section,
                                                   collision_->arm_name(to)));

@@ -1,5 +1,7 @@
 #include "robot/cartesian_path.h"
 
+#include "robot/joint_math.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -8,15 +10,7 @@ namespace nesy::robot {
 namespace {
 
 Joints midpoint(const Joints& a, const Joints& b) {
-  Joints q;
-  for (std::size_t i = 0; i < kUrJoints; ++i) q[i] = (a[i] + b[i]) / 2;
-  return q;
-}
-
-double max_jump(const Joints& a, const Joints& b) {
-  double m = 0;
-  for (std::size_t i = 0; i < kUrJoints; ++i) m = std::max(m, std::abs(a[i] - b[i]));
-  return m;
+  return lerp(a, b, 0.5);
 }
 
 // How far the pose is from the wanted one: position error plus a 5 cm lever on the angle
@@ -35,13 +29,16 @@ struct Follower {
   bool follow(const Joints& qa, const Eigen::Isometry3d& pa, const Joints& qb, const Eigen::Isometry3d& pb, int depth) {
     const Eigen::Isometry3d pm = interpolate(pa, pb, 0.5);
     const Joints straight = midpoint(qa, qb);
-    if (pose_error(kin.tool_pose(straight), pm) <= settings.tolerance && max_jump(qa, qb) <= settings.max_joint_jump) {
+    if (pose_error(kin.tool_pose(straight), pm) <= settings.tolerance &&
+        max_abs_difference(qa, qb) <= settings.max_joint_jump) {
       out.push_back(qb);
       return true;
     }
     if (depth >= settings.max_depth) return false;
     const std::optional<Joints> qm = kin.nearest_inverse(pm, straight);
-    if (!qm || max_jump(qa, *qm) > settings.max_joint_jump || max_jump(*qm, qb) > settings.max_joint_jump) return false;
+    if (!qm || max_abs_difference(qa, *qm) > settings.max_joint_jump ||
+        max_abs_difference(*qm, qb) > settings.max_joint_jump)
+      return false;
     return follow(qa, pa, *qm, pm, depth + 1) && follow(*qm, pm, qb, pb, depth + 1);
   }
 };

@@ -1,5 +1,7 @@
 #include "robot/cell_motion.h"
 
+#include "robot/joint_math.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -15,12 +17,6 @@ using Clock = std::chrono::steady_clock;
 
 double elapsed_ms(Clock::time_point since) {
   return std::chrono::duration<double, std::milli>(Clock::now() - since).count();
-}
-
-double squared_distance(const Joints& a, const Joints& b) {
-  double s = 0;
-  for (std::size_t i = 0; i < kUrJoints; ++i) s += (a[i] - b[i]) * (a[i] - b[i]);
-  return s;
 }
 
 // The target turned about the vertical through it (the tool's x axis points down in the
@@ -203,17 +199,13 @@ MotionOutcome CellMotionPlanner::reach(int arm, const Eigen::Isometry3d& target,
   // cheap, then by sampling: the nearest goal may be one no motion reaches (across the
   // wrist's wall), and its sampling timeout should not be paid when another goal is a
   // straight move away.
-  MotionSettings no_sampling = settings_.motion;
-  no_sampling.timeout_s = 0;
-  JointMotionPlanner direct_only(world_, no_sampling);
   std::vector<bool> tried_direct(g.goals.size(), false);
   for (std::size_t attempt = 0; attempt < 2 * g.goals.size(); ++attempt) {
     const int pass = attempt < g.goals.size() ? 0 : 1;
     const std::size_t k = attempt % g.goals.size();
     ArmGoal& goal = g.goals[k];
     if (pass == 1 && !tried_direct[k]) continue;
-    MotionResult transit = pass == 0 ? direct_only.plan(arm, start, goal.above, {park_.at(arm)})
-                                     : joints_.plan(arm, start, goal.above, {park_.at(arm)});
+    MotionResult transit = joints_.plan(arm, start, goal.above, {park_.at(arm)}, /*sample=*/pass == 1);
     if (!transit) {
       // Only a timeout is worth sampling for; a collision at the start or goal stays one.
       if (pass == 0) tried_direct[k] = transit.failure.code == kMotionTimeout;

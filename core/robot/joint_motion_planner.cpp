@@ -1,5 +1,7 @@
 #include "robot/joint_motion_planner.h"
 
+#include "robot/joint_math.h"
+
 #include <fmt/format.h>
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -40,18 +42,6 @@ Joints to_joints(const ob::State* s) {
   Joints q;
   for (std::size_t i = 0; i < kUrJoints; ++i) q[i] = v->values[i];
   return q;
-}
-
-Joints lerp(const Joints& a, const Joints& b, double t) {
-  Joints q;
-  for (std::size_t i = 0; i < kUrJoints; ++i) q[i] = a[i] + (b[i] - a[i]) * t;
-  return q;
-}
-
-double joint_distance(const Joints& a, const Joints& b) {
-  double s = 0;
-  for (std::size_t i = 0; i < kUrJoints; ++i) s += (a[i] - b[i]) * (a[i] - b[i]);
-  return std::sqrt(s);
 }
 
 ob::PlannerPtr make_planner(const std::string& name, const ob::SpaceInformationPtr& si) {
@@ -115,7 +105,7 @@ std::vector<std::string> planner_names() {
 
 double MotionPlan::length() const {
   double total = 0;
-  for (std::size_t i = 1; i < waypoints.size(); ++i) total += joint_distance(waypoints[i - 1], waypoints[i]);
+  for (std::size_t i = 1; i < waypoints.size(); ++i) total += distance(waypoints[i - 1], waypoints[i]);
   return total;
 }
 
@@ -179,7 +169,7 @@ std::optional<Contact> JointMotionPlanner::check_path(int arm, const std::vector
   return std::nullopt;
 }
 
-MotionResult JointMotionPlanner::plan(int arm, Joints start, Joints goal, const std::vector<Joints>& via) {
+MotionResult JointMotionPlanner::plan(int arm, Joints start, Joints goal, const std::vector<Joints>& via, bool sample) {
   const auto began = Clock::now();
   const std::size_t checked_before = states_checked_;
   const std::string& name = world_.arm_name(arm);
@@ -211,6 +201,11 @@ MotionResult JointMotionPlanner::plan(int arm, Joints start, Joints goal, const 
     if (!check_motion(arm, start, v) && !check_motion(arm, v, goal)) return done({start, v, goal}, true);
   }
 
+  if (!sample) {
+    return fail(kMotionTimeout, fmt::format("no direct motion for the {} arm from {} to {} (not sampled); the direct "
+                                            "motion is blocked: {}",
+                                            name, describe(start), describe(goal), describe(*blocked)));
+  }
   // Sample within a window around the start and goal (half a turn beyond either, inside the
   // limits): the shortest collision-free motions are there, and a smaller space fills faster.
   auto space = std::make_shared<ob::RealVectorStateSpace>(kUrJoints);

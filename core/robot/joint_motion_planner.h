@@ -56,7 +56,9 @@ class JointMotionPlanner {
   // motion.timeout (no path in time, naming what blocks the direct motion).
   // start and goal are taken by value: a caller's reference into the collision world (its
   // joints()) would change under the planner as it checks states.
-  MotionResult plan(int arm, Joints start, Joints goal, const std::vector<Joints>& via = {});
+  // With `sample` false only the direct and via motions are tried; their failure is then a
+  // motion.timeout that took no time (the caller may retry with sampling).
+  MotionResult plan(int arm, Joints start, Joints goal, const std::vector<Joints>& via = {}, bool sample = true);
 
   // The first contact on the straight joint-space motion a → b (a included), checked at
   // the spacing above (or `max_step` when given), or nullopt when free. Leaves the arm at a.

@@ -33,13 +33,6 @@ std::vector<std::string> SymbolicBackend::arm_ids() const {
   return ids;
 }
 
-const world::Block* SymbolicBackend::held_by(const std::string& arm) const {
-  for (const world::Block& b : world_.blocks) {
-    if (b.on.kind == world::Support::Kind::Held && b.on.id == arm) return &b;
-  }
-  return nullptr;
-}
-
 SymbolicBackend::Column SymbolicBackend::column_at(const world::Pose& pose) const {
   Column best;
   best.distance = std::numeric_limits<double>::infinity();
@@ -102,13 +95,13 @@ void SymbolicBackend::pick_up_object(const world::Pose& pose, const std::string&
   std::string arm = requested_arm;
   if (arm.empty()) {
     for (const std::string& id : arm_ids()) {
-      if (held_by(id) == nullptr) {
+      if (world_.held_by(id) == nullptr) {
         arm = id;
         break;
       }
     }
     if (arm.empty()) throw PrimitiveError("pick_up_object: every arm already holds a block");
-  } else if (const world::Block* held = held_by(arm)) {
+  } else if (const world::Block* held = world_.held_by(arm)) {
     throw PrimitiveError(fmt::format("pick_up_object: the {} arm already holds '{}'", arm, held->id));
   }
   const Column c = column_at(pose);
@@ -147,7 +140,7 @@ void SymbolicBackend::place_object(const world::Pose& pose, const std::string& r
   if (arm.empty()) {
     std::vector<std::string> holding;
     for (const std::string& id : arm_ids()) {
-      if (held_by(id) != nullptr) holding.push_back(id);
+      if (world_.held_by(id) != nullptr) holding.push_back(id);
     }
     if (holding.empty()) throw PrimitiveError("place_object: no arm holds a block");
     if (holding.size() > 1) {
@@ -155,7 +148,7 @@ void SymbolicBackend::place_object(const world::Pose& pose, const std::string& r
     }
     arm = holding.front();
   }
-  const world::Block* held = held_by(arm);
+  const world::Block* held = world_.held_by(arm);
   if (held == nullptr) throw PrimitiveError(fmt::format("place_object: the {} arm holds no block", arm));
   const Column c = column_at(pose);
   if (c.place == nullptr) {

@@ -43,7 +43,6 @@ class SymbolicBackend : public RobotBackend {
   };
   [[nodiscard]] Column column_at(const world::Pose& pose) const;
   [[nodiscard]] std::vector<std::string> arm_ids() const;
-  [[nodiscard]] const world::Block* held_by(const std::string& arm) const;
   [[nodiscard]] double resting_height(const std::string& table_object) const;  // top of the stack
 
   world::World world_;

@@ -9,6 +9,12 @@
 
 namespace nesy::world {
 
+const Block* World::held_by(std::string_view arm) const {
+  const auto it = std::find_if(blocks.begin(), blocks.end(),
+                               [&](const Block& b) { return b.on.kind == Support::Kind::Held && b.on.id == arm; });
+  return it == blocks.end() ? nullptr : &*it;
+}
+
 const Block* World::block(std::string_view id) const {
   const auto it = std::find_if(blocks.begin(), blocks.end(), [&](const Block& b) { return b.id == id; });
   return it == blocks.end() ? nullptr : &*it;

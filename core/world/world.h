@@ -46,6 +46,8 @@ struct World {
 
   [[nodiscard]] const Block* block(std::string_view id) const;
   [[nodiscard]] Block* block(std::string_view id);
+  // The block in the arm's gripper, if any.
+  [[nodiscard]] const Block* held_by(std::string_view arm) const;
   // The block standing directly on the section, basket or block `id`, if any.
   [[nodiscard]] const Block* block_on(std::string_view id) const;
   // Bottom to top, starting at the block standing on the table object.

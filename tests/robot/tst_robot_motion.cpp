@@ -278,6 +278,11 @@ class TestRobotMotion : public QObject {
     const auto [from, to] = either_side(tower, "t1", {0, 0.12, 0}, 0.03);
     const auto qa = ik(cw, left, from), qb = ik(cw, left, to);
     QVERIFY(qa && qb);
+    // Without sampling the same query fails at once, saying so.
+    r = cell.joint_planner().plan(left, *qa, *qb, {}, /*sample=*/false);
+    QVERIFY(!r);
+    QCOMPARE(r.failure.code, std::string(kMotionTimeout));
+    QVERIFY2(r.failure.message.find("not sampled") != std::string::npos, r.failure.message.c_str());
     r = rushed.plan(left, *qa, *qb);
     QVERIFY(!r);
     QCOMPARE(r.failure.code, std::string(kMotionTimeout));
