@@ -9,6 +9,8 @@ add_executable(nesyplan
   cli/bench_motion.cpp
   cli/bench_perception.cpp
   cli/llm_command.cpp
+  cli/pipeline_options.cpp
+  cli/run_command.cpp
   cli/script_command.cpp
 )
 target_link_libraries(nesyplan PRIVATE nesyplan_core CLI11::CLI11 fmt::fmt)

@@ -12,6 +12,7 @@ find_package(ompl REQUIRED)                  # OMPL_INCLUDE_DIRS, OMPL_LIBRARIES
 find_package(fcl 0.7 REQUIRED)               # fcl
 find_package(assimp 5 REQUIRED)              # assimp::assimp
 find_package(urdfdom REQUIRED)               # urdfdom::urdfdom_model
+find_package(PNG 1.6.29 REQUIRED)            # PNG::PNG: platform/png_encoder (without GDAL's network stack)
 
 # cpp-httplib: the tests' HTTP server on 127.0.0.1. Debian builds it as a library whose
 # ABI depends on the CPPHTTPLIB_*_SUPPORT macros; its pkg-config file carries them.

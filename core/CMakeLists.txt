@@ -7,6 +7,7 @@ add_library(nesyplan_core STATIC
   exec/motion_benchmark.cpp
   exec/simulated_executor.cpp
   llm/accounting.cpp
+  llm/backend_factory.cpp
   llm/cassette.cpp
   llm/extract.cpp
   llm/fault.cpp
@@ -63,6 +64,14 @@ add_library(nesyplan_core STATIC
   perception/sim_camera.cpp
   perception/simulated_source.cpp
   perception/video_source.cpp
+  pipeline/bench_chart.cpp
+  pipeline/bench_report.cpp
+  pipeline/pipeline.cpp
+  pipeline/problem_check.cpp
+  pipeline/run_summary.cpp
+  pipeline/scene_perception.cpp
+  pipeline/stage.cpp
+  pipeline/watched_execution.cpp
   planner/deorder.cpp
   planner/fast_downward.cpp
   planner/grounding.cpp
@@ -81,6 +90,7 @@ add_library(nesyplan_core STATIC
   platform/curl_transfer.cpp
   platform/http_error_body.cpp
   platform/http_retry.cpp
+  platform/png_encoder.cpp
   platform/process_memory.cpp
   platform/shared_library.cpp
   platform/subprocess.cpp
@@ -109,6 +119,7 @@ add_library(nesyplan_core STATIC
   script/symbolic_backend.cpp
   script/translator.cpp
   script/value.cpp
+  session/session_file.cpp
   world/atoms.cpp
   world/cell.cpp
   world/goal.cpp
@@ -132,7 +143,7 @@ target_link_libraries(nesyplan_core
          opencv_core    # perception/frame.h: frames are cv::Mat
   # urdfdom::urdfdom_model brings console_bridge and TinyXML, which robot/urdf_source.cpp uses directly.
   PRIVATE ${OMPL_LIBRARIES} fcl assimp::assimp urdfdom::urdfdom_model
-          opencv_imgproc opencv_imgcodecs opencv_videoio absl::strings fmt::fmt ${CMAKE_DL_LIBS})
+          opencv_imgproc opencv_imgcodecs opencv_videoio PNG::PNG absl::strings fmt::fmt ${CMAKE_DL_LIBS})
 target_compile_definitions(nesyplan_core PRIVATE
   NESY_SOURCE_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources"
   NESY_INSTALLED_RESOURCE_DIR="${CMAKE_INSTALL_PREFIX}/share/nesyplan"

@@ -14,7 +14,7 @@ packages=(
   libeigen3-dev libompl-dev libfcl-dev libassimp-dev liburdfdom-dev libtinyxml-dev libconsole-bridge-dev
   libcurl4-openssl-dev libssl-dev
   nlohmann-json3-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
-  libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev
+  libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev libpng-dev
   libcli11-dev libfmt-dev libcpp-httplib-dev libabsl-dev
   # headless GUI runs and screenshots
   xvfb xauth

@@ -30,6 +30,7 @@ nesy_add_qtest(tst_pddl_robustness LABELS integration SOURCES pddl/tst_pddl_robu
 nesy_add_qtest(tst_pddl_bad_corpus LABELS unit SOURCES pddl/tst_pddl_bad_corpus.cpp)
 nesy_add_qtest(tst_pddl_invariants LABELS unit SOURCES pddl/tst_pddl_invariants.cpp)
 nesy_add_qtest(tst_world LABELS unit SOURCES world/tst_world.cpp)
+nesy_add_qtest(tst_session LABELS unit SOURCES session/tst_session.cpp)
 nesy_add_qtest(tst_robot_kinematics LABELS unit SOURCES robot/tst_robot_kinematics.cpp)
 nesy_add_qtest(tst_robot_model LABELS unit SOURCES robot/tst_robot_model.cpp)
 nesy_add_qtest(tst_robot_trajectory LABELS unit SOURCES robot/tst_robot_trajectory.cpp)
@@ -76,6 +77,7 @@ nesy_add_qtest(tst_perception_render LABELS unit SOURCES perception/tst_percepti
 nesy_add_qtest(tst_perception_detect LABELS integration SOURCES perception/tst_perception_detect.cpp)
 nesy_add_qtest(tst_perception_cli LABELS integration SOURCES perception/tst_perception_cli.cpp)
 add_dependencies(tst_perception_cli nesyplan)
+nesy_add_qtest(tst_bench_report LABELS unit SOURCES pipeline/tst_bench_report.cpp LIBS opencv_imgcodecs)
 
 if(NESY_BUILD_GUI)
   add_subdirectory(gui)

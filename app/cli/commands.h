@@ -21,5 +21,6 @@ Command add_plan_command(CLI::App& app);
 Command add_bench_command(CLI::App& app);
 Command add_llm_command(CLI::App& app);
 Command add_script_command(CLI::App& app);
+Command add_run_command(CLI::App& app);
 
 }  // namespace nesy::cli

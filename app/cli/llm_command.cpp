@@ -13,10 +13,7 @@
 #include <sstream>
 
 #include "commands.h"
-#include "llm/cassette.h"
-#include "llm/http_backend.h"
-#include "llm/replay_backend.h"
-#include "llm/simulated_backend.h"
+#include "llm/backend_factory.h"
 #include "llm/simulation_context.h"
 #include "world/scene_file.h"
 
@@ -99,46 +96,29 @@ int run_llm(LlmOptions o) {
   }
   request.messages.push_back(std::move(user));
 
-  std::shared_ptr<llm::Backend> backend;
-  std::string model = o.http.model;
-  if (o.backend == "http") {
-    backend = std::make_shared<llm::HttpBackend>(o.http);
-  } else if (o.backend.rfind("replay:", 0) == 0) {
-    const std::string path = o.backend.substr(7);
-    if (!o.record.empty()) return fail("--record with --llm replay would record the recording");
-    const llm::CassetteRead read = llm::read_cassette(path);
-    if (!read.cassette) return fail(read.error);
-    // Without --model, a cassette recorded with one model replays with that model.
-    if (const auto models = llm::cassette_models(*read.cassette); !o.model_given && models.size() == 1)
-      model = models[0];
-    backend = std::make_shared<llm::ReplayBackend>(*read.cassette, model, path);
-  } else if (o.backend == "sim") {
-    // The simulator answers the pipeline's prompts from a scene's ground truth, never from
-    // the prompt: without --scene it has nothing to answer from, and says so itself.
-    llm::SimulatedConfig config;
-    config.seed = o.seed;
-    backend = std::make_shared<llm::SimulatedBackend>(config);
-    model = llm::kSimulatedModel;
-    if (!o.scene.empty()) {
-      world::SceneLoad load = world::load_scene(o.scene);
-      if (!load.ok()) return fail(load.error);
-      auto context = std::make_shared<llm::SimulationContext>();
-      context->world = load.scene->world;
-      context->tasks = load.scene->tasks;
-      context->goal_text = o.goal;
-      request.simulation = std::move(context);
-      request.purpose = o.purpose;
-    }
-  } else {
-    return fail(fmt::format("unknown backend '{}' (http, replay:FILE or sim)", o.backend));
+  llm::BackendSpec spec;
+  spec.backend = o.backend;
+  spec.http = o.http;
+  spec.model_given = o.model_given;
+  spec.sim.seed = o.seed;
+  spec.record = o.record;
+  if (o.backend.rfind("replay:", 0) == 0 && !o.record.empty())
+    return fail("--record with --llm replay would record the recording");
+  const llm::MadeBackend made = llm::make_backend(spec);
+  if (!made.backend) return fail(made.error);
+  const std::shared_ptr<llm::Backend>& backend = made.backend;
+  // The simulator answers the pipeline's prompts from a scene's ground truth, never from
+  // the prompt: without --scene it has nothing to answer from, and says so itself.
+  if (o.backend == "sim" && !o.scene.empty()) {
+    world::SceneLoad load = world::load_scene(o.scene);
+    if (!load.ok()) return fail(load.error);
+    auto context = std::make_shared<llm::SimulationContext>();
+    context->world = load.scene->world;
+    context->tasks = load.scene->tasks;
+    context->goal_text = o.goal;
+    request.simulation = std::move(context);
+    request.purpose = o.purpose;
   }
-  if (!o.record.empty()) {
-    std::string error;
-    auto recorder = llm::RecordingBackend::open(backend, o.record, model, error);
-    if (!recorder) return fail(error);
-    backend = std::move(recorder);
-  }
-
   const llm::Result result = backend->complete(request);
   if (o.json) {
     nlohmann::json out;

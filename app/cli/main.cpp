@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   add(nesy::cli::add_bench_command(app));
   add(nesy::cli::add_llm_command(app));
   add(nesy::cli::add_script_command(app));
+  add(nesy::cli::add_run_command(app));
 
   try {
     app.parse(argc, argv);

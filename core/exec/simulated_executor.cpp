@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
 
 #include "robot/joint_math.h"
 #include "robot/pose_conversion.h"
@@ -123,6 +124,18 @@ void SimulatedExecutor::place_object(const world::Pose& pose, const std::string&
     throw;
   }
   end_step(std::nullopt);
+}
+
+void SimulatedExecutor::disturb(const world::World& changed) {
+  if (!world::check_world(changed).empty()) throw std::invalid_argument("disturb: the changed world is inconsistent");
+  for (const world::Arm& arm : changed.cell.arms) {
+    const world::Block* before = world().held_by(arm.id);
+    const world::Block* after = changed.held_by(arm.id);
+    if ((before == nullptr) != (after == nullptr) || (before != nullptr && before->id != after->id))
+      throw std::invalid_argument("disturb: what the " + arm.id + " arm holds cannot change");
+  }
+  tracker_ = script::SymbolicBackend(changed, settings_.tolerances);
+  sync_obstacles();
 }
 
 void SimulatedExecutor::sync_obstacles() {

@@ -54,6 +54,10 @@ class SimulatedExecutor : public script::RobotBackend {
   void place_object(const world::Pose& pose, const std::string& arm) override;
 
   [[nodiscard]] const world::World& world() const { return tracker_.world(); }
+  // The cell changed outside the robot's control (someone moved a block; a block slipped):
+  // the tracker and the collision world take `changed`. What the grippers hold must stay
+  // held as it is; throws std::invalid_argument otherwise or for an inconsistent world.
+  void disturb(const world::World& changed);
   [[nodiscard]] const ExecutionTrace& trace() const { return trace_; }
   [[nodiscard]] const robot::Joints& initial_joints(const std::string& arm) const;
   [[nodiscard]] robot::Joints joints(const std::string& arm) const;

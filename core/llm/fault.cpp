@@ -86,7 +86,7 @@ std::string_view expected_failure(FaultKind kind) {
     case FaultKind::InitialRelation:
       return "problem.semantic.perception-mismatch";
     case FaultKind::GoalOrder:
-      return "";
+      return "problem.semantic.goal-mismatch";  // the pipeline's goal cross-check (issue 8)
     case FaultKind::PoseBeforeGrasp:
       return "code.name";
     case FaultKind::MisspelledPrimitive:

@@ -37,8 +37,9 @@ enum class FaultCategory { Syntax, Semantic, Program };  // Table 1's columns
 [[nodiscard]] FaultStage stage_of(FaultKind kind);
 [[nodiscard]] FaultCategory category_of(FaultKind kind);
 [[nodiscard]] std::string_view to_string(FaultCategory category);  // "syntax", "semantic", "program"
-// The DESIGN.md §1 code the pipeline should give the failure; "" for goal-order, which no
-// check can see (only the operator, or a benchmark comparing with the structured goal).
+// The DESIGN.md §1 code the pipeline should give the failure. goal-order reads as a clean,
+// solvable problem; only the goal cross-check against the scene's task catalogue
+// (problem.semantic.goal-mismatch) or the operator's review can see it.
 [[nodiscard]] std::string_view expected_failure(FaultKind kind);
 [[nodiscard]] std::vector<FaultKind> fault_kinds(FaultStage stage);
 

@@ -21,8 +21,14 @@ std::optional<world::Vec3> target_position(const world::World& w, const std::str
   return std::nullopt;
 }
 
+// Farther than this (horizontally, from an arm's base) a UR5e with its gripper cannot work
+// on the table: its 850 mm reach, less the height it reaches over. A move that needs more
+// from both arms is left to the robot, which hands the block over.
+constexpr double kOneArmReach = 0.80;
+
 // The arm for one move: the one whose farther reach (to the block, to where it goes) is
-// the shorter. Reachability proper and hand-overs are core/robot's (issue 6).
+// the shorter; "" when neither arm alone reaches both ends, as a model that knows the cell
+// would leave the choice to the robot. Reachability proper and hand-overs are core/robot's.
 std::string choose_arm(const world::World& w, const std::string& block, std::optional<world::Vec3> destination) {
   std::string best = w.cell.arms.empty() ? "arm" : w.cell.arms.front().id;
   const auto pose = world::pose_of(w, block);
@@ -38,7 +44,12 @@ std::string choose_arm(const world::World& w, const std::string& block, std::opt
       best = arm.id;
     }
   }
-  return best;
+  return best_reach > kOneArmReach ? std::string() : best;
+}
+
+// ", arm=\"left\"", or nothing when the robot chooses.
+std::string arm_argument(const std::string& arm) {
+  return arm.empty() ? std::string() : ", arm=\"" + arm + "\"";
 }
 
 std::string quoted(const std::string& s) {
@@ -98,8 +109,9 @@ std::optional<PlaceTarget> place_target(const world::World& w, const world::Bloc
 
 SimulatedProgram simulated_program(const world::World& world, const pddl::Plan& plan, std::optional<FaultKind> fault,
                                    world::SeededRandom& random) {
-  world::World w = world;  // advanced step by step to know where each block is
-  std::string holding_arm;
+  world::World w = world;   // advanced step by step to know where each block is
+  std::string holding_arm;  // "" also when the robot chooses
+  bool holding = false;
   std::vector<Line> lines;
   bool first_pick = true;
   bool applied = false;
@@ -121,7 +133,7 @@ SimulatedProgram simulated_program(const world::World& world, const pddl::Plan& 
       const std::string label = quoted(world::detection_label(w, *b));
       Line detect{"bbox = rw.detect_object(" + label + ")", "detect_object"};
       Line grasp{"grasp_pose = rw.get_grasp_pose(" + label + ", bbox)", "get_grasp_pose"};
-      Line pick{"rw.pick_up_object(grasp_pose, arm=" + quoted(holding_arm) + ")", "pick_up_object"};
+      Line pick{"rw.pick_up_object(grasp_pose" + arm_argument(holding_arm) + ")", "pick_up_object"};
       lines.push_back(detect);
       if (first_pick && fault == FaultKind::PoseBeforeGrasp) {
         // The pose is used one line before it is computed: a NameError in the sandbox.
@@ -133,17 +145,19 @@ SimulatedProgram simulated_program(const world::World& world, const pddl::Plan& 
         lines.push_back(pick);
       }
       first_pick = false;
+      holding = true;
       b->on = world::Support::held(holding_arm);
     } else if (a == "putdown" || a == "stack") {
       const std::string& target = step.args[1];
       const auto where = place_target(w, *b, target);
       if (!where) return {std::nullopt, "step " + pddl::to_pddl(step) + ": '" + target + "' stands on no section"};
-      const std::string arm = holding_arm.empty() ? choose_arm(w, block, target_position(w, target)) : holding_arm;
+      const std::string arm = holding ? holding_arm : choose_arm(w, block, target_position(w, target));
       lines.push_back({"place_pose = " + where->table_object + ".copy()", ""});
       if (std::abs(where->raise) > 1e-9) lines.push_back({"place_pose[2] += " + metres(where->raise), ""});
-      lines.push_back({"rw.place_object(place_pose, arm=" + quoted(arm) + ")", "place_object"});
+      lines.push_back({"rw.place_object(place_pose" + arm_argument(arm) + ")", "place_object"});
       b->on = a == "stack" ? world::Support::block(target) : world::Support::table(target);
       holding_arm.clear();
+      holding = false;
     } else {
       return {std::nullopt, "step " + pddl::to_pddl(step) +
                                 ": the simulator translates only pickup, putdown, "

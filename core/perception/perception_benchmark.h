@@ -20,14 +20,7 @@ struct PerceptionBenchmarkOptions {
   std::uint64_t seed = 1;  // scene i: generator seed seed + i, domain i mod 3
   int min_blocks = 2, max_blocks = 6, max_height = 4;
   int width = 0, height = 0;  // 0: the cell camera's (1280×720)
-  CameraNoise noise = [] {
-    CameraNoise n;
-    n.depth_sigma = 0.0015;  // a D455 at 1 m
-    n.depth_dropout = 0.005;
-    n.colour_sigma = 2;
-    n.blur_kernel = 3;
-    return n;
-  }();
+  CameraNoise noise = CameraNoise::d455();
   int fps_frames = 200;  // renderer speed, measured at 640×360 with the same noise
 };
 

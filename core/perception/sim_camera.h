@@ -41,6 +41,16 @@ struct CameraNoise {
   [[nodiscard]] bool any() const {
     return depth_sigma > 0 || depth_dropout > 0 || colour_sigma > 0 || blur_kernel >= 3;
   }
+  // A RealSense D455 at about 1 m: what the perception benchmark and the pipeline simulate.
+  [[nodiscard]] static CameraNoise d455(std::uint64_t seed = 0) noexcept {
+    CameraNoise n;
+    n.depth_sigma = 0.0015;
+    n.depth_dropout = 0.005;
+    n.colour_sigma = 2;
+    n.blur_kernel = 3;
+    n.seed = seed;
+    return n;
+  }
 };
 
 struct SimulatedCameraOptions {

@@ -61,6 +61,7 @@ class TestLlmPrompts : public QObject {
   void everyShippedTemplateIsListed() {
     std::size_t files = 0;
     for (const auto& entry : std::filesystem::directory_iterator(std::string(NESY_RESOURCE_DIR) + "/prompts")) {
+      if (entry.is_directory()) continue;  // prompts/example: the formulate prompt's in-context example
       ++files;
       QVERIFY2(placeholders().count(entry.path().stem().string()) == 1, entry.path().c_str());
     }

@@ -1,0 +1,47 @@
+#pragma once
+
+// The options `nesyplan run` and `nesyplan bench replan` share: which LLM backend, the
+// simulator's seed and fault rates, the replanning limit and fallback, the planner's time
+// limit, closed-loop perception and the camera size; and the parts built from them.
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "llm/backend_factory.h"
+#include "pipeline/pipeline_settings.h"
+#include "robot/robot_model.h"
+#include "session/session.h"
+
+namespace nesy::cli {
+
+struct PipelineOptions {
+  std::string llm = "sim";
+  llm::HttpSettings http;
+  CLI::Option* model_option = nullptr;
+  std::uint64_t seed = 1;
+  std::string sim_faults = "paper";  // paper | none
+  double repair_probability = 0.4;
+  std::string record;
+  int max_replans = 4;
+  bool fallback_translator = false;
+  bool open_loop = false;
+  std::string camera = "1280x720";
+  double planner_time_limit = 60;
+};
+
+void add_pipeline_options(CLI::App& app, PipelineOptions& options);
+
+struct PipelineParts {
+  std::shared_ptr<llm::Backend> llm;
+  std::shared_ptr<const robot::RobotModel> robot;
+  session::Settings recorded;
+  pipeline::PipelineSettings settings;
+  llm::BackendSpec spec;  // to build another backend like this one (the benchmark, per problem)
+  std::string error;      // one line; the rest is unset
+};
+
+[[nodiscard]] PipelineParts make_pipeline_parts(const PipelineOptions& options);
+
+}  // namespace nesy::cli

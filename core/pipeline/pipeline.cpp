@@ -1,0 +1,632 @@
+#include "pipeline/pipeline.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+#include "about/resource_path.h"
+#include "llm/extract.h"
+#include "llm/fingerprint.h"
+#include "llm/prompt_template.h"
+#include "llm/prompt_values.h"
+#include "llm/simulated_backend.h"
+#include "llm/simulation_context.h"
+#include "pddl/diagnostic.h"
+#include "pddl/parse.h"
+#include "pddl/writer.h"
+#include "pipeline/problem_check.h"
+#include "pipeline/run_summary.h"
+#include "planner/planner_registry.h"
+#include "script/effect_check.h"
+#include "script/error.h"
+#include "script/program.h"
+#include "script/translator.h"
+#include "world/atoms.h"
+#include "world/problem.h"
+
+namespace nesy::pipeline {
+namespace {
+
+std::string read_resource(const std::string& relative) {
+  std::ifstream in(about::resource_path(relative), std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string trimmed(std::string text) {
+  const auto not_space = [](unsigned char c) { return !std::isspace(c); };
+  text.erase(text.begin(), std::find_if(text.begin(), text.end(), not_space));
+  text.erase(std::find_if(text.rbegin(), text.rend(), not_space).base(), text.end());
+  return text;
+}
+
+// The sandbox's budgets for a run that plans motions as it goes: the wall-clock bound is
+// for runaway programs, not for the motion planner's honest work.
+script::Budgets execution_budgets() {
+  script::Budgets b;
+  b.max_seconds = 600;
+  return b;
+}
+
+}  // namespace
+
+Pipeline::Pipeline(PipelineInput input) : in_(std::move(input)), started_(std::chrono::steady_clock::now()) {
+  session_.scene = in_.scene;
+  session_.goal = in_.goal;
+  session_.settings = in_.recorded;
+  world_ = in_.scene.world;
+  domain_source_ = {"blocksworld.pddl", read_resource("domains/blocksworld.pddl")};
+}
+
+double Pipeline::now() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+}
+
+session::Attempt& Pipeline::begin(Stage stage, int round) {
+  session::Attempt a;
+  a.number = static_cast<int>(session_.attempts.size()) + 1;
+  a.stage = std::string(to_string(stage));
+  a.round = round;
+  a.started_at = now();
+  session_.attempts.push_back(std::move(a));
+  if (in_.observer != nullptr) in_.observer->stage_started(stage, round);
+  return session_.attempts.back();
+}
+
+bool Pipeline::finish(session::Attempt& a, const std::string& failure, const std::string& message) {
+  a.seconds = now() - a.started_at;
+  if (cancel_.load() && failure.empty() == false) a.cancelled = true;
+  a.failure = a.cancelled ? std::string(kCancelledCode) : failure;
+  a.failure_message = a.cancelled ? "stopped by the operator" : message;
+  if (in_.observer != nullptr) {
+    const Stage stage = *parse_stage(a.stage);
+    for (const session::Diagnostic& d : a.diagnostics) in_.observer->diagnostic(stage, d);
+    in_.observer->attempt_recorded(a);
+    in_.observer->stage_finished(stage, a);
+  }
+  return a.failure.empty();
+}
+
+bool Pipeline::missing(Stage stage, const std::string& what) {
+  session::Attempt& a = begin(stage);
+  return finish(a, "pipeline.input", fmt::format("{}: {}", to_string(stage), what));
+}
+
+void Pipeline::log(const std::string& kind, const std::string& text, const std::string& arm) {
+  session_.log.push_back({now(), kind, arm, text});
+  if (in_.observer != nullptr) in_.observer->log(session_.log.back());
+}
+
+std::optional<llm::Response> Pipeline::ask(session::Attempt& a, std::vector<llm::Message> messages,
+                                           const std::string& purpose, const pddl::Plan* plan) {
+  llm::Request request;
+  request.messages = std::move(messages);
+  request.purpose = purpose;
+  request.timeout_seconds = in_.settings.llm_timeout_seconds;
+  request.max_tokens = in_.settings.llm_max_tokens;
+  request.cancel = &cancel_;
+  auto context = std::make_shared<llm::SimulationContext>();
+  context->world = world_;
+  context->tasks = in_.scene.tasks;
+  context->goal_text = session_.goal;
+  if (plan != nullptr) context->plan = *plan;
+  const bool fix = purpose.rfind("fix-", 0) == 0;
+  if (fix) context->previous_fault = purpose == "fix-problem" ? problem_loop_.last_fault : program_loop_.last_fault;
+  request.simulation = std::move(context);
+  a.prompt = request.messages.back().text;
+  const llm::Result result = in_.llm->complete(request);
+  if (!result.ok()) {
+    a.failure = result.error.code == llm::kCancelled ? std::string(kCancelledCode) : result.error.code;
+    a.failure_message = result.error.message;
+    return std::nullopt;
+  }
+  const llm::Response& r = *result.response;
+  a.reply = r.text;
+  a.llm_seconds = r.latency_seconds;
+  a.prompt_tokens = r.usage.prompt_tokens;
+  a.completion_tokens = r.usage.completion_tokens;
+  a.model = r.model;
+  a.backend = r.backend;
+  a.simulated = r.simulated;
+  a.injected_fault = r.injected_fault;
+  return r;
+}
+
+// ---- stages -------------------------------------------------------------------------
+
+bool Pipeline::perceive() {
+  session::Attempt& a = begin(Stage::Perceive);
+  if (cancel_.load()) return finish(a, kCancelledCode);
+  try {
+    perception_ = perceive_world(world_, in_.settings.camera);
+  } catch (const std::exception& e) {
+    return finish(a, "perception.failed", e.what());
+  }
+  session_.frame_png = encode_png(perception_->frame);
+  a.artifact = perception_->summary();
+  for (const std::string& note : perception_->atoms.notes)
+    a.diagnostics.push_back({"note", "perception.note", 0, 0, 0, 0, note, ""});
+  return finish(a);
+}
+
+bool Pipeline::describe() {
+  session::Attempt& a = begin(Stage::Describe);
+  const llm::FilledPrompt prompt = llm::fill_prompt("describe", {{"sections", llm::sections_value(world_.cell)}});
+  if (!prompt.ok()) return finish(a, "pipeline.prompt", prompt.error);
+  llm::Message user{llm::Role::User, prompt.text, {}};
+  if (!session_.frame_png.empty()) user.images.push_back({"image/png", session_.frame_png});
+  const auto reply = ask(a, {user}, "describe", nullptr);
+  if (!reply) return finish(a, a.failure, a.failure_message);
+  session_.description = trimmed(reply->text);
+  a.artifact = session_.description;
+  invalidate_after(Stage::Describe);
+  return finish(a);
+}
+
+bool Pipeline::formulate() {
+  if (session_.description.empty()) return missing(Stage::Formulate, "no scene description; run describe first");
+  if (session_.goal.empty()) return missing(Stage::Formulate, "no goal");
+  Loop& loop = problem_loop_;
+  session::Attempt& a = begin(Stage::Formulate, ++loop.round);
+  std::vector<llm::Message> messages;
+  std::string purpose = "formulate";
+  if (loop.round == 0) {
+    const llm::FilledPrompt prompt = llm::fill_prompt(
+        "formulate", {{"domain", domain_source_.text},
+                      {"domain_name", "blocksworld"},
+                      {"sections", llm::sections_value(world_.cell)},
+                      {"example_description", trimmed(read_resource("prompts/example/description.txt"))},
+                      {"example_goal", trimmed(read_resource("prompts/example/goal.txt"))},
+                      {"example_problem", trimmed(read_resource("prompts/example/problem.pddl"))},
+                      {"description", session_.description},
+                      {"goal", session_.goal}});
+    if (!prompt.ok()) return finish(a, "pipeline.prompt", prompt.error);
+    loop.first_prompt = prompt.text;
+    messages.push_back({llm::Role::User, prompt.text, {}});
+  } else {
+    purpose = "fix-problem";
+    a.feedback = loop.feedback;
+    const llm::FilledPrompt prompt = llm::fill_prompt("fix-problem", {{"problem", trimmed(loop.last_artifact)},
+                                                                      {"feedback", trimmed(loop.feedback)},
+                                                                      {"domain_name", "blocksworld"},
+                                                                      {"description", session_.description},
+                                                                      {"goal", session_.goal}});
+    if (!prompt.ok()) return finish(a, "pipeline.prompt", prompt.error);
+    // The same conversation: the model sees what it was asked and what it answered.
+    messages = {{llm::Role::User, loop.first_prompt, {}},
+                {llm::Role::Assistant, loop.last_reply, {}},
+                {llm::Role::User, prompt.text, {}}};
+  }
+  const auto reply = ask(a, std::move(messages), purpose, nullptr);
+  if (!reply) return finish(a, a.failure, a.failure_message);
+  loop.last_reply = reply->text;
+  loop.last_fault = reply->injected_fault;
+  const llm::ExtractResult got = llm::extract(reply->text, llm::Artifact::Problem);
+  if (!got.ok()) {
+    loop.feedback =
+        "Your reply contained no problem file (" + got.error + "). Return the complete problem in one ```pddl block.";
+    return finish(a, llm::kFormatError, got.error);
+  }
+  a.artifact = got.block->text;
+  const bool same = loop.round > 0 && a.artifact == loop.last_artifact;
+  loop.last_artifact = a.artifact;
+  session_.problem = a.artifact;
+  invalidate_after(Stage::Formulate);
+  if (same) {
+    loop.stuck = true;
+    return finish(a, kStuck, "the corrected problem is the same as the one that failed");
+  }
+  return finish(a);
+}
+
+bool Pipeline::check() {
+  if (session_.problem.empty()) return missing(Stage::Check, "no problem; run formulate first");
+  session::Attempt& a = begin(Stage::Check);
+  ProblemCheckInput input;
+  input.domain = &domain_source_;
+  input.problem_text = session_.problem;
+  if (in_.settings.perception_check && perception_) input.perceived = &perception_->atoms;
+  const world::Task* task = in_.settings.goal_check ? llm::match_task(in_.scene.tasks, session_.goal) : nullptr;
+  if (task != nullptr) input.expected_goal = &task->goal;
+  ProblemCheck result = check_problem(input);
+  a.diagnostics = result.diagnostics;
+  a.artifact = fmt::format("{} diagnostics; perception cross-check {}; goal cross-check {}", result.diagnostics.size(),
+                           input.perceived ? "on" : "off",
+                           task ? "against task '" + task->id + "'" : std::string("off (goal not in the catalogue)"));
+  problem_.reset();
+  if (!result.ok()) {
+    problem_loop_.feedback = result.feedback;
+    return finish(a, result.failure, result.message);
+  }
+  domain_ = std::move(result.domain);
+  problem_ = std::move(result.problem);
+  return finish(a);
+}
+
+bool Pipeline::plan() {
+  if (!problem_ || !domain_) return missing(Stage::Plan, "no checked problem; run formulate and check first");
+  session::Attempt& a = begin(Stage::Plan);
+  planner::SearchLimits limits;
+  limits.time_seconds = in_.settings.planner_time_limit;
+  limits.memory_bytes = static_cast<std::size_t>(in_.settings.planner_memory_mb * 1024 * 1024);
+  limits.cancel = &cancel_;
+  planner::PlanResult details;
+  const planner::SearchResult r =
+      planner::run_planner(in_.settings.planner, *domain_, *problem_, in_.settings.planner_options, limits, &details);
+  plan_.reset();
+  schedule_.reset();
+  switch (r.status) {
+    case planner::SearchStatus::Solved: {
+      std::string text;
+      for (const std::string& step : r.plan) text += step + "\n";
+      text += fmt::format("; cost = {} (unit cost)\n", r.cost);
+      pddl::Diagnostics diags;
+      plan_ = pddl::parse_plan(text, "plan", diags);
+      schedule_ = details.schedule;
+      session_.plan = text;
+      a.artifact = text;
+      if (schedule_) a.artifact += describe_lanes(*schedule_, r.plan);
+      a.artifact += fmt::format("; {} expanded, {:.3f} s, {}\n", r.stats.expanded, r.stats.search_seconds, r.planner);
+      invalidate_after(Stage::Plan);
+      return finish(a);
+    }
+    case planner::SearchStatus::Unsolvable:
+      problem_loop_.feedback = "The planner proved that no plan reaches the goal:\n" + r.explanation;
+      return finish(a, "problem.semantic.unreachable", r.explanation);
+    case planner::SearchStatus::Limit:
+      if (r.limit == planner::LimitKind::Cancelled) return finish(a, kCancelledCode);
+      problem_loop_.feedback = fmt::format(
+          "The planner stopped at its {} limit after {} expansions without a plan: the problem may be much "
+          "larger than it needs to be, or its goal may be unreachable.",
+          planner::to_string(r.limit), r.stats.expanded);
+      return finish(a, "planner.limit", r.explanation.empty() ? "limit reached" : r.explanation);
+    case planner::SearchStatus::Error:
+      return finish(a, "planner.error", r.explanation);
+  }
+  return finish(a, "planner.error", "unknown planner status");
+}
+
+bool Pipeline::translate() {
+  if (!plan_) return missing(Stage::Translate, "no plan; run plan first");
+  Loop& loop = program_loop_;
+  session::Attempt& a = begin(Stage::Translate, ++loop.round);
+  std::vector<llm::Message> messages;
+  std::string purpose = "translate";
+  if (loop.round == 0) {
+    const llm::FilledPrompt prompt =
+        llm::fill_prompt("translate", {{"arms", llm::arms_value(world_.cell)},
+                                       {"section_poses", llm::section_poses_value(world_.cell)},
+                                       {"plan", llm::plan_value(*plan_)}});
+    if (!prompt.ok()) return finish(a, "pipeline.prompt", prompt.error);
+    loop.first_prompt = prompt.text;
+    messages.push_back({llm::Role::User, prompt.text, {}});
+  } else {
+    purpose = "fix-program";
+    a.feedback = loop.feedback;
+    const llm::FilledPrompt prompt = llm::fill_prompt("fix-program", {{"program", trimmed(loop.last_artifact)},
+                                                                      {"exception", trimmed(loop.feedback)},
+                                                                      {"plan", llm::plan_value(*plan_)}});
+    if (!prompt.ok()) return finish(a, "pipeline.prompt", prompt.error);
+    messages = {{llm::Role::User, loop.first_prompt, {}},
+                {llm::Role::Assistant, loop.last_reply, {}},
+                {llm::Role::User, prompt.text, {}}};
+  }
+  const auto reply = ask(a, std::move(messages), purpose, &*plan_);
+  if (!reply) return finish(a, a.failure, a.failure_message);
+  loop.last_reply = reply->text;
+  loop.last_fault = reply->injected_fault;
+  const llm::ExtractResult got = llm::extract(reply->text, llm::Artifact::Program);
+  if (!got.ok()) {
+    loop.feedback = "Your reply contained no program (" + got.error + "). Return it in one ```python block.";
+    return finish(a, llm::kFormatError, got.error);
+  }
+  a.artifact = got.block->text;
+  const bool same = loop.round > 0 && a.artifact == loop.last_artifact;
+  loop.last_artifact = a.artifact;
+  session_.program = a.artifact;
+  invalidate_after(Stage::Translate);
+  if (same) {
+    loop.stuck = true;
+    return finish(a, kStuck, "the corrected program is the same as the one that failed");
+  }
+  return finish(a);
+}
+
+bool Pipeline::check_code() {
+  if (session_.program.empty()) return missing(Stage::CheckCode, "no program; run translate first");
+  session::Attempt& a = begin(Stage::CheckCode);
+  program_checked_ = false;
+  const std::vector<script::ScriptError> errors = script::check_robot_program(session_.program, world_.cell);
+  std::string feedback;
+  for (const script::ScriptError& e : errors) {
+    a.diagnostics.push_back({"error", e.failure_code(), e.line(), 0, e.line(), 0, e.headline(), ""});
+    feedback += script::format_error(e, session_.program) + "\n";
+  }
+  a.artifact = errors.empty() ? "static check clean" : feedback;
+  if (!errors.empty()) {
+    program_loop_.feedback = feedback;
+    return finish(a, errors.front().failure_code(), errors.front().headline());
+  }
+  program_checked_ = true;
+  return finish(a);
+}
+
+bool Pipeline::dry_run() {
+  if (!program_checked_ || !plan_ || !problem_)
+    return missing(Stage::DryRun, "no checked program; run check-code first");
+  session::Attempt& a = begin(Stage::DryRun);
+  trace_.reset();
+  dry_run_world_.reset();
+  // The effect first, symbolically: fast, and it names the block that ends up wrong.
+  const script::EffectCheck effect = script::check_effect(session_.program, world_, *domain_, *plan_);
+  if (!effect.ok()) {
+    std::string code = script::kEffectMismatchCode, message, feedback;
+    if (effect.error) {
+      code = effect.error->failure_code();
+      message = effect.error->headline();
+      feedback = script::format_error(*effect.error, session_.program);
+    } else if (!effect.plan_error.empty()) {
+      message = feedback = "the plan does not apply to the scene: " + effect.plan_error;
+    } else {
+      message = effect.mismatches.front();
+      feedback = effect.mismatch_text();
+    }
+    a.diagnostics.push_back({"error", code, effect.error ? effect.error->line() : 0, 0, 0, 0, message, ""});
+    a.artifact = feedback;
+    program_loop_.feedback = feedback;
+    return finish(a, code, message);
+  }
+  // Then with motions: every primitive planned with OMPL and checked with FCL.
+  std::string error;
+  std::vector<std::vector<pddl::Atom>> predicted = predicted_states(*domain_, problem_->init, *plan_, error);
+  exec::SimulatedExecutor executor(world_, *in_.robot, in_.settings.executor);
+  std::string steps;
+  WatchedExecution watch(executor, std::move(predicted), in_.settings.camera, false, &cancel_, {},
+                         [&steps](const std::string&, const std::string& text) { steps += text + "\n"; });
+  const script::RunResult run = script::run_robot_program(session_.program, watch, world_.cell, execution_budgets());
+  if (!run.ok()) {
+    const std::string code = run.error->failure_code();
+    const std::string feedback = script::format_error(*run.error, session_.program);
+    a.diagnostics.push_back({"error", code, run.error->line(), 0, run.error->line(), 0, run.error->headline(), ""});
+    a.artifact = steps + feedback;
+    program_loop_.feedback = feedback;
+    return finish(a, cancel_.load() ? kCancelledCode : code, run.error->headline());
+  }
+  trace_ = executor.trace();
+  dry_run_world_ = executor.world();
+  a.artifact = steps + dry_run_summary(*trace_);
+  return finish(a);
+}
+
+bool Pipeline::approve(const std::string& by) {
+  if (!trace_) return missing(Stage::Approve, "no successful dry-run to approve");
+  session::Attempt& a = begin(Stage::Approve);
+  session::Approval approval;
+  approval.by = by;
+  approval.at = now();
+  approval.artifact_hash = approval_hash();
+  approval.summary = approval_summary(*plan_, session_.program, *trace_);
+  a.artifact = approval.summary;
+  session_.approvals.push_back(std::move(approval));
+  return finish(a);
+}
+
+bool Pipeline::dispatch() {
+  const bool approved = !session_.approvals.empty() && session_.approvals.back().valid && trace_ &&
+                        session_.approvals.back().artifact_hash == approval_hash();
+  if (!approved) {
+    session::Attempt& a = begin(Stage::Dispatch);
+    return finish(a, kNotApproved, "nothing is dispatched without an approved dry-run of exactly these artifacts");
+  }
+  return execute();
+}
+
+// ---- policy -------------------------------------------------------------------------
+
+bool Pipeline::run_problem_loop() {
+  problem_loop_ = {};
+  for (;;) {
+    if (formulate() && check() && plan()) return true;
+    const std::string failure = session_.attempts.back().failure;
+    if (failure == kCancelledCode || failure == kStuck || failure == llm::kTransportError ||
+        failure == "pipeline.input" || failure == "pipeline.prompt" || failure == "planner.error")
+      return false;
+    if (problem_loop_.round >= in_.settings.max_replans) return false;
+  }
+}
+
+bool Pipeline::run_program_loop() {
+  program_loop_ = {};
+  for (;;) {
+    if (translate() && check_code() && dry_run()) return true;
+    const std::string failure = session_.attempts.back().failure;
+    if (failure == kCancelledCode || failure == llm::kTransportError || failure == "pipeline.input" ||
+        failure == "pipeline.prompt")
+      return false;
+    if (failure == kStuck || program_loop_.round >= in_.settings.max_replans) break;
+  }
+  if (!in_.settings.fallback_translator) return false;
+  // The built-in translator writes the program the plan implies; it is checked and
+  // dry-run like any other.
+  session::Attempt& a = begin(Stage::Translate, program_loop_.round + 1);
+  const script::Translation t = script::translate_plan(world_, *plan_);
+  if (!t.ok()) return finish(a, "code.translate", t.error);
+  a.artifact = t.program;
+  a.backend = "built-in translator";
+  a.feedback = "the LLM's attempts are exhausted: the deterministic translator's program";
+  session_.program = t.program;
+  invalidate_after(Stage::Translate);
+  finish(a);
+  return check_code() && dry_run();
+}
+
+std::string Pipeline::end(const std::string& outcome, const std::string& failure) {
+  session_.outcome = outcome;
+  session_.failure = outcome == "success" ? std::string() : failure;
+  return outcome;
+}
+
+std::string Pipeline::run(Execute execute_mode, const std::string& approved_by) {
+  const auto failed = [this] {
+    const std::string f = session_.attempts.empty() ? std::string("pipeline.input") : session_.attempts.back().failure;
+    return end(f == kCancelledCode ? "cancelled" : "failure", f);
+  };
+  if (!perceive() || !describe()) return failed();
+  if (!run_problem_loop()) return failed();
+  if (!run_program_loop()) return failed();
+  // Without execution, the dry-run's world is what the run produced.
+  session_.final_world = *dry_run_world_;
+  session_.goal_reached = goal_satisfied(*dry_run_world_);
+  if (execute_mode == Execute::None) return end("success", {});
+  if (!approve(approved_by) || !dispatch()) return failed();
+  return end(session_.goal_reached ? "success" : "failure", session_.goal_reached ? "" : "exec.goal-not-reached");
+}
+
+// ---- execution ----------------------------------------------------------------------
+
+bool Pipeline::execute() {
+  session::Attempt& a = begin(Stage::Dispatch);
+  a.artifact = "target: simulated cell (no real arm moves)\n";
+  exec::SimulatedExecutor executor(world_, *in_.robot, in_.settings.executor);
+  int steps_before = 0;
+  std::string failure, message;
+  for (int replans = 0;; ++replans) {
+    std::string error;
+    auto predicted = predicted_states(*domain_, problem_->init, *plan_, error);
+    WatchedExecution::Disturbance disturbance;
+    if (disturbance_)
+      disturbance = [this, steps_before](int step, world::World& w) { return disturbance_(steps_before + step, w); };
+    WatchedExecution watch(executor, std::move(predicted), in_.settings.camera, in_.settings.closed_loop, &cancel_,
+                           disturbance, [this](const std::string& kind, const std::string& text) { log(kind, text); });
+    const script::RunResult run = script::run_robot_program(session_.program, watch, world_.cell, execution_budgets());
+    steps_before += watch.steps_done();
+    if (run.ok()) break;
+    failure = cancel_.load() ? std::string(kCancelledCode) : run.error->failure_code();
+    message = run.error->headline();
+    if (!watch.deviation() || cancel_.load()) break;
+    if (replans >= in_.settings.max_execution_replans) {
+      message = "the cell keeps disagreeing with the plan; replan limit reached: " + message;
+      break;
+    }
+    a.artifact += fmt::format("step {}: {}\n", steps_before, message);
+    const Deviation deviation = *watch.deviation();
+    if (!replan_from(deviation, executor)) {
+      world_ = executor.world();
+      session_.final_world = world_;
+      session_.goal_reached = goal_satisfied(world_);
+      return finish(a, session_.attempts.back().failure, "replanning from the observed state failed");
+    }
+    failure.clear();
+  }
+  world_ = executor.world();
+  session_.final_world = world_;
+  session_.goal_reached = goal_satisfied(world_);
+  a.artifact += dry_run_summary(executor.trace());
+  return finish(a, failure, message);
+}
+
+bool Pipeline::replan_from(const Deviation& deviation, exec::SimulatedExecutor& executor) {
+  // What the camera sees, plus what the grippers hold (the robot knows that without looking).
+  std::vector<pddl::Atom> atoms = deviation.seen.atoms.plain();
+  const world::World& actual = executor.world();
+  std::string held_arm;
+  for (const world::Arm& arm : actual.cell.arms)
+    if (const world::Block* b = actual.held_by(arm.id)) {
+      atoms.push_back(world::make_atom("holding", {b->id}));
+      held_arm = arm.id;
+    }
+  if (held_arm.empty()) atoms.push_back(world::make_atom("arm-empty", {}));
+  world::AtomsToWorld observed = world::from_atoms(actual, atoms);
+  if (!observed.ok()) {
+    std::string why;
+    for (const world::Issue& i : observed.issues) why += i.message + "; ";
+    log("fault", "cannot replan: what the camera sees is not a consistent state: " + why);
+    session::Attempt& a = begin(Stage::Formulate, 0);
+    return finish(a, "problem.semantic.perception-mismatch", "the observed state is inconsistent: " + why);
+  }
+  for (world::Block& b : observed.world->blocks)
+    if (b.on.kind == world::Support::Kind::Held) b.on.id = held_arm;
+  log("replan", fmt::format("replanning from the observed state after step {}", deviation.step));
+
+  // The new problem: :init as seen now, the goal unchanged. Written by the pipeline, not
+  // the LLM: the observation is already structured, and the LLM's goal was checked.
+  pddl::Problem problem = world::make_problem(*observed.world, {}, {"replan", "blocksworld"});
+  problem.goal = problem_->goal;
+  session::Attempt& a = begin(Stage::Formulate, 0);
+  a.feedback = fmt::format("the cell differs from the plan after step {}: {}", deviation.step,
+                           fmt::join(deviation.disagreements, "; "));
+  a.backend = "pipeline (observed state)";
+  a.artifact = pddl::write_problem(problem);
+  session_.problem = a.artifact;
+  world_ = *observed.world;
+  perception_ = deviation.seen;
+  invalidate_after(Stage::Formulate);
+  finish(a);
+  if (!check() || !plan() || !run_program_loop()) return false;
+  return approve(session_.approvals.empty() ? "pipeline" : session_.approvals.back().by + " (replan)");
+}
+
+// ---- edits and bookkeeping ------------------------------------------------------------
+
+void Pipeline::invalidate_after(Stage stage) {
+  // Each product goes when a stage before the one that makes it produced something new.
+  const auto before = [stage](Stage maker) { return static_cast<int>(stage) < static_cast<int>(maker); };
+  if (before(Stage::Check)) problem_.reset();
+  if (before(Stage::Plan)) {
+    plan_.reset();
+    schedule_.reset();
+  }
+  if (before(Stage::CheckCode)) program_checked_ = false;
+  if (before(Stage::DryRun)) {
+    trace_.reset();
+    dry_run_world_.reset();
+  }
+  if (before(Stage::Approve))
+    for (session::Approval& ap : session_.approvals) ap.valid = false;
+}
+
+void Pipeline::set_description(std::string text) {
+  session_.description = std::move(text);
+  invalidate_after(Stage::Describe);
+}
+
+void Pipeline::set_problem(std::string pddl) {
+  session_.problem = std::move(pddl);
+  problem_loop_.last_fault.clear();  // the operator's text carries no simulated fault
+  invalidate_after(Stage::Formulate);
+}
+
+void Pipeline::set_program(std::string program) {
+  session_.program = std::move(program);
+  program_loop_.last_fault.clear();
+  invalidate_after(Stage::Translate);
+}
+
+std::string Pipeline::approval_hash() const {
+  std::string text = session_.problem + "\n--\n" + session_.plan + "\n--\n" + session_.program + "\n--\n";
+  if (trace_)
+    for (const exec::TimedSegment& s : trace_->segments) {
+      text += fmt::format("{} {:.17g}", s.arm, s.start);
+      for (const robot::Joints& q : s.motion.waypoints)
+        for (double v : q) text += fmt::format(" {:.17g}", v);
+      text += "\n";
+    }
+  return llm::sha256_hex(text);
+}
+
+bool Pipeline::goal_satisfied(const world::World& w) const {
+  // What the operator meant when the goal is a catalogued task; else the problem's :goal.
+  std::vector<pddl::Atom> wanted;
+  if (const world::Task* task = llm::match_task(in_.scene.tasks, session_.goal))
+    wanted = world::goal_atoms(task->goal);
+  else if (problem_)
+    wanted = goal_atoms_of(problem_->goal);
+  if (wanted.empty() || !world::check_world(w).empty()) return false;
+  const world::AtomDiff diff = world::diff_atoms(wanted, world::to_atoms(w));
+  return diff.missing.empty();
+}
+
+}  // namespace nesy::pipeline

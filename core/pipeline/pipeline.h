@@ -1,0 +1,149 @@
+#pragma once
+
+// The orchestrator (DESIGN.md §1, issue 8): the ten stages over the components, each
+// runnable alone (the GUI's buttons) or all in order with the replanning policy (the CLI,
+// the benchmark). Every stage run is one session::Attempt; observers hear of each; the
+// session stays consistent whenever it stops, cancellation included.
+//
+// Replanning policy (docs/pipeline.md):
+//  - a failure of check or plan (problem.*, planner.limit) re-runs formulate as fix-problem,
+//    with the diagnostics or the planner's explanation as feedback;
+//  - a failure of check-code or dry-run (code.*, motion.*) re-runs translate as
+//    fix-program, with the exception text;
+//  - a reply with no artifact in it (llm.format) is re-asked in the same loop;
+//  - each loop has max_replans re-prompts; the same artifact twice in a row ends the loop
+//    early as llm.stuck; llm.transport and cancellation end the run;
+//  - after the program loop is exhausted, the deterministic translator is tried when
+//    fallback_translator is set;
+//  - while executing, a cell that stops agreeing with the plan (exec.fault) gets a new
+//    problem whose :init is what the camera sees, planned, translated and dry-run again.
+
+#include <atomic>
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "exec/execution_trace.h"
+#include "llm/chat.h"
+#include "pddl/ast.h"
+#include "pddl/source_text.h"
+#include "pipeline/observer.h"
+#include "pipeline/pipeline_settings.h"
+#include "pipeline/scene_perception.h"
+#include "pipeline/stage.h"
+#include "pipeline/watched_execution.h"
+#include "planner/deorder.h"
+#include "robot/robot_model.h"
+#include "session/session.h"
+#include "world/scene_file.h"
+
+namespace nesy::pipeline {
+
+inline constexpr const char* kStuck = "llm.stuck";
+inline constexpr const char* kCancelledCode = "cancelled";
+inline constexpr const char* kNotApproved = "approve.missing";
+
+struct PipelineInput {
+  world::Scene scene;  // the cell and its blocks as they really are; the tasks catalogue
+  std::string goal;    // what the operator typed
+  std::shared_ptr<llm::Backend> llm;
+  std::shared_ptr<const robot::RobotModel> robot;  // loaded once, shared between runs
+  session::Settings recorded;                      // how it was configured, for the session file
+  PipelineSettings settings;
+  Observer* observer = nullptr;
+};
+
+enum class Execute { None, Simulated };
+
+class Pipeline {
+ public:
+  explicit Pipeline(PipelineInput input);
+
+  // Stages, each one attempt; true when it succeeded. Inputs a stage lacks are a failure
+  // naming them ("plan: no checked problem; run formulate and check first").
+  bool perceive();
+  bool describe();
+  bool formulate();
+  bool check();
+  bool plan();
+  bool translate();
+  bool check_code();
+  bool dry_run();
+  bool approve(const std::string& by);
+  bool dispatch();
+
+  // All stages in order with the replanning policy; the session's outcome after it.
+  // With Execute::None it stops after the dry-run; with Simulated it approves as `by` and
+  // executes on the simulated cell, closed loop.
+  std::string run(Execute execute, const std::string& approved_by = "cli --execute sim");
+
+  // Thread-safe; the running stage stops at its next check and records itself cancelled.
+  void cancel() { cancel_.store(true); }
+  [[nodiscard]] bool cancelled() const { return cancel_.load(); }
+
+  // Operator edits: the artifact is replaced, marked edited, and later stages' results and
+  // any approval are invalidated.
+  void set_description(std::string text);
+  void set_problem(std::string pddl);
+  void set_program(std::string program);
+
+  // Tests: change the cell between primitives while executing.
+  void set_disturbance(WatchedExecution::Disturbance disturbance) { disturbance_ = std::move(disturbance); }
+
+  [[nodiscard]] const session::Session& session() const { return session_; }
+  [[nodiscard]] const world::World& world() const { return world_; }  // the cell now
+  [[nodiscard]] const std::optional<pddl::Plan>& current_plan() const { return plan_; }
+  [[nodiscard]] const std::optional<planner::TwoArmSchedule>& schedule() const { return schedule_; }
+  [[nodiscard]] const std::optional<exec::ExecutionTrace>& dry_run_trace() const { return trace_; }
+  [[nodiscard]] const std::optional<ScenePerception>& perception() const { return perception_; }
+
+ private:
+  struct Loop {  // one LLM loop's conversation and counters
+    std::string first_prompt;
+    std::string last_reply;
+    std::string last_artifact;
+    std::string last_fault;
+    std::string feedback;  // pending: what the next attempt is told
+    int round = -1;        // attempts made in this loop - 1
+    bool stuck = false;
+  };
+
+  session::Attempt& begin(Stage stage, int round = 0);
+  bool finish(session::Attempt& attempt, const std::string& failure = {}, const std::string& message = {});
+  bool missing(Stage stage, const std::string& what);
+  void log(const std::string& kind, const std::string& text, const std::string& arm = {});
+  std::optional<llm::Response> ask(session::Attempt& attempt, std::vector<llm::Message> messages,
+                                   const std::string& purpose, const pddl::Plan* plan);
+  bool run_problem_loop();
+  bool run_program_loop();
+  bool use_program(const std::string& program, bool from_fallback);
+  bool execute();
+  bool replan_from(const Deviation& deviation, exec::SimulatedExecutor& executor);
+  void invalidate_after(Stage stage);
+  std::string approval_hash() const;
+  std::string end(const std::string& outcome, const std::string& failure);
+  [[nodiscard]] bool goal_satisfied(const world::World& world) const;
+  [[nodiscard]] double now() const;
+
+  PipelineInput in_;
+  session::Session session_;
+  std::chrono::steady_clock::time_point started_;
+  std::atomic<bool> cancel_{false};
+  WatchedExecution::Disturbance disturbance_;
+
+  pddl::SourceText domain_source_;
+  std::optional<pddl::Domain> domain_;
+  world::World world_;  // the cell as it is (moves when dispatched)
+  std::optional<ScenePerception> perception_;
+  std::optional<pddl::Problem> problem_;  // checked
+  std::optional<pddl::Plan> plan_;
+  std::optional<planner::TwoArmSchedule> schedule_;
+  bool program_checked_ = false;
+  std::optional<exec::ExecutionTrace> trace_;  // the dry-run's
+  std::optional<world::World> dry_run_world_;
+  Loop problem_loop_, program_loop_;
+};
+
+}  // namespace nesy::pipeline

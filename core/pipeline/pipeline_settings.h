@@ -1,0 +1,35 @@
+#pragma once
+
+// How the pipeline runs: the replanning policy's limits, the planner, the checks, the
+// camera and the executor. Everything here may be saved with a session (no secrets).
+
+#include <string>
+
+#include "exec/simulated_executor.h"
+#include "pipeline/scene_perception.h"
+#include "planner/planner_registry.h"
+
+namespace nesy::pipeline {
+
+struct PipelineSettings {
+  // Replans per loop (the problem loop: formulate → check → plan; the program loop:
+  // translate → check code → dry-run), as in the paper: up to 4 after the first answer.
+  int max_replans = 4;
+  // After the LLM's program attempts are exhausted, try the built-in deterministic
+  // translator. Off by default: the paper's protocol has no such fallback.
+  bool fallback_translator = false;
+  std::string planner = "astar";
+  planner::PlannerOptions planner_options{{"heuristic", "lmcut"}};
+  double planner_time_limit = 60;
+  double planner_memory_mb = 2048;
+  bool perception_check = true;   // :init against the atoms the camera supports
+  bool goal_check = true;         // :goal against the scene catalogue's task, when the goal is one
+  bool closed_loop = true;        // look after every primitive while executing
+  int max_execution_replans = 4;  // replans from an observed state during one execution
+  CameraSettings camera;
+  exec::ExecutorSettings executor;
+  double llm_timeout_seconds = 120;
+  int llm_max_tokens = 2048;
+};
+
+}  // namespace nesy::pipeline
