@@ -8,6 +8,7 @@ add_executable(nesyplan
   cli/bench_ik.cpp
   cli/bench_motion.cpp
   cli/bench_perception.cpp
+  cli/bench_replan.cpp
   cli/llm_command.cpp
   cli/pipeline_options.cpp
   cli/run_command.cpp

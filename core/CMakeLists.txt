@@ -68,6 +68,7 @@ add_library(nesyplan_core STATIC
   pipeline/bench_report.cpp
   pipeline/pipeline.cpp
   pipeline/problem_check.cpp
+  pipeline/replan_benchmark.cpp
   pipeline/run_summary.cpp
   pipeline/scene_perception.cpp
   pipeline/stage.cpp

@@ -9,6 +9,7 @@
 #include "bench_motion.h"
 #include "bench_perception.h"
 #include "bench_planner.h"
+#include "bench_replan.h"
 #include "commands.h"
 #include "pddl/parse_benchmark.h"
 
@@ -63,11 +64,13 @@ Command add_bench_command(CLI::App& app) {
   const auto ik = add_bench_ik_command(*bench);
   const auto motion = add_bench_motion_command(*bench);
   const auto perception = add_bench_perception_command(*bench);
-  return [parse, sub, planner, ik, motion, perception] {
+  const auto replan = add_bench_replan_command(*bench);
+  return [parse, sub, planner, ik, motion, perception, replan] {
     if (sub->parsed()) return run_parse_bench(*parse);
     if (const int ik_rc = ik(); ik_rc >= 0) return ik_rc;
     if (const int motion_rc = motion(); motion_rc >= 0) return motion_rc;
     if (const int perception_rc = perception(); perception_rc >= 0) return perception_rc;
+    if (const int replan_rc = replan(); replan_rc >= 0) return replan_rc;
     const int rc = planner();
     return rc >= 0 ? rc : kExitUsage;
   };

@@ -25,7 +25,6 @@ void add_pipeline_options(CLI::App& app, PipelineOptions& o) {
       ->capture_default_str();
   app.add_flag("--fallback-translator", o.fallback_translator,
                "after the LLM's program attempts, try the built-in deterministic translator");
-  app.add_flag("--open-loop", o.open_loop, "do not look at the cell after each primitive while executing");
   app.add_option("--camera", o.camera, "simulated camera size WxH")->capture_default_str();
   app.add_option("--planner-time-limit", o.planner_time_limit, "seconds per planner run")->capture_default_str();
 }

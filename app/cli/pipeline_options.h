@@ -26,7 +26,7 @@ struct PipelineOptions {
   std::string record;
   int max_replans = 4;
   bool fallback_translator = false;
-  bool open_loop = false;
+  bool open_loop = false;  // registered by `run` only (the benchmark has --closed-loop)
   std::string camera = "1280x720";
   double planner_time_limit = 60;
 };

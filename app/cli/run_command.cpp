@@ -144,6 +144,7 @@ Command add_run_command(CLI::App& app) {
       ->capture_default_str();
   sub->add_flag("--json", o->json, "print one JSON object (progress goes to stderr)");
   add_pipeline_options(*sub, o->pipeline);
+  sub->add_flag("--open-loop", o->pipeline.open_loop, "do not look at the cell after each primitive while executing");
   sub->footer(
       "Exit status: 0 success, 1 failure or input error, 2 usage. With --llm sim every LLM answer is\n"
       "simulated (DESIGN.md §3) and labelled so.");

@@ -6,10 +6,18 @@
 // (bench_report.h) lays the figures out like the paper's Tables 1 and 2.
 
 #include <cstdint>
+#include <functional>
 #include <map>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "llm/chat.h"
+#include "pipeline/pipeline_settings.h"
+#include "robot/robot_model.h"
+#include "session/session.h"
+#include "world/goal.h"
 
 namespace nesy::pipeline {
 
@@ -18,6 +26,7 @@ struct BenchAttempt {
   std::string stage;           // "formulate", "check", "plan", "translate", "check-code", "dry-run", …
   std::string failure;         // a DESIGN.md §1 code, "" when the stage succeeded
   std::string injected_fault;  // LLM stages with the simulator: the fault in the answer, "" none
+  std::string detected;        // an answer with a fault: the failure code that caught it, "" none
 };
 
 // One problem in one mode.
@@ -66,5 +75,30 @@ struct ReplanBenchResult {
 // planner.limit are "semantic"; code.*, motion.* and exec.* are "program"; anything else
 // (llm.*) is "other". Implemented in bench_report.cpp.
 [[nodiscard]] std::string table_column(const std::string& failure_code);
+
+struct ReplanBenchOptions {
+  world::TaskKind domain = world::TaskKind::Stack;
+  int problems = 30;
+  std::uint64_t seed = 1;  // problem i (1-based) is generate_scenario(domain, seed + i - 1)
+  int max_replans = 4;
+  // A fresh backend for one problem and mode, from the problem's seed: the simulator is
+  // seeded by it, so both modes see the same first answers. Real backends may be shared.
+  std::function<std::shared_ptr<llm::Backend>(std::uint64_t seed)> make_llm;
+  std::string llm = "sim";
+  bool simulated = true;
+  std::shared_ptr<const robot::RobotModel> robot;
+  PipelineSettings settings;  // max_replans is set per mode
+  int threads = 2;            // problems run side by side (each run is independent)
+  // After each run, with its whole session (to print progress, or keep the session);
+  // called one at a time, in completion order.
+  std::function<void(const BenchRun&, const session::Session&)> progress;
+};
+
+// Runs every problem without replanning, then every problem with it, on the simulated
+// cell (execution included: "escaped" faults are those that reached it).
+[[nodiscard]] ReplanBenchResult run_replan_benchmark(const ReplanBenchOptions& options);
+
+// The benchmark's view of one finished pipeline session.
+[[nodiscard]] BenchRun bench_run_of(const session::Session& session);
 
 }  // namespace nesy::pipeline

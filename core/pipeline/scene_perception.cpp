@@ -10,7 +10,7 @@
 namespace nesy::pipeline {
 
 std::string ScenePerception::summary() const {
-  std::string out = fmt::format("{} detections:", detections.size());
+  std::string out = fmt::format("{} detections in {:.3f} s:", detections.size(), seconds);
   for (const perception::Detection& d : detections) out += fmt::format(" {} {:.2f};", d.label, d.score);
   out += "\n";
   for (const perception::PerceivedAtom& a : atoms.atoms) out += fmt::format("{} {:.2f}\n", a.text, a.confidence);

@@ -64,17 +64,32 @@ void WatchedExecution::after_step() {
   }
   const perception::PerceptionComparison cmp =
       perception::compare_with_init(seen.atoms, predicted_[static_cast<std::size_t>(steps_ - 1)]);
-  if (cmp.agrees()) {
-    log_("perception",
-         fmt::format("after step {}: the cell agrees with the plan ({} atoms seen)", steps_, seen.atoms.atoms.size()));
-    return;
-  }
+  // Only what the camera sees confidently stops the arms: a block under others is known
+  // from a thin side strip (scores below kConfident), and an atom nothing speaks to is
+  // unconfirmed, not contradicted. Those are logged and the run goes on.
   Deviation d;
   d.step = steps_;
-  for (const perception::AtomDisagreement& a : cmp.missing)
-    d.disagreements.push_back(fmt::format("expected {}, {}", a.atom, a.evidence.empty() ? "not seen" : a.evidence));
-  for (const perception::AtomDisagreement& a : cmp.extra)
-    d.disagreements.push_back(fmt::format("not expected: perceived {}", a.atom));
+  int unconfirmed = 0;
+  for (const perception::AtomDisagreement& a : cmp.missing) {
+    if (a.evidence.empty() || a.confidence < kConfident) {
+      ++unconfirmed;
+      continue;
+    }
+    d.disagreements.push_back(fmt::format("expected {}, {} ({:.2f})", a.atom, a.evidence, a.confidence));
+  }
+  for (const perception::AtomDisagreement& a : cmp.extra) {
+    if (a.confidence < kConfident) {
+      ++unconfirmed;
+      continue;
+    }
+    d.disagreements.push_back(fmt::format("not expected: perceived {} ({:.2f})", a.atom, a.confidence));
+  }
+  if (d.disagreements.empty()) {
+    log_("perception",
+         fmt::format("after step {}: the cell agrees with the plan ({} atoms seen{})", steps_, seen.atoms.atoms.size(),
+                     unconfirmed > 0 ? fmt::format(", {} not confirmed", unconfirmed) : ""));
+    return;
+  }
   d.seen = std::move(seen);
   std::string text = fmt::format("after step {} the cell differs from the plan:", steps_);
   for (const std::string& s : d.disagreements) text += " " + s + ";";

@@ -21,6 +21,8 @@
 namespace nesy::pipeline {
 
 inline constexpr const char* kExecFault = "exec.fault";
+// Perceived atoms at least this confident can stop execution (top faces score ~0.9 and up).
+inline constexpr double kConfident = 0.8;
 
 // What the cell looked like when it stopped agreeing with the plan.
 struct Deviation {
