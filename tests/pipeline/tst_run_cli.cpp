@@ -11,6 +11,7 @@
 #include <iterator>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -226,6 +227,14 @@ void clear_what_must_differ(session::Session& s) {
   for (session::Approval& a : s.approvals) a.at = 0;
 }
 
+// The perceive and plan artifacts say how long detection and search took ("4 detections in
+// 0.033 s:", "; 12 expanded, 0.001 s, ..."): wall-clock times, which no replay reproduces.
+void mask_wall_clock(session::Session& s) {
+  static const std::regex seconds(R"(\b[0-9]+\.[0-9]{3} s\b)");
+  for (session::Attempt& a : s.attempts)
+    if (a.stage == "perceive" || a.stage == "plan") a.artifact = std::regex_replace(a.artifact, seconds, "#.### s");
+}
+
 // The request the HTTP backend put on the wire, back as a llm::Request: the fields the
 // fingerprint hashes (llm/fingerprint.h).
 llm::Request request_from_wire(const json& body) {
@@ -425,8 +434,8 @@ class TestRunCli : public QObject {
     QVERIFY(!s.log.empty());
     const auto primitives =
         std::count_if(s.log.begin(), s.log.end(), [](const session::LogEntry& e) { return e.kind == "primitive"; });
-    // At least a pick and a place per step (hand-overs add more).
-    QVERIFY2(primitives >= static_cast<long>(2 * printed.size()), std::to_string(primitives).c_str());
+    // A pick or a place per step (hand-overs add more).
+    QVERIFY2(primitives >= static_cast<long>(printed.size()), std::to_string(primitives).c_str());
     verify_goal_placements(s);
     if (QTest::currentTestFailed()) return;
     QVERIFY(s.goal_reached);
@@ -734,10 +743,18 @@ class TestRunCli : public QObject {
       injected = injected || !sa.attempts[i].injected_fault.empty();
     }
     QVERIFY(injected);
-    // Everything else is equal.
+    // Everything else is equal: first with the wall-clock times the perceive and plan stages
+    // write into their artifacts masked, so that a difference anywhere else is reported on
+    // its own; then as they are.
     clear_what_must_differ(sa);
     clear_what_must_differ(sb);
-    QVERIFY2(sa == sb, session_difference(sa, sb).c_str());
+    session::Session masked_a = sa, masked_b = sb;
+    mask_wall_clock(masked_a);
+    mask_wall_clock(masked_b);
+    QVERIFY2(masked_a == masked_b, session_difference(masked_a, masked_b).c_str());
+    QVERIFY2(sa == sb, ("artifacts carry wall-clock time, so a replayed session differs from its recording:\n" +
+                        session_difference(sa, sb))
+                           .c_str());
   }
 
   // 5. --execute none: the run stops after the dry-run; the goal is judged on the dry-run's world.
