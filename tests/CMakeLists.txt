@@ -77,9 +77,11 @@ nesy_add_qtest(tst_perception_render LABELS unit SOURCES perception/tst_percepti
 nesy_add_qtest(tst_perception_detect LABELS integration SOURCES perception/tst_perception_detect.cpp)
 nesy_add_qtest(tst_perception_cli LABELS integration SOURCES perception/tst_perception_cli.cpp)
 add_dependencies(tst_perception_cli nesyplan)
+nesy_add_qtest(tst_pipeline LABELS integration SOURCES pipeline/tst_pipeline.cpp)
 nesy_add_qtest(tst_bench_report LABELS unit SOURCES pipeline/tst_bench_report.cpp LIBS opencv_imgcodecs)
 nesy_add_qtest(tst_run_cli LABELS integration SOURCES pipeline/tst_run_cli.cpp LIBS nesy_http_test_server)
 add_dependencies(tst_run_cli nesyplan)
+nesy_add_qtest(tst_pipeline_policy LABELS integration SOURCES pipeline/tst_pipeline_policy.cpp)
 
 if(NESY_BUILD_GUI)
   add_subdirectory(gui)

@@ -488,8 +488,10 @@ std::string Pipeline::run(Execute execute_mode, const std::string& approved_by) 
 // ---- execution ----------------------------------------------------------------------
 
 bool Pipeline::execute() {
-  session::Attempt& a = begin(Stage::Dispatch);
-  a.artifact = "target: simulated cell (no real arm moves)\n";
+  // By index: replanning appends attempts while this one runs.
+  const std::size_t index = session_.attempts.size();
+  begin(Stage::Dispatch).artifact = "target: simulated cell (no real arm moves)\n";
+  const auto attempt = [this, index]() -> session::Attempt& { return session_.attempts[index]; };
   exec::SimulatedExecutor executor(world_, *in_.robot, in_.settings.executor);
   int steps_before = 0;
   std::string failure, message;
@@ -511,21 +513,22 @@ bool Pipeline::execute() {
       message = "the cell keeps disagreeing with the plan; replan limit reached: " + message;
       break;
     }
-    a.artifact += fmt::format("step {}: {}\n", steps_before, message);
+    attempt().artifact += fmt::format("step {}: {}\n", steps_before, message);
     const Deviation deviation = *watch.deviation();
     if (!replan_from(deviation, executor)) {
       world_ = executor.world();
       session_.final_world = world_;
       session_.goal_reached = goal_satisfied(world_);
-      return finish(a, session_.attempts.back().failure, "replanning from the observed state failed");
+      const std::string why = session_.attempts.back().failure;
+      return finish(attempt(), why, "replanning from the observed state failed");
     }
     failure.clear();
   }
   world_ = executor.world();
   session_.final_world = world_;
   session_.goal_reached = goal_satisfied(world_);
-  a.artifact += dry_run_summary(executor.trace());
-  return finish(a, failure, message);
+  attempt().artifact += dry_run_summary(executor.trace());
+  return finish(attempt(), failure, message);
 }
 
 bool Pipeline::replan_from(const Deviation& deviation, exec::SimulatedExecutor& executor) {
