@@ -202,9 +202,14 @@ bool Pipeline::formulate() {
   }
   const auto reply = ask(a, std::move(messages), purpose, nullptr);
   if (!reply) return finish(a, a.failure, a.failure_message);
+  const bool same_reply = loop.round > 0 && reply->text == loop.last_reply;
   loop.last_reply = reply->text;
   loop.last_fault = reply->injected_fault;
   const llm::ExtractResult got = llm::extract(reply->text, llm::Artifact::Problem);
+  if (!got.ok() && same_reply) {
+    loop.stuck = true;
+    return finish(a, kStuck, "the same reply again, still without an artifact: " + got.error);
+  }
   if (!got.ok()) {
     loop.feedback =
         "Your reply contained no problem file (" + got.error + "). Return the complete problem in one ```pddl block.";
@@ -224,7 +229,7 @@ bool Pipeline::formulate() {
 
 bool Pipeline::check() {
   if (session_.problem.empty()) return missing(Stage::Check, "no problem; run formulate first");
-  session::Attempt& a = begin(Stage::Check);
+  session::Attempt& a = begin(Stage::Check, std::max(0, problem_loop_.round));
   ProblemCheckInput input;
   input.domain = &domain_source_;
   input.problem_text = session_.problem;
@@ -248,7 +253,7 @@ bool Pipeline::check() {
 
 bool Pipeline::plan() {
   if (!problem_ || !domain_) return missing(Stage::Plan, "no checked problem; run formulate and check first");
-  session::Attempt& a = begin(Stage::Plan);
+  session::Attempt& a = begin(Stage::Plan, std::max(0, problem_loop_.round));
   planner::SearchLimits limits;
   limits.time_seconds = in_.settings.planner_time_limit;
   limits.memory_bytes = static_cast<std::size_t>(in_.settings.planner_memory_mb * 1024 * 1024);
@@ -269,7 +274,7 @@ bool Pipeline::plan() {
       session_.plan = text;
       a.artifact = text;
       if (schedule_) a.artifact += describe_lanes(*schedule_, r.plan);
-      a.artifact += fmt::format("; {} expanded, {:.3f} s, {}\n", r.stats.expanded, r.stats.search_seconds, r.planner);
+      a.artifact += fmt::format("; {} expanded, {}\n", r.stats.expanded, r.planner);
       invalidate_after(Stage::Plan);
       return finish(a);
     }
@@ -316,9 +321,14 @@ bool Pipeline::translate() {
   }
   const auto reply = ask(a, std::move(messages), purpose, &*plan_);
   if (!reply) return finish(a, a.failure, a.failure_message);
+  const bool same_reply = loop.round > 0 && reply->text == loop.last_reply;
   loop.last_reply = reply->text;
   loop.last_fault = reply->injected_fault;
   const llm::ExtractResult got = llm::extract(reply->text, llm::Artifact::Program);
+  if (!got.ok() && same_reply) {
+    loop.stuck = true;
+    return finish(a, kStuck, "the same reply again, still without an artifact: " + got.error);
+  }
   if (!got.ok()) {
     loop.feedback = "Your reply contained no program (" + got.error + "). Return it in one ```python block.";
     return finish(a, llm::kFormatError, got.error);
@@ -337,7 +347,7 @@ bool Pipeline::translate() {
 
 bool Pipeline::check_code() {
   if (session_.program.empty()) return missing(Stage::CheckCode, "no program; run translate first");
-  session::Attempt& a = begin(Stage::CheckCode);
+  session::Attempt& a = begin(Stage::CheckCode, std::max(0, program_loop_.round));
   program_checked_ = false;
   const std::vector<script::ScriptError> errors = script::check_robot_program(session_.program, world_.cell);
   std::string feedback;
@@ -357,7 +367,7 @@ bool Pipeline::check_code() {
 bool Pipeline::dry_run() {
   if (!program_checked_ || !plan_ || !problem_)
     return missing(Stage::DryRun, "no checked program; run check-code first");
-  session::Attempt& a = begin(Stage::DryRun);
+  session::Attempt& a = begin(Stage::DryRun, std::max(0, program_loop_.round));
   trace_.reset();
   dry_run_world_.reset();
   // The effect first, symbolically: fast, and it names the block that ends up wrong.

@@ -10,7 +10,8 @@
 namespace nesy::pipeline {
 
 std::string ScenePerception::summary() const {
-  std::string out = fmt::format("{} detections in {:.3f} s:", detections.size(), seconds);
+  // No timing here: artifacts are what a replay must reproduce exactly (Attempt::seconds has it).
+  std::string out = fmt::format("{} detections:", detections.size());
   for (const perception::Detection& d : detections) out += fmt::format(" {} {:.2f};", d.label, d.score);
   out += "\n";
   for (const perception::PerceivedAtom& a : atoms.atoms) out += fmt::format("{} {:.2f}\n", a.text, a.confidence);

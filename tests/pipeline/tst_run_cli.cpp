@@ -272,12 +272,12 @@ struct SeedRun {
   std::uint64_t seed = 0;
   JsonRun run;
   [[nodiscard]] bool replanned_to_success() const {
-    const json& attempts = run.out["attempts"];
-    return run.out["outcome"] == "success" &&
+    const json& attempts = run.out.at("attempts");
+    return run.out.at("outcome") == "success" &&
            std::any_of(attempts.begin(), attempts.end(), [](const json& a) { return !a["failure"].is_null(); });
   }
   [[nodiscard]] int failed_attempts() const {
-    const json& attempts = run.out["attempts"];
+    const json& attempts = run.out.at("attempts");
     return static_cast<int>(
         std::count_if(attempts.begin(), attempts.end(), [](const json& a) { return !a["failure"].is_null(); }));
   }
@@ -298,7 +298,7 @@ class TestRunCli : public QObject {
   std::optional<std::vector<SeedRun>> seed_runs_;  // the search, made once for the suite
 
   // Seeds 1..kSeedsSearched, each run once with --execute sim and the paper's fault rates.
-  const std::vector<SeedRun>& seed_runs() {
+  std::vector<SeedRun>& seed_runs() {
     if (!seed_runs_) {
       seed_runs_.emplace();
       for (std::uint64_t seed = 1; seed <= kSeedsSearched; ++seed)
@@ -308,9 +308,9 @@ class TestRunCli : public QObject {
   }
 
   // The seeds where an attempt failed and the run still succeeded.
-  std::vector<const SeedRun*> replanned_seeds() {
-    std::vector<const SeedRun*> out;
-    for (const SeedRun& r : seed_runs())
+  std::vector<SeedRun*> replanned_seeds() {
+    std::vector<SeedRun*> out;
+    for (SeedRun& r : seed_runs())
       if (r.run.out.is_object() && r.replanned_to_success()) out.push_back(&r);
     return out;
   }
@@ -369,11 +369,10 @@ class TestRunCli : public QObject {
     QFETCH(int, length);
     QFETCH(QStringList, steps);
     const std::string session_file = files_.path(("demo-" + scene + ".nesy").toUtf8().constData());
-    const JsonRun r =
-        run_json(run_args(scene_path(scene.toStdString()), goal.toStdString(),
-                          {"--sim-faults", "none", "--execute", "sim", "--json", "--session", session_file}));
+    JsonRun r = run_json(run_args(scene_path(scene.toStdString()), goal.toStdString(),
+                                  {"--sim-faults", "none", "--execute", "sim", "--json", "--session", session_file}));
     QVERIFY2(r.process.exit_code == 0 && r.out.is_object(), describe_process(r.process).c_str());
-    const json& out = r.out;
+    json& out = r.out;
     QCOMPARE(out["outcome"], json("success"));
     QVERIFY(out["failure"].is_null());
     QCOMPARE(out["goal_reached"], json(true));
@@ -461,13 +460,13 @@ class TestRunCli : public QObject {
   // JSON: each failure follows the answer that carried the fault, with the code that fault
   // kind calls for, and sends the run back to the stage that made the answer.
   void replanningIsVisibleInTheJson() {
-    const std::vector<SeedRun>& runs = seed_runs();
+    std::vector<SeedRun>& runs = seed_runs();
     QCOMPARE(runs.size(), std::size_t{kSeedsSearched});
     std::vector<std::string> found;
-    for (const SeedRun& sr : runs) {
+    for (SeedRun& sr : runs) {
       const std::string seed = "seed " + std::to_string(sr.seed) + ": ";
       const ProcessResult& p = sr.run.process;
-      const json& out = sr.run.out;
+      json& out = sr.run.out;
       QVERIFY2(p.signal == 0 && !p.hung && out.is_object(), (seed + describe_process(p)).c_str());
       const std::string outcome = out["outcome"];
       QVERIFY2(outcome == "success" || outcome == "failure", (seed + outcome).c_str());
@@ -528,11 +527,11 @@ class TestRunCli : public QObject {
 
   // 2b. The same seeds with --max-replans 0: the first failure ends the run, as it began.
   void noReplansEndsAtTheFirstFailure() {
-    const std::vector<const SeedRun*> seeds = replanned_seeds();
+    const std::vector<SeedRun*> seeds = replanned_seeds();
     QVERIFY(!seeds.empty());
-    for (const SeedRun* sr : seeds) {
+    for (SeedRun* sr : seeds) {
       const std::string seed = "seed " + std::to_string(sr->seed);
-      const JsonRun r = run_json(seed_args(sr->seed, {"--json", "--max-replans", "0"}));
+      JsonRun r = run_json(seed_args(sr->seed, {"--json", "--max-replans", "0"}));
       QVERIFY2(r.process.exit_code == 1 && r.out.is_object(), (seed + describe_process(r.process)).c_str());
       QCOMPARE(r.out["outcome"], json("failure"));
       QCOMPARE(r.out["executed"], json(false));
@@ -592,27 +591,31 @@ class TestRunCli : public QObject {
 
   void aGoalTheSimulatorDoesNotKnowFailsCleanly() {
     const std::string session_file = files_.path("unknown-goal.nesy");
-    const JsonRun r = run_json(run_args(
+    JsonRun r = run_json(run_args(
         scene_path("stack"), "make a pyramid",
         {"--sim-faults", "none", "--camera", kSmallCamera, "--execute", "sim", "--json", "--session", session_file}));
     QVERIFY2(r.process.exit_code == 1 && r.process.signal == 0 && r.out.is_object(),
              describe_process(r.process).c_str());
     QCOMPARE(r.out["outcome"], json("failure"));
-    QCOMPARE(r.out["failure"], json("llm.format"));
+    // The refusal has no problem in it (llm.format); asked again, the same refusal ends the
+    // loop as llm.stuck rather than spend three more requests on it.
+    QCOMPARE(r.out["failure"], json("llm.stuck"));
     QCOMPARE(r.out["executed"], json(false));
     QCOMPARE(r.out["goal_reached"], json(false));
     QCOMPARE(r.out["plan"], json::array());
     QCOMPARE(r.out["session"], json(session_file));
     const json& attempts = r.out["attempts"];
+    QCOMPARE(attempts.size(), std::size_t{4});  // perceive, describe, formulate, formulate again
+    QCOMPARE(attempts[2]["failure"], json("llm.format"));
     QCOMPARE(attempts.back()["stage"], json("formulate"));
-    QCOMPARE(attempts.back()["failure"], json("llm.format"));
+    QCOMPARE(attempts.back()["failure"], json("llm.stuck"));
     for (const json& a : attempts) QVERIFY2(a["stage"] != "check" && a["stage"] != "dispatch", a.dump().c_str());
 
     const session::SessionLoad load = session::load_session(session_file);
     QVERIFY2(load.ok(), load.error.c_str());
     const session::Session& s = *load.session;
     QCOMPARE(s.outcome, std::string("failure"));
-    QCOMPARE(s.failure, std::string("llm.format"));
+    QCOMPARE(s.failure, std::string("llm.stuck"));
     QVERIFY(!s.goal_reached);
     QCOMPARE(s.goal, std::string("make a pyramid"));
     QCOMPARE(s.attempts.size(), attempts.size());
@@ -644,7 +647,7 @@ class TestRunCli : public QObject {
     // Under a regular file: no folder can be made there, whoever runs the test (root included).
     const std::string not_a_folder = files_.write("plain-file", "x");
     const std::string session_file = not_a_folder + "/run.nesy";
-    const JsonRun r =
+    JsonRun r =
         run_json(run_args(scene_path("stack"), kStackGoal,
                           {"--sim-faults", "none", "--camera", kSmallCamera, "--json", "--session", session_file}));
     QVERIFY2(r.process.exit_code == 1 && r.process.signal == 0, describe_process(r.process).c_str());
@@ -655,13 +658,50 @@ class TestRunCli : public QObject {
     QVERIFY(info.isFile());
   }
 
+  // Backend and option errors, found before the pipeline starts.
+  void badOptionsAreRefusedBeforeRunning_data() {
+    QTest::addColumn<QStringList>("options");
+    QTest::addColumn<int>("exit_code");
+    QTest::addColumn<QString>("message");  // in the one line on stderr; "@" stands for the temporary folder
+    QTest::newRow("unknown backend") << QStringList{"--llm", "gpt"} << 1 << "unknown backend 'gpt'";
+    QTest::newRow("missing cassette") << QStringList{"--llm", "replay:@/none.cassette.json"} << 1
+                                      << "@/none.cassette.json";
+    QTest::newRow("unwritable cassette") << QStringList{"--record", "@/plain-file/x.cassette.json"} << 1
+                                         << "@/plain-file/x.cassette.json";
+    QTest::newRow("replans out of range") << QStringList{"--max-replans", "101"} << 2 << "--max-replans";
+    QTest::newRow("unknown execution") << QStringList{"--execute", "real"} << 2 << "--execute";
+    QTest::newRow("unknown fault rates") << QStringList{"--sim-faults", "some"} << 2 << "--sim-faults";
+  }
+
+  void badOptionsAreRefusedBeforeRunning() {
+    QFETCH(QStringList, options);
+    QFETCH(int, exit_code);
+    QFETCH(QString, message);
+    files_.write("plain-file", "x");
+    std::string folder = files_.path("plain-file");
+    folder.erase(folder.rfind('/'));
+    const auto expand = [&folder](const QString& text) {
+      std::string out = text.toStdString();
+      if (const std::size_t at = out.find('@'); at != std::string::npos) out.replace(at, 1, folder);
+      return out;
+    };
+    std::vector<std::string> extra = {"--json"};
+    for (const QString& o : options) extra.push_back(expand(o));
+    const auto r = run_process(run_args(scene_path("stack"), kStackGoal, extra));
+    QVERIFY2(r.exit_code == exit_code && r.signal == 0, describe_process(r).c_str());
+    QVERIFY2(contains(r.err, expand(message)), r.err.c_str());
+    QVERIFY2(r.out.empty(), r.out.c_str());
+    // Refused before perceiving: nothing of the pipeline was printed.
+    QVERIFY2(!contains(r.err, "perceive"), r.err.c_str());
+  }
+
   // 4. The cassette bar: a simulated run that replanned, recorded, then served to the HTTP
   // backend by a server on 127.0.0.1, gives the same session but for timing and backend.
   void replayOverHttpGivesTheSameSession() {
-    const std::vector<const SeedRun*> seeds = replanned_seeds();
+    const std::vector<SeedRun*> seeds = replanned_seeds();
     QVERIFY(!seeds.empty());
     // The seed with the most replans (the first of those): the longest conversation.
-    const SeedRun* chosen = *std::max_element(seeds.begin(), seeds.end(), [](const SeedRun* a, const SeedRun* b) {
+    SeedRun* chosen = *std::max_element(seeds.begin(), seeds.end(), [](const SeedRun* a, const SeedRun* b) {
       return a->failed_attempts() < b->failed_attempts();
     });
     const std::string seed = std::to_string(chosen->seed);
@@ -669,7 +709,7 @@ class TestRunCli : public QObject {
     const std::string cassette_file = files_.path("A.cassette.json");
     const std::string session_a = files_.path("A.nesy"), session_b = files_.path("B.nesy");
 
-    const JsonRun a = run_json(seed_args(chosen->seed, {"--json", "--record", cassette_file, "--session", session_a}));
+    JsonRun a = run_json(seed_args(chosen->seed, {"--json", "--record", cassette_file, "--session", session_a}));
     QVERIFY2(a.process.exit_code == 0 && a.out.is_object(), describe_process(a.process).c_str());
     QCOMPARE(a.out["outcome"], json("success"));
     // Recording changes nothing: the same attempts as the search's run of this seed.
@@ -692,7 +732,7 @@ class TestRunCli : public QObject {
                                       e.response.usage.completion_tokens, e.response.model);
       server.push(std::move(reply));
     }
-    const JsonRun b =
+    JsonRun b =
         run_json(seed_args(chosen->seed, {"--json", "--llm", "http", "--base-url", server.base_url(), "--model",
                                           "nesyplan-sim", "--api-key-env", kUnsetKeyEnv, "--session", session_b}));
     QVERIFY2(b.process.exit_code == 0 && b.out.is_object(), describe_process(b.process).c_str());
@@ -745,23 +785,49 @@ class TestRunCli : public QObject {
     QVERIFY(injected);
     // Everything else is equal: first with the wall-clock times the perceive and plan stages
     // write into their artifacts masked, so that a difference anywhere else is reported on
-    // its own; then as they are.
+    // its own; at the end, as they are.
     clear_what_must_differ(sa);
     clear_what_must_differ(sb);
     session::Session masked_a = sa, masked_b = sb;
     mask_wall_clock(masked_a);
     mask_wall_clock(masked_b);
     QVERIFY2(masked_a == masked_b, session_difference(masked_a, masked_b).c_str());
-    QVERIFY2(sa == sb, ("artifacts carry wall-clock time, so a replayed session differs from its recording:\n" +
-                        session_difference(sa, sb))
-                           .c_str());
+
+    // The replay backend reads the same cassette without a server, to the same session.
+    const std::string session_c = files_.path("C.nesy");
+    JsonRun c =
+        run_json(seed_args(chosen->seed, {"--json", "--llm", "replay:" + cassette_file, "--session", session_c}));
+    QVERIFY2(c.process.exit_code == 0 && c.out.is_object(), describe_process(c.process).c_str());
+    QCOMPARE(outline(c.out["attempts"]), outline(a.out["attempts"]));
+    session::SessionLoad load_c = session::load_session(session_c);
+    QVERIFY2(load_c.ok(), load_c.error.c_str());
+    session::Session& sc = *load_c.session;
+    QCOMPARE(sc.settings.llm_backend, "replay:" + cassette_file);
+    QCOMPARE(sc.settings.llm_model, std::string("nesyplan-sim"));
+    for (const session::Attempt& at : sc.attempts)
+      if (is_llm_stage(at.stage)) QCOMPARE(at.backend, std::string("replay"));
+    clear_what_must_differ(sc);
+    mask_wall_clock(sc);
+    QVERIFY2(masked_a == sc, session_difference(masked_a, sc).c_str());
+
+    // And as they are. A wall-clock time in an artifact makes a replayed session differ from
+    // its recording whenever the time does (most runs agree to the millisecond, some do not):
+    // timing belongs in Attempt::seconds, so the artifacts must carry none.
+    for (const session::Attempt& at : sa.attempts) {
+      const std::string first_line = at.artifact.substr(0, at.artifact.find('\n'));
+      QVERIFY2(at.artifact == masked_a.attempts[static_cast<std::size_t>(at.number - 1)].artifact,
+               ("attempt " + std::to_string(at.number) + " (" + at.stage +
+                ")'s artifact holds a wall-clock time, which no replay reproduces: " + first_line)
+                   .c_str());
+    }
+    QVERIFY2(sa == sb, session_difference(sa, sb).c_str());
   }
 
   // 5. --execute none: the run stops after the dry-run; the goal is judged on the dry-run's world.
   void executeNoneStopsAfterTheDryRun() {
     const std::vector<std::string> stages(kAllStages.begin(), kAllStages.begin() + 8);  // … dry-run
     const std::string session_file = files_.path("dry.nesy");
-    const JsonRun r = run_json(run_args(
+    JsonRun r = run_json(run_args(
         scene_path("stack"), kStackGoal,
         {"--sim-faults", "none", "--camera", kSmallCamera, "--execute", "none", "--json", "--session", session_file}));
     QVERIFY2(r.process.exit_code == 0 && r.out.is_object(), describe_process(r.process).c_str());
