@@ -95,6 +95,10 @@ bool Pipeline::missing(Stage stage, const std::string& what) {
   return finish(a, "pipeline.input", fmt::format("{}: {}", to_string(stage), what));
 }
 
+void Pipeline::progress(Stage stage, double fraction, const std::string& text) {
+  if (in_.observer != nullptr) in_.observer->progress(stage, fraction, text);
+}
+
 void Pipeline::log(const std::string& kind, const std::string& text, const std::string& arm) {
   session_.log.push_back({now(), kind, arm, text});
   if (in_.observer != nullptr) in_.observer->log(session_.log.back());
@@ -117,6 +121,7 @@ std::optional<llm::Response> Pipeline::ask(session::Attempt& a, std::vector<llm:
   if (fix) context->previous_fault = purpose == "fix-problem" ? problem_loop_.last_fault : program_loop_.last_fault;
   request.simulation = std::move(context);
   a.prompt = request.messages.back().text;
+  progress(*parse_stage(a.stage), -1, "asking " + in_.llm->name() + " (" + purpose + ")");
   const llm::Result result = in_.llm->complete(request);
   if (!result.ok()) {
     a.failure = result.error.code == llm::kCancelled ? std::string(kCancelledCode) : result.error.code;
@@ -259,8 +264,12 @@ bool Pipeline::plan() {
   limits.memory_bytes = static_cast<std::size_t>(in_.settings.planner_memory_mb * 1024 * 1024);
   limits.cancel = &cancel_;
   planner::PlanResult details;
-  const planner::SearchResult r =
-      planner::run_planner(in_.settings.planner, *domain_, *problem_, in_.settings.planner_options, limits, &details);
+  progress(Stage::Plan, -1, "searching with " + in_.settings.planner);
+  const planner::SearchResult r = planner::run_planner(
+      in_.settings.planner, *domain_, *problem_, in_.settings.planner_options, limits, &details,
+      [this](const planner::SearchProgress& p) {
+        progress(Stage::Plan, -1, fmt::format("{} states expanded, f = {}, {:.1f} s", p.expanded, p.f, p.seconds));
+      });
   plan_.reset();
   schedule_.reset();
   switch (r.status) {
@@ -394,8 +403,12 @@ bool Pipeline::dry_run() {
   std::vector<std::vector<pddl::Atom>> predicted = predicted_states(*domain_, problem_->init, *plan_, error);
   exec::SimulatedExecutor executor(world_, *in_.robot, in_.settings.executor);
   std::string steps;
+  const double total = static_cast<double>(plan_->steps.size());
   WatchedExecution watch(executor, std::move(predicted), in_.settings.camera, false, &cancel_, {},
-                         [&steps](const std::string&, const std::string& text) { steps += text + "\n"; });
+                         [this, &steps, total](const std::string&, int step, const std::string& text) {
+                           steps += text + "\n";
+                           progress(Stage::DryRun, step / total, text);
+                         });
   const script::RunResult run = script::run_robot_program(session_.program, watch, world_.cell, execution_budgets());
   if (!run.ok()) {
     const std::string code = run.error->failure_code();
@@ -512,7 +525,10 @@ bool Pipeline::execute() {
     if (disturbance_)
       disturbance = [this, steps_before](int step, world::World& w) { return disturbance_(steps_before + step, w); };
     WatchedExecution watch(executor, std::move(predicted), in_.settings.camera, in_.settings.closed_loop, &cancel_,
-                           disturbance, [this](const std::string& kind, const std::string& text) { log(kind, text); });
+                           disturbance, [this](const std::string& kind, int, const std::string& text) {
+                             log(kind, text);
+                             if (kind == "primitive") progress(Stage::Dispatch, -1, text);
+                           });
     const script::RunResult run = script::run_robot_program(session_.program, watch, world_.cell, execution_budgets());
     steps_before += watch.steps_done();
     if (run.ok()) break;

@@ -114,6 +114,7 @@ class Pipeline {
   bool finish(session::Attempt& attempt, const std::string& failure = {}, const std::string& message = {});
   bool missing(Stage stage, const std::string& what);
   void log(const std::string& kind, const std::string& text, const std::string& arm = {});
+  void progress(Stage stage, double fraction, const std::string& text);
   std::optional<llm::Response> ask(session::Attempt& attempt, std::vector<llm::Message> messages,
                                    const std::string& purpose, const pddl::Plan* plan);
   bool run_problem_loop();

@@ -46,12 +46,12 @@ void WatchedExecution::place_object(const world::Pose& pose, const std::string& 
 void WatchedExecution::after_step() {
   ++steps_;
   const exec::PrimitiveStep& done = executor_.trace().steps.back();
-  for (const std::string& line : done.log) log_("primitive", line);
+  for (const std::string& line : done.log) log_("primitive", steps_, line);
   if (disturbance_) {
     world::World w = executor_.world();
     if (disturbance_(steps_, w)) {
       executor_.disturb(w);
-      log_("note", fmt::format("the cell changed after step {} (simulated disturbance)", steps_));
+      log_("note", steps_, fmt::format("the cell changed after step {} (simulated disturbance)", steps_));
     }
   }
   if (!look_) return;
@@ -85,7 +85,7 @@ void WatchedExecution::after_step() {
     d.disagreements.push_back(fmt::format("not expected: perceived {} ({:.2f})", a.atom, a.confidence));
   }
   if (d.disagreements.empty()) {
-    log_("perception",
+    log_("perception", steps_,
          fmt::format("after step {}: the cell agrees with the plan ({} atoms seen{})", steps_, seen.atoms.atoms.size(),
                      unconfirmed > 0 ? fmt::format(", {} not confirmed", unconfirmed) : ""));
     return;
@@ -94,7 +94,7 @@ void WatchedExecution::after_step() {
   std::string text = fmt::format("after step {} the cell differs from the plan:", steps_);
   for (const std::string& s : d.disagreements) text += " " + s + ";";
   text.pop_back();
-  log_("fault", text);
+  log_("fault", steps_, text);
   deviation_ = std::move(d);
   throw script::PrimitiveError(text, kExecFault);
 }

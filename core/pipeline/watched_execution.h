@@ -36,7 +36,8 @@ class WatchedExecution final : public script::RobotBackend {
   // Called after each pick or place with the number of steps done and the cell as it is;
   // it may change the world (a test moving a block) and return true to say it did.
   using Disturbance = std::function<bool(int step, world::World& world)>;
-  using Log = std::function<void(const std::string& kind, const std::string& text)>;
+  // kind: "primitive", "perception", "fault", "note"; `step`: plan steps done so far.
+  using Log = std::function<void(const std::string& kind, int step, const std::string& text)>;
 
   // `predicted[k]` is the state after k + 1 plan steps (script::apply_plan's atoms).
   WatchedExecution(exec::SimulatedExecutor& executor, std::vector<std::vector<pddl::Atom>> predicted,

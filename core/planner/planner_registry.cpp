@@ -111,7 +111,8 @@ std::string describe_planners() {
 }
 
 SearchResult run_planner(const std::string& name, const pddl::Domain& domain, const pddl::Problem& problem,
-                         const PlannerOptions& options, const SearchLimits& limits, PlanResult* details) {
+                         const PlannerOptions& options, const SearchLimits& limits, PlanResult* details,
+                         const std::function<void(const SearchProgress&)>& progress) {
   const PlannerInfo* info = find_planner(name);
   if (info == nullptr) return error(name, "unknown planner '" + name + "'");
   PlannerOptions values;
@@ -155,6 +156,7 @@ SearchResult run_planner(const std::string& name, const pddl::Domain& domain, co
   search.heuristic = values["heuristic"];
   search.preferred_operators = parse_bool(values["preferred-operators"]).value_or(true);
   search.limits = limits;
+  search.progress = progress;
   PlanResult r = plan(domain, problem, search);
   SearchResult s = r.search;
   if (details != nullptr) *details = std::move(r);

@@ -5,6 +5,7 @@
 // adapter. The CLI (`nesyplan plan --list-planners`) and the GUI's settings dialog list
 // them from here, and run_planner() runs any of them from a name and an options map.
 
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -46,8 +47,10 @@ using PlannerOptions = std::map<std::string, std::string>;
 // (its default applies); an unknown planner, option or choice gives an Error result.
 // Limits apply to every planner (Fast Downward gets time and memory; cancellation kills it).
 // For the built-in engines `details`, if given, receives planner::plan's full result.
+// `progress` is called every 4096 expansions by the built-in engines (the GUI's progress bar).
 [[nodiscard]] SearchResult run_planner(const std::string& name, const pddl::Domain& domain,
                                        const pddl::Problem& problem, const PlannerOptions& options,
-                                       const SearchLimits& limits, PlanResult* details = nullptr);
+                                       const SearchLimits& limits, PlanResult* details = nullptr,
+                                       const std::function<void(const SearchProgress&)>& progress = {});
 
 }  // namespace nesy::planner

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
 
 #include "llm/fault.h"
 #include "pddl/writer.h"
@@ -173,6 +174,30 @@ class TestPipeline : public QObject {
     QCOMPARE(s.approvals.size(), std::size_t{2});
     QVERIFY(s.approvals.back().by.find("(replan)") != std::string::npos);
     QCOMPARE(s.outcome, std::string("success"));
+  }
+
+  void progressIsReportedForLongStages() {
+    struct Progress final : pipeline::Observer {
+      std::map<pipeline::Stage, std::vector<double>> fractions;
+      std::vector<pipeline::Stage> order;
+      void stage_started(pipeline::Stage stage, int) override { order.push_back(stage); }
+      void progress(pipeline::Stage stage, double fraction, const std::string& text) override {
+        QVERIFY(!text.empty());
+        QCOMPARE(stage, order.back());  // always about the stage that is running
+        fractions[stage].push_back(fraction);
+      }
+    } observer;
+    pipeline::PipelineInput in = test::pipeline_input("stack", test::kStackRedGreenBlue, test::simulated_llm(false));
+    in.observer = &observer;
+    Pipeline p(std::move(in));
+    QCOMPARE(p.run(Execute::Simulated), std::string("success"));
+    for (pipeline::Stage s : {pipeline::Stage::Describe, pipeline::Stage::Formulate, pipeline::Stage::Plan,
+                              pipeline::Stage::Translate, pipeline::Stage::DryRun, pipeline::Stage::Dispatch})
+      QVERIFY2(!observer.fractions[s].empty(), std::string(pipeline::to_string(s)).c_str());
+    // The dry-run's fractions climb to 1 with the plan's steps.
+    const std::vector<double>& dry = observer.fractions[pipeline::Stage::DryRun];
+    QVERIFY(std::is_sorted(dry.begin(), dry.end()));
+    QCOMPARE(dry.back(), 1.0);
   }
 
   void undisturbedCellIsNeverReplanned() {
