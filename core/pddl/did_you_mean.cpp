@@ -50,8 +50,28 @@ std::string closest_name(std::string_view name, const std::vector<std::string_vi
   }
   // Allow one edit per three characters: 'blok' → 'block', but not 'on' → 'in'.
   const std::size_t allowed = std::max<std::size_t>(1, key.size() / 3);
-  if (best.empty() || best_distance > allowed || (best_distance > 0 && key.size() <= 2)) return {};
-  return std::string(best);
+  if (!best.empty() && best_distance <= allowed && !(best_distance > 0 && key.size() <= 2)) return std::string(best);
+  // Failing that, a name that is another one with something added or cut off, as LLMs
+  // write them: 'red_block' for 'red', 'pick_up' for 'pick_up_object'. The shorter side must
+  // have three characters, so 't1' never stands for 't10'; the closest in length wins.
+  std::string_view affixed;
+  std::size_t affixed_gap = std::numeric_limits<std::size_t>::max();
+  for (std::string_view c : candidates) {
+    if (c == name) continue;
+    const std::string other = normalized(c);
+    const std::string& shorter = other.size() < key.size() ? other : key;
+    const std::string& longer = other.size() < key.size() ? key : other;
+    if (shorter.size() < 3 || shorter == longer) continue;
+    if (longer.compare(0, shorter.size(), shorter) != 0 &&
+        longer.compare(longer.size() - shorter.size(), shorter.size(), shorter) != 0)
+      continue;
+    const std::size_t gap = longer.size() - shorter.size();
+    if (gap < affixed_gap || (gap == affixed_gap && c < affixed)) {
+      affixed_gap = gap;
+      affixed = c;
+    }
+  }
+  return std::string(affixed);
 }
 
 std::string did_you_mean(std::string_view name, const std::vector<std::string_view>& candidates) {

@@ -191,10 +191,21 @@ bool Pipeline::formulate() {
     if (!prompt.ok()) return finish(a, "pipeline.prompt", prompt.error);
     loop.first_prompt = prompt.text;
     messages.push_back({llm::Role::User, prompt.text, {}});
+  } else if (loop.unusable) {
+    // The last reply had no problem in it: ask for one, not for a correction of nothing.
+    purpose = "fix-problem";
+    a.feedback = loop.feedback;
+    const llm::FilledPrompt prompt = llm::fill_prompt(
+        "ask-again", {{"error", loop.unusable_reason}, {"artifact", "problem file"}, {"fence", "pddl"}});
+    if (!prompt.ok()) return finish(a, "pipeline.prompt", prompt.error);
+    messages = {{llm::Role::User, loop.first_prompt, {}},
+                {llm::Role::Assistant, loop.last_reply, {}},
+                {llm::Role::User, prompt.text, {}}};
   } else {
     purpose = "fix-problem";
     a.feedback = loop.feedback;
-    const llm::FilledPrompt prompt = llm::fill_prompt("fix-problem", {{"problem", trimmed(loop.last_artifact)},
+    // The text that was rejected: the model's, or the operator's edit of it.
+    const llm::FilledPrompt prompt = llm::fill_prompt("fix-problem", {{"problem", trimmed(session_.problem)},
                                                                       {"feedback", trimmed(loop.feedback)},
                                                                       {"domain_name", "blocksworld"},
                                                                       {"description", session_.description},
@@ -216,13 +227,15 @@ bool Pipeline::formulate() {
     return finish(a, kStuck, "the same reply again, still without an artifact: " + got.error);
   }
   if (!got.ok()) {
-    loop.feedback =
-        "Your reply contained no problem file (" + got.error + "). Return the complete problem in one ```pddl block.";
+    loop.unusable = true;
+    loop.unusable_reason = got.error;
+    loop.feedback = "the reply contained no problem file: " + got.error;
     return finish(a, llm::kFormatError, got.error);
   }
+  loop.unusable = false;
   a.artifact = got.block->text;
-  const bool same = loop.round > 0 && a.artifact == loop.last_artifact;
-  loop.last_artifact = a.artifact;
+  // The same text as the one that was rejected: asking again will not change it.
+  const bool same = loop.round > 0 && !session_.problem.empty() && a.artifact == session_.problem;
   session_.problem = a.artifact;
   invalidate_after(Stage::Formulate);
   if (same) {
@@ -317,10 +330,19 @@ bool Pipeline::translate() {
     if (!prompt.ok()) return finish(a, "pipeline.prompt", prompt.error);
     loop.first_prompt = prompt.text;
     messages.push_back({llm::Role::User, prompt.text, {}});
+  } else if (loop.unusable) {
+    purpose = "fix-program";
+    a.feedback = loop.feedback;
+    const llm::FilledPrompt prompt =
+        llm::fill_prompt("ask-again", {{"error", loop.unusable_reason}, {"artifact", "program"}, {"fence", "python"}});
+    if (!prompt.ok()) return finish(a, "pipeline.prompt", prompt.error);
+    messages = {{llm::Role::User, loop.first_prompt, {}},
+                {llm::Role::Assistant, loop.last_reply, {}},
+                {llm::Role::User, prompt.text, {}}};
   } else {
     purpose = "fix-program";
     a.feedback = loop.feedback;
-    const llm::FilledPrompt prompt = llm::fill_prompt("fix-program", {{"program", trimmed(loop.last_artifact)},
+    const llm::FilledPrompt prompt = llm::fill_prompt("fix-program", {{"program", trimmed(session_.program)},
                                                                       {"exception", trimmed(loop.feedback)},
                                                                       {"plan", llm::plan_value(*plan_)}});
     if (!prompt.ok()) return finish(a, "pipeline.prompt", prompt.error);
@@ -339,12 +361,14 @@ bool Pipeline::translate() {
     return finish(a, kStuck, "the same reply again, still without an artifact: " + got.error);
   }
   if (!got.ok()) {
-    loop.feedback = "Your reply contained no program (" + got.error + "). Return it in one ```python block.";
+    loop.unusable = true;
+    loop.unusable_reason = got.error;
+    loop.feedback = "the reply contained no program: " + got.error;
     return finish(a, llm::kFormatError, got.error);
   }
+  loop.unusable = false;
   a.artifact = got.block->text;
-  const bool same = loop.round > 0 && a.artifact == loop.last_artifact;
-  loop.last_artifact = a.artifact;
+  const bool same = loop.round > 0 && !session_.program.empty() && a.artifact == session_.program;
   session_.program = a.artifact;
   invalidate_after(Stage::Translate);
   if (same) {
@@ -474,7 +498,7 @@ bool Pipeline::run_program_loop() {
   if (!in_.settings.fallback_translator) return false;
   // The built-in translator writes the program the plan implies; it is checked and
   // dry-run like any other.
-  session::Attempt& a = begin(Stage::Translate, program_loop_.round + 1);
+  session::Attempt& a = begin(Stage::Translate, ++program_loop_.round);
   const script::Translation t = script::translate_plan(world_, *plan_);
   if (!t.ok()) return finish(a, "code.translate", t.error);
   a.artifact = t.program;
@@ -584,6 +608,8 @@ bool Pipeline::replan_from(const Deviation& deviation, exec::SimulatedExecutor& 
   // the LLM: the observation is already structured, and the LLM's goal was checked.
   pddl::Problem problem = world::make_problem(*observed.world, {}, {"replan", "blocksworld"});
   problem.goal = problem_->goal;
+  problem_loop_ = {};
+  problem_loop_.round = 0;
   session::Attempt& a = begin(Stage::Formulate, 0);
   a.feedback = fmt::format("the cell differs from the plan after step {}: {}", deviation.step,
                            fmt::join(deviation.disagreements, "; "));
@@ -617,20 +643,33 @@ void Pipeline::invalidate_after(Stage stage) {
     for (session::Approval& ap : session_.approvals) ap.valid = false;
 }
 
+void Pipeline::record_edit(Stage stage, const std::string& text) {
+  session::Attempt& a = begin(stage, 0);
+  a.artifact = text;
+  a.backend = "operator";
+  a.edited_by_operator = true;
+  finish(a);
+}
+
 void Pipeline::set_description(std::string text) {
   session_.description = std::move(text);
+  record_edit(Stage::Describe, session_.description);
   invalidate_after(Stage::Describe);
 }
 
 void Pipeline::set_problem(std::string pddl) {
   session_.problem = std::move(pddl);
   problem_loop_.last_fault.clear();  // the operator's text carries no simulated fault
+  problem_loop_.unusable = false;
+  record_edit(Stage::Formulate, session_.problem);
   invalidate_after(Stage::Formulate);
 }
 
 void Pipeline::set_program(std::string program) {
   session_.program = std::move(program);
   program_loop_.last_fault.clear();
+  program_loop_.unusable = false;
+  record_edit(Stage::Translate, session_.program);
   invalidate_after(Stage::Translate);
 }
 

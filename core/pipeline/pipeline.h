@@ -83,8 +83,9 @@ class Pipeline {
   void cancel() { cancel_.store(true); }
   [[nodiscard]] bool cancelled() const { return cancel_.load(); }
 
-  // Operator edits: the artifact is replaced, marked edited, and later stages' results and
-  // any approval are invalidated.
+  // Operator edits: the artifact is replaced and recorded as an attempt of its stage with
+  // edited_by_operator set (backend "operator"); later stages' results and any approval
+  // are invalidated. A fix request after an edit quotes the edited text.
   void set_description(std::string text);
   void set_problem(std::string pddl);
   void set_program(std::string program);
@@ -103,8 +104,9 @@ class Pipeline {
   struct Loop {  // one LLM loop's conversation and counters
     std::string first_prompt;
     std::string last_reply;
-    std::string last_artifact;
     std::string last_fault;
+    bool unusable = false;  // the last reply held no artifact
+    std::string unusable_reason;
     std::string feedback;  // pending: what the next attempt is told
     int round = -1;        // attempts made in this loop - 1
     bool stuck = false;
@@ -123,6 +125,7 @@ class Pipeline {
   bool execute();
   bool replan_from(const Deviation& deviation, exec::SimulatedExecutor& executor);
   void invalidate_after(Stage stage);
+  void record_edit(Stage stage, const std::string& text);
   std::string approval_hash() const;
   std::string end(const std::string& outcome, const std::string& failure);
   [[nodiscard]] bool goal_satisfied(const world::World& world) const;

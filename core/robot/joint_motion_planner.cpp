@@ -20,6 +20,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <mutex>
 #include <numbers>
@@ -227,25 +228,35 @@ MotionResult JointMotionPlanner::plan(int arm, Joints start, Joints goal, const 
     to[i] = goal[i];
   }
   setup.setStartAndGoalStates(from, to);
-  const ob::PlannerStatus status = setup.solve(settings_.timeout_s);
-  if (status != ob::PlannerStatus::EXACT_SOLUTION) {
-    return fail(
-        kMotionTimeout,
-        fmt::format("no collision-free path for the {} arm from {} to {} within {:g} s ({} planner); "
-                    "the direct motion is blocked: {}",
-                    name, describe(start), describe(goal), settings_.timeout_s, settings_.planner, describe(*blocked)));
+  // A path OMPL accepts is free at max_step; it is then re-checked at a millimetre, where a
+  // corner cut close past an obstacle can still touch it. Such a path is planned again (the
+  // sampler's next path takes another way), a few times within the same time budget.
+  constexpr int kTries = 3;
+  constexpr double kFineStep = 0.001;
+  std::optional<Contact> fine;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(settings_.timeout_s);
+  for (int attempt = 0; attempt < kTries; ++attempt) {
+    const double left = std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
+    if (attempt > 0 && left <= 0) break;
+    if (attempt > 0) setup.clear();
+    const ob::PlannerStatus status = setup.solve(attempt == 0 ? settings_.timeout_s : left);
+    if (status != ob::PlannerStatus::EXACT_SOLUTION) {
+      return fail(kMotionTimeout,
+                  fmt::format("no collision-free path for the {} arm from {} to {} within {:g} s ({} planner); "
+                              "the direct motion is blocked: {}",
+                              name, describe(start), describe(goal), settings_.timeout_s, settings_.planner,
+                              describe(*blocked)));
+    }
+    setup.simplifySolution(settings_.simplify_s);
+    std::vector<Joints> waypoints;
+    for (const ob::State* s : setup.getSolutionPath().getStates()) waypoints.push_back(to_joints(s));
+    waypoints.front() = start;
+    waypoints.back() = goal;
+    fine = check_path(arm, waypoints, kFineStep);
+    if (!fine) return done(std::move(waypoints), false);
   }
-  setup.simplifySolution(settings_.simplify_s);
-  std::vector<Joints> waypoints;
-  for (const ob::State* s : setup.getSolutionPath().getStates()) waypoints.push_back(to_joints(s));
-  waypoints.front() = start;
-  waypoints.back() = goal;
-  // OMPL has checked every segment with the validator above; checking again costs little
-  // and keeps a simplifier bug from ever reaching the arm.
-  if (auto c = check_path(arm, waypoints)) {
-    return fail(kMotionCollision, fmt::format("the {} arm's planned path failed its re-check: {}", name, describe(*c)));
-  }
-  return done(std::move(waypoints), false);
+  return fail(kMotionCollision,
+              fmt::format("the {} arm's planned paths failed their 1 mm re-check: {}", name, describe(*fine)));
 }
 
 }  // namespace nesy::robot

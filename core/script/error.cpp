@@ -84,6 +84,10 @@ std::string format_error(const ScriptError& error, std::string_view source, std:
       out += fmt::format("  File \"{}\", line {}, in {}\n", file, frames[i].line, frames[i].function);
       quote(frames[i].line);
     }
+  } else if (error.line() > 0) {
+    // Found before the program ran (the static check): no call stack, but the line it is on.
+    out += fmt::format("Traceback (most recent call last):\n  File \"{}\", line {}\n", file, error.line());
+    quote(error.line());
   }
   out += error.headline();
   out += '\n';

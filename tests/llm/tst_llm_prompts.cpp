@@ -34,6 +34,7 @@ const std::map<std::string, TemplateValues>& placeholders() {
         {"domain_name", "blocksworld"},
         {"description", "The green block is on section t2."},
         {"goal", "stack red at the bottom"}}},
+      {"ask-again", {{"error", "the reply contains no PDDL problem"}, {"artifact", "problem file"}, {"fence", "pddl"}}},
       {"fix-program",
        {{"program", "rw.pick(\"left\", grasp_pose)"},
         {"exception", "NameError: name 'grasp_pose' is not defined (line 1)"},

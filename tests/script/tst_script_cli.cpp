@@ -27,9 +27,15 @@ class TestScriptCli : public QObject {
     const std::string p = files.write("prog.py", "bbox = rw.detect_object('red')\nrw.pick_object(pose)\n");
     const auto r = run_process({cli_path(), "script", "check", p});
     QCOMPARE(r.exit_code, 1);
-    // As CPython evaluates: the callee before its argument.
-    QCOMPARE(r.out, std::string("AttributeError: module 'rw' has no attribute 'pick_object'. Did you mean: "
+    // As CPython evaluates: the callee before its argument; each finding quotes its line.
+    QCOMPARE(r.out, std::string("Traceback (most recent call last):\n"
+                                "  File \"prog.py\", line 2\n"
+                                "    rw.pick_object(pose)\n"
+                                "AttributeError: module 'rw' has no attribute 'pick_object'. Did you mean: "
                                 "'pick_up_object'? (line 2)\n"
+                                "Traceback (most recent call last):\n"
+                                "  File \"prog.py\", line 2\n"
+                                "    rw.pick_object(pose)\n"
                                 "NameError: name 'pose' is not defined (line 2)\n"));
   }
 
