@@ -174,74 +174,81 @@ bool Pipeline::describe() {
 bool Pipeline::formulate() {
   if (session_.description.empty()) return missing(Stage::Formulate, "no scene description; run describe first");
   if (session_.goal.empty()) return missing(Stage::Formulate, "no goal");
-  Loop& loop = problem_loop_;
-  session::Attempt& a = begin(Stage::Formulate, ++loop.round);
+  LoopTurn turn{Stage::Formulate,
+                "formulate",
+                "fix-problem",
+                llm::Artifact::Problem,
+                "problem file",
+                "pddl",
+                &session_.problem,
+                nullptr,
+                {},
+                {}};
+  if (problem_loop_.round < 0) {
+    turn.first = {{"domain", domain_source_.text},
+                  {"domain_name", "blocksworld"},
+                  {"sections", llm::sections_value(world_.cell)},
+                  {"example_description", trimmed(read_resource("prompts/example/description.txt"))},
+                  {"example_goal", trimmed(read_resource("prompts/example/goal.txt"))},
+                  {"example_problem", trimmed(read_resource("prompts/example/problem.pddl"))},
+                  {"description", session_.description},
+                  {"goal", session_.goal}};
+  } else {
+    // The text that was rejected: the model's, or the operator's edit of it.
+    turn.fix = {{"problem", trimmed(session_.problem)},
+                {"feedback", trimmed(problem_loop_.feedback)},
+                {"domain_name", "blocksworld"},
+                {"description", session_.description},
+                {"goal", session_.goal}};
+  }
+  return take_turn(problem_loop_, turn);
+}
+
+// One answer of an LLM loop: the first prompt, or — in the same conversation — the fix
+// prompt or the re-ask after a reply without an artifact; then the artifact taken from the
+// reply, refused as llm.format when there is none and as llm.stuck when it repeats itself.
+bool Pipeline::take_turn(Loop& loop, const LoopTurn& turn) {
+  session::Attempt& a = begin(turn.stage, ++loop.round);
   std::vector<llm::Message> messages;
-  std::string purpose = "formulate";
   if (loop.round == 0) {
-    const llm::FilledPrompt prompt = llm::fill_prompt(
-        "formulate", {{"domain", domain_source_.text},
-                      {"domain_name", "blocksworld"},
-                      {"sections", llm::sections_value(world_.cell)},
-                      {"example_description", trimmed(read_resource("prompts/example/description.txt"))},
-                      {"example_goal", trimmed(read_resource("prompts/example/goal.txt"))},
-                      {"example_problem", trimmed(read_resource("prompts/example/problem.pddl"))},
-                      {"description", session_.description},
-                      {"goal", session_.goal}});
+    const llm::FilledPrompt prompt = llm::fill_prompt(turn.first_purpose, turn.first);
     if (!prompt.ok()) return finish(a, "pipeline.prompt", prompt.error);
     loop.first_prompt = prompt.text;
     messages.push_back({llm::Role::User, prompt.text, {}});
-  } else if (loop.unusable) {
-    // The last reply had no problem in it: ask for one, not for a correction of nothing.
-    purpose = "fix-problem";
-    a.feedback = loop.feedback;
-    const llm::FilledPrompt prompt = llm::fill_prompt(
-        "ask-again", {{"error", loop.unusable_reason}, {"artifact", "problem file"}, {"fence", "pddl"}});
-    if (!prompt.ok()) return finish(a, "pipeline.prompt", prompt.error);
-    messages = {{llm::Role::User, loop.first_prompt, {}},
-                {llm::Role::Assistant, loop.last_reply, {}},
-                {llm::Role::User, prompt.text, {}}};
   } else {
-    purpose = "fix-problem";
     a.feedback = loop.feedback;
-    // The text that was rejected: the model's, or the operator's edit of it.
-    const llm::FilledPrompt prompt = llm::fill_prompt("fix-problem", {{"problem", trimmed(session_.problem)},
-                                                                      {"feedback", trimmed(loop.feedback)},
-                                                                      {"domain_name", "blocksworld"},
-                                                                      {"description", session_.description},
-                                                                      {"goal", session_.goal}});
+    // The last reply had no artifact in it: ask for one, not for a correction of nothing.
+    const llm::FilledPrompt prompt = loop.unusable ? llm::fill_prompt("ask-again", {{"error", loop.unusable_reason},
+                                                                                    {"artifact", turn.artifact_name},
+                                                                                    {"fence", turn.fence}})
+                                                   : llm::fill_prompt(turn.fix_purpose, turn.fix);
     if (!prompt.ok()) return finish(a, "pipeline.prompt", prompt.error);
     // The same conversation: the model sees what it was asked and what it answered.
     messages = {{llm::Role::User, loop.first_prompt, {}},
                 {llm::Role::Assistant, loop.last_reply, {}},
                 {llm::Role::User, prompt.text, {}}};
   }
-  const auto reply = ask(a, std::move(messages), purpose, nullptr);
+  const auto reply = ask(a, std::move(messages), loop.round == 0 ? turn.first_purpose : turn.fix_purpose, turn.plan);
   if (!reply) return finish(a, a.failure, a.failure_message);
   const bool same_reply = loop.round > 0 && reply->text == loop.last_reply;
   loop.last_reply = reply->text;
   loop.last_fault = reply->injected_fault;
-  const llm::ExtractResult got = llm::extract(reply->text, llm::Artifact::Problem);
-  if (!got.ok() && same_reply) {
-    loop.stuck = true;
-    return finish(a, kStuck, "the same reply again, still without an artifact: " + got.error);
-  }
+  const llm::ExtractResult got = llm::extract(reply->text, turn.artifact);
   if (!got.ok()) {
     loop.unusable = true;
     loop.unusable_reason = got.error;
-    loop.feedback = "the reply contained no problem file: " + got.error;
+    loop.feedback = fmt::format("the reply contained no {}: {}", turn.artifact_name, got.error);
+    if (same_reply) return finish(a, kStuck, "the same reply again, still without an artifact: " + got.error);
     return finish(a, llm::kFormatError, got.error);
   }
   loop.unusable = false;
   a.artifact = got.block->text;
   // The same text as the one that was rejected: asking again will not change it.
-  const bool same = loop.round > 0 && !session_.problem.empty() && a.artifact == session_.problem;
-  session_.problem = a.artifact;
-  invalidate_after(Stage::Formulate);
-  if (same) {
-    loop.stuck = true;
-    return finish(a, kStuck, "the corrected problem is the same as the one that failed");
-  }
+  const bool same = loop.round > 0 && !turn.target->empty() && a.artifact == *turn.target;
+  *turn.target = a.artifact;
+  invalidate_after(turn.stage);
+  if (same)
+    return finish(a, kStuck, fmt::format("the corrected {} is the same as the one that failed", turn.artifact_name));
   return finish(a);
 }
 
@@ -318,64 +325,26 @@ bool Pipeline::plan() {
 
 bool Pipeline::translate() {
   if (!plan_) return missing(Stage::Translate, "no plan; run plan first");
-  Loop& loop = program_loop_;
-  session::Attempt& a = begin(Stage::Translate, ++loop.round);
-  std::vector<llm::Message> messages;
-  std::string purpose = "translate";
-  if (loop.round == 0) {
-    const llm::FilledPrompt prompt =
-        llm::fill_prompt("translate", {{"arms", llm::arms_value(world_.cell)},
-                                       {"section_poses", llm::section_poses_value(world_.cell)},
-                                       {"plan", llm::plan_value(*plan_)}});
-    if (!prompt.ok()) return finish(a, "pipeline.prompt", prompt.error);
-    loop.first_prompt = prompt.text;
-    messages.push_back({llm::Role::User, prompt.text, {}});
-  } else if (loop.unusable) {
-    purpose = "fix-program";
-    a.feedback = loop.feedback;
-    const llm::FilledPrompt prompt =
-        llm::fill_prompt("ask-again", {{"error", loop.unusable_reason}, {"artifact", "program"}, {"fence", "python"}});
-    if (!prompt.ok()) return finish(a, "pipeline.prompt", prompt.error);
-    messages = {{llm::Role::User, loop.first_prompt, {}},
-                {llm::Role::Assistant, loop.last_reply, {}},
-                {llm::Role::User, prompt.text, {}}};
+  LoopTurn turn{Stage::Translate,
+                "translate",
+                "fix-program",
+                llm::Artifact::Program,
+                "program",
+                "python",
+                &session_.program,
+                &*plan_,
+                {},
+                {}};
+  if (program_loop_.round < 0) {
+    turn.first = {{"arms", llm::arms_value(world_.cell)},
+                  {"section_poses", llm::section_poses_value(world_.cell)},
+                  {"plan", llm::plan_value(*plan_)}};
   } else {
-    purpose = "fix-program";
-    a.feedback = loop.feedback;
-    const llm::FilledPrompt prompt = llm::fill_prompt("fix-program", {{"program", trimmed(session_.program)},
-                                                                      {"exception", trimmed(loop.feedback)},
-                                                                      {"plan", llm::plan_value(*plan_)}});
-    if (!prompt.ok()) return finish(a, "pipeline.prompt", prompt.error);
-    messages = {{llm::Role::User, loop.first_prompt, {}},
-                {llm::Role::Assistant, loop.last_reply, {}},
-                {llm::Role::User, prompt.text, {}}};
+    turn.fix = {{"program", trimmed(session_.program)},
+                {"exception", trimmed(program_loop_.feedback)},
+                {"plan", llm::plan_value(*plan_)}};
   }
-  const auto reply = ask(a, std::move(messages), purpose, &*plan_);
-  if (!reply) return finish(a, a.failure, a.failure_message);
-  const bool same_reply = loop.round > 0 && reply->text == loop.last_reply;
-  loop.last_reply = reply->text;
-  loop.last_fault = reply->injected_fault;
-  const llm::ExtractResult got = llm::extract(reply->text, llm::Artifact::Program);
-  if (!got.ok() && same_reply) {
-    loop.stuck = true;
-    return finish(a, kStuck, "the same reply again, still without an artifact: " + got.error);
-  }
-  if (!got.ok()) {
-    loop.unusable = true;
-    loop.unusable_reason = got.error;
-    loop.feedback = "the reply contained no program: " + got.error;
-    return finish(a, llm::kFormatError, got.error);
-  }
-  loop.unusable = false;
-  a.artifact = got.block->text;
-  const bool same = loop.round > 0 && !session_.program.empty() && a.artifact == session_.program;
-  session_.program = a.artifact;
-  invalidate_after(Stage::Translate);
-  if (same) {
-    loop.stuck = true;
-    return finish(a, kStuck, "the corrected program is the same as the one that failed");
-  }
-  return finish(a);
+  return take_turn(program_loop_, turn);
 }
 
 bool Pipeline::check_code() {

@@ -27,6 +27,8 @@
 
 #include "exec/execution_trace.h"
 #include "llm/chat.h"
+#include "llm/extract.h"
+#include "llm/prompt_template.h"
 #include "pddl/ast.h"
 #include "pddl/source_text.h"
 #include "pipeline/observer.h"
@@ -109,7 +111,18 @@ class Pipeline {
     std::string unusable_reason;
     std::string feedback;  // pending: what the next attempt is told
     int round = -1;        // attempts made in this loop - 1
-    bool stuck = false;
+  };
+  struct LoopTurn {  // what differs between the problem loop and the program loop
+    Stage stage;
+    const char* first_purpose;  // the first prompt's template: "formulate", "translate"
+    const char* fix_purpose;    // "fix-problem", "fix-program"
+    llm::Artifact artifact;
+    const char* artifact_name;  // "problem file", "program"
+    const char* fence;          // "pddl", "python"
+    std::string* target;        // the session's artifact the answer replaces
+    const pddl::Plan* plan;     // translate: the plan (for the simulator's context)
+    llm::TemplateValues first;  // the first prompt's values (round 0)
+    llm::TemplateValues fix;    // the fix prompt's values (later rounds)
   };
 
   session::Attempt& begin(Stage stage, int round = 0);
@@ -119,6 +132,7 @@ class Pipeline {
   void progress(Stage stage, double fraction, const std::string& text);
   std::optional<llm::Response> ask(session::Attempt& attempt, std::vector<llm::Message> messages,
                                    const std::string& purpose, const pddl::Plan* plan);
+  bool take_turn(Loop& loop, const LoopTurn& turn);
   bool run_problem_loop();
   bool run_program_loop();
   bool use_program(const std::string& program, bool from_fallback);
