@@ -4,7 +4,10 @@
 
 #include <fmt/format.h>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -65,6 +68,16 @@ int run(const RunOptions& o) {
   if (!load.ok()) {
     std::cerr << "nesyplan run: " << load.error << "\n";
     return kExitErrors;
+  }
+  // A session that cannot be written is found before the run, not after it.
+  if (!o.session.empty()) {
+    const std::filesystem::path parent = std::filesystem::absolute(o.session).parent_path();
+    std::error_code ec;
+    if (!std::filesystem::is_directory(parent, ec) || ::access(parent.c_str(), W_OK) != 0) {
+      std::cerr << "nesyplan run: " << o.session << ": cannot write the session there (" << parent.string()
+                << " is not a writable folder)\n";
+      return kExitErrors;
+    }
   }
   PipelineParts parts = make_pipeline_parts(o.pipeline);
   if (!parts.error.empty()) {

@@ -652,8 +652,9 @@ class TestRunCli : public QObject {
                           {"--sim-faults", "none", "--camera", kSmallCamera, "--json", "--session", session_file}));
     QVERIFY2(r.process.exit_code == 1 && r.process.signal == 0, describe_process(r.process).c_str());
     QVERIFY2(contains(r.process.err, "nesyplan run: " + session_file), r.process.err.c_str());
-    QVERIFY2(r.out.is_object(), r.process.out.c_str());
-    QVERIFY(r.out["session"].is_null());
+    // Refused before the run starts: nothing ran, nothing is printed as a result.
+    QVERIFY2(r.process.out.empty(), r.process.out.c_str());
+    QVERIFY2(!contains(r.process.err, "perceive"), r.process.err.c_str());
     QFileInfo info(QString::fromStdString(not_a_folder));
     QVERIFY(info.isFile());
   }
