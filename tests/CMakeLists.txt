@@ -81,6 +81,8 @@ nesy_add_qtest(tst_pipeline LABELS integration SOURCES pipeline/tst_pipeline.cpp
 nesy_add_qtest(tst_bench_report LABELS unit SOURCES pipeline/tst_bench_report.cpp LIBS opencv_imgcodecs)
 nesy_add_qtest(tst_run_cli LABELS integration SOURCES pipeline/tst_run_cli.cpp LIBS nesy_http_test_server)
 add_dependencies(tst_run_cli nesyplan)
+# Dozens of whole runs of the binary: minutes under AddressSanitizer, past Qt Test's 5-minute default.
+set_tests_properties(tst_run_cli PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QTEST_FUNCTION_TIMEOUT=1200000")
 nesy_add_qtest(tst_pipeline_policy LABELS integration SOURCES pipeline/tst_pipeline_policy.cpp)
 
 if(NESY_BUILD_GUI)

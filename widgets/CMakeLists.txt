@@ -5,7 +5,9 @@ add_library(nesyplan_widgets STATIC
   action_bar.cpp action_bar.h
   action_registry.cpp action_registry.h
   main_window.cpp main_window.h
+  operator_controller.cpp operator_controller.h
   operator_status_bar.cpp operator_status_bar.h
+  pipeline_controller.cpp pipeline_controller.h
   translation.cpp translation.h
   docks/attempts_dock.cpp docks/attempts_dock.h
   docks/camera_dock.cpp docks/camera_dock.h

@@ -229,7 +229,10 @@ bool Pipeline::take_turn(Loop& loop, const LoopTurn& turn) {
                 {llm::Role::User, prompt.text, {}}};
   }
   const auto reply = ask(a, std::move(messages), loop.round == 0 ? turn.first_purpose : turn.fix_purpose, turn.plan);
-  if (!reply) return finish(a, a.failure, a.failure_message);
+  if (!reply) {
+    --loop.round;  // no answer (cancelled, transport): the next try asks the same again
+    return finish(a, a.failure, a.failure_message);
+  }
   const bool same_reply = loop.round > 0 && reply->text == loop.last_reply;
   loop.last_reply = reply->text;
   loop.last_fault = reply->injected_fault;
@@ -430,10 +433,27 @@ bool Pipeline::approve(const std::string& by) {
   return finish(a);
 }
 
+bool Pipeline::dispatch_approved() const {
+  return !session_.approvals.empty() && session_.approvals.back().valid && trace_ &&
+         session_.approvals.back().artifact_hash == approval_hash();
+}
+
+std::optional<Stage> Pipeline::replan_stage() const {
+  if (session_.attempts.empty()) return std::nullopt;
+  const session::Attempt& last = session_.attempts.back();
+  const std::string& f = last.failure;
+  if (f.empty() || f == kCancelledCode || f == kStuck || f == llm::kTransportError || f.rfind("pipeline.", 0) == 0 ||
+      f == "planner.error")
+    return std::nullopt;
+  const bool problem_side = last.stage == "formulate" || last.stage == "check" || last.stage == "plan";
+  const bool program_side = last.stage == "translate" || last.stage == "check-code" || last.stage == "dry-run";
+  if (problem_side && problem_loop_.round < in_.settings.max_replans) return Stage::Formulate;
+  if (program_side && plan_ && program_loop_.round < in_.settings.max_replans) return Stage::Translate;
+  return std::nullopt;
+}
+
 bool Pipeline::dispatch() {
-  const bool approved = !session_.approvals.empty() && session_.approvals.back().valid && trace_ &&
-                        session_.approvals.back().artifact_hash == approval_hash();
-  if (!approved) {
+  if (!dispatch_approved()) {
     session::Attempt& a = begin(Stage::Dispatch);
     return finish(a, kNotApproved, "nothing is dispatched without an approved dry-run of exactly these artifacts");
   }
@@ -623,6 +643,12 @@ void Pipeline::record_edit(Stage stage, const std::string& text) {
 void Pipeline::set_description(std::string text) {
   session_.description = std::move(text);
   record_edit(Stage::Describe, session_.description);
+  invalidate_after(Stage::Describe);
+}
+
+void Pipeline::set_goal(std::string goal) {
+  session_.goal = std::move(goal);
+  problem_loop_ = {};
   invalidate_after(Stage::Describe);
 }
 

@@ -84,11 +84,26 @@ class Pipeline {
   // Thread-safe; the running stage stops at its next check and records itself cancelled.
   void cancel() { cancel_.store(true); }
   [[nodiscard]] bool cancelled() const { return cancel_.load(); }
+  // Before the next job after a Stop (never while a stage runs: run() checks the flag
+  // between stages).
+  void clear_cancel() { cancel_.store(false); }
+
+  // What the GUI enables its buttons from.
+  [[nodiscard]] bool problem_checked() const { return problem_.has_value(); }
+  [[nodiscard]] bool program_checked() const { return program_checked_; }
+  // A valid approval of exactly what is there now: what dispatch() requires.
+  [[nodiscard]] bool dispatch_approved() const;
+  // The stage the policy re-runs after the last failure (formulate after check or plan,
+  // translate after check-code or dry-run), or nullopt: nothing failed, the failure is not
+  // the model's to fix, or the loop has used its max_replans.
+  [[nodiscard]] std::optional<Stage> replan_stage() const;
 
   // Operator edits: the artifact is replaced and recorded as an attempt of its stage with
   // edited_by_operator set (backend "operator"); later stages' results and any approval
   // are invalidated. A fix request after an edit quotes the edited text.
   void set_description(std::string text);
+  // A new goal: the problem loop starts again (its conversation was about the old goal).
+  void set_goal(std::string goal);
   void set_problem(std::string pddl);
   void set_program(std::string program);
 

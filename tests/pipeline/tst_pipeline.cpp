@@ -266,6 +266,37 @@ class TestPipeline : public QObject {
     QCOMPARE(p.world(), p.session().scene.world);
   }
 
+  void whatTheGuiEnablesFrom() {
+    Pipeline p(test::pipeline_input("stack", test::kStackRedGreenBlue, test::simulated_llm(false)));
+    QVERIFY(!p.problem_checked() && !p.program_checked() && !p.dispatch_approved());
+    QVERIFY(!p.replan_stage());
+    QVERIFY(p.perceive() && p.describe());
+    p.set_problem("(define (problem broken)");
+    QVERIFY(!p.check());
+    QCOMPARE(p.replan_stage(), std::optional(pipeline::Stage::Formulate));
+    const bool formulated = p.formulate() && p.check();
+    QVERIFY2(formulated, (p.session().attempts.back().stage + ": " + p.session().attempts.back().failure + " " +
+                          p.session().attempts.back().failure_message)
+                             .c_str());
+    QVERIFY(p.problem_checked());
+    QVERIFY(!p.replan_stage());  // nothing failed last
+    QVERIFY(p.plan() && p.translate() && p.check_code());
+    QVERIFY(p.program_checked());
+    QVERIFY(p.dry_run() && p.approve("operator"));
+    QVERIFY(p.dispatch_approved());
+    // A new goal starts the problem loop again and drops what depended on the old one.
+    p.set_goal("stack red at the bottom, green in the middle, blue on top, on the right side");
+    QVERIFY(!p.problem_checked() && !p.dispatch_approved() && !p.current_plan());
+    QCOMPARE(p.session().goal,
+             std::string("stack red at the bottom, green in the middle, blue on top, on the right side"));
+    // After a Stop the session goes on once the flag is cleared.
+    p.cancel();
+    QVERIFY(!p.formulate());
+    QVERIFY(p.session().attempts.back().cancelled);
+    p.clear_cancel();
+    QVERIFY(p.formulate() && p.check());
+  }
+
   void replannedRunSurvivesSaveAndLoad() {
     // Seed 1 with the paper's rates: the first problem has a wrong initial relation.
     Pipeline p(test::pipeline_input("stack",

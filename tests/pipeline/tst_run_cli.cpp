@@ -48,7 +48,9 @@ constexpr const char* kRearrangeGoal =
 // through a smaller camera: the seed draws the same faults at any size (checked once by
 // hand over seeds 1..40), and rendering, which every closed-loop step does, costs a quarter.
 constexpr const char* kSmallCamera = "640x360";
-constexpr std::uint64_t kSeedsSearched = 40;
+// 24 seeds hold four that replan to success (1, 12, 17, 23) and one that fails (11); more
+// would cost minutes under AddressSanitizer.
+constexpr std::uint64_t kSeedsSearched = 24;
 // Named as --api-key-env for the HTTP run and never set: the replay server needs no key.
 constexpr const char* kUnsetKeyEnv = "NESY_TEST_RUN_CLI_UNSET_KEY";
 
@@ -284,7 +286,9 @@ struct SeedRun {
 };
 
 std::vector<std::string> seed_args(std::uint64_t seed, const std::vector<std::string>& extra) {
-  std::vector<std::string> args = {"--seed", std::to_string(seed), "--camera", kSmallCamera, "--execute", "sim"};
+  // Open loop: these runs test the replanning loop; the closed loop has tests of its own.
+  std::vector<std::string> args = {"--seed", std::to_string(seed), "--camera", kSmallCamera, "--execute",
+                                   "sim",    "--open-loop"};
   args.insert(args.end(), extra.begin(), extra.end());
   return run_args(scene_path("stack"), kStackGoal, args);
 }
@@ -522,7 +526,7 @@ class TestRunCli : public QObject {
       if (outcome == "success" && any_failed) found.push_back(std::to_string(sr.seed));
     }
     qInfo("seeds 1..%d that replanned to success: %s", static_cast<int>(kSeedsSearched), join(found, ", ").c_str());
-    QVERIFY2(!found.empty(), "no seed in 1..40 failed an attempt and still succeeded");
+    QVERIFY2(!found.empty(), "no seed searched failed an attempt and still succeeded");
   }
 
   // 2b. The same seeds with --max-replans 0: the first failure ends the run, as it began.

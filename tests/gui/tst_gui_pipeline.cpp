@@ -1,0 +1,447 @@
+// The operator window over the real pipeline (DESIGN.md §2, §6): the action bar walks the
+// stack scene from Describe to Dispatch on the simulated LLM, each action enabled only when
+// its input exists; a syntax fault shows in the diagnostics dock and Replan repairs it; and
+// the UI thread keeps serving events while an LLM call or a planner search runs on the
+// worker, which STOP cancels.
+#include <QAction>
+#include <QElapsedTimer>
+#include <QEventLoop>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPlainTextEdit>
+#include <QStandardPaths>
+#include <QTest>
+#include <QTimer>
+#include <QToolButton>
+#include <QTreeWidget>
+#include <algorithm>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "llm/fault.h"
+#include "llm/http_backend.h"
+#include "llm/simulated_backend.h"
+#include "support/http_test_server.h"
+#include "support/pipeline_test_helpers.h"
+#include "widgets/action_bar.h"
+#include "widgets/action_registry.h"
+#include "widgets/docks/attempts_dock.h"
+#include "widgets/docks/diagnostics_dock.h"
+#include "widgets/docks/goal_dock.h"
+#include "widgets/docks/problem_pddl_dock.h"
+#include "widgets/docks/program_dock.h"
+#include "widgets/docks/scene_description_dock.h"
+#include "widgets/main_window.h"
+#include "widgets/operator_controller.h"
+#include "widgets/operator_status_bar.h"
+#include "widgets/pipeline_controller.h"
+
+using nesy::widgets::ActionId;
+using nesy::widgets::MainWindow;
+using nesy::widgets::OperatorController;
+using nesy::widgets::PipelineController;
+namespace llm = nesy::llm;
+namespace pipeline = nesy::pipeline;
+namespace session = nesy::session;
+
+namespace {
+
+const char* const kGoal = "stack red at the bottom, green in the middle, blue on top, on the right side";
+constexpr int kStageTimeoutMs = 300000;  // a hang guard (ASan builds are slow), not an expectation
+
+// The window, a controller and their wiring, torn down wiring first, then the controller
+// (which cancels and joins its worker), then the window.
+struct Station {
+  explicit Station(pipeline::PipelineInput input)
+      : controller(std::make_unique<PipelineController>(std::move(input))),
+        wiring(std::make_unique<OperatorController>(window, *controller)) {}
+  ~Station() {
+    wiring.reset();
+    controller.reset();
+  }
+  Station(const Station&) = delete;
+  Station& operator=(const Station&) = delete;
+
+  [[nodiscard]] QAction* action(ActionId id) const { return window.actionRegistry().action(id); }
+  [[nodiscard]] QToolButton* button(ActionId id) const {
+    return qobject_cast<QToolButton*>(window.actionBar()->widgetForAction(action(id)));
+  }
+  [[nodiscard]] const session::Session& session() const { return controller->pipeline().session(); }
+
+  MainWindow window;
+  std::unique_ptr<PipelineController> controller;
+  std::unique_ptr<OperatorController> wiring;
+};
+
+void showAndSettle(MainWindow& window) {
+  window.resize(1600, 1000);
+  window.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&window));
+  for (int i = 0; i < 4; ++i) {
+    QCoreApplication::sendPostedEvents();
+    QCoreApplication::processEvents();
+  }
+}
+
+std::shared_ptr<llm::Backend> simulated(const llm::FaultRates& rates, double repair = 0.4) {
+  llm::SimulatedConfig config;
+  config.seed = 1;
+  config.rates = rates;
+  config.repair_probability = repair;
+  return std::make_shared<llm::SimulatedBackend>(config);
+}
+
+pipeline::PipelineInput stackInput(std::shared_ptr<llm::Backend> backend) {
+  return nesy::test::pipeline_input("stack", "", std::move(backend));
+}
+
+// The stage actions that are enabled, by object name, in bar order.
+QStringList enabledStages(const Station& s) {
+  QStringList names;
+  for (const ActionId id : nesy::widgets::ActionRegistry::kStageOrder)
+    if (s.action(id)->isEnabled()) names << s.action(id)->objectName();
+  return names;
+}
+
+QStringList column(const QTreeWidget* list, int col) {
+  QStringList out;
+  for (int i = 0; i < list->topLevelItemCount(); ++i) out << list->topLevelItem(i)->text(col);
+  return out;
+}
+
+// The largest time between two ticks of a 10 ms timer on the UI thread.
+class GapMeter {
+ public:
+  GapMeter() {
+    timer_.setTimerType(Qt::PreciseTimer);
+    timer_.setInterval(10);
+    QObject::connect(&timer_, &QTimer::timeout, [this] {
+      const qint64 now = clock_.elapsed();
+      maxGap_ = std::max(maxGap_, now - last_);
+      last_ = now;
+      ++ticks_;
+    });
+  }
+  void start() {
+    clock_.start();
+    last_ = 0;
+    maxGap_ = 0;
+    ticks_ = 0;
+    timer_.start();
+  }
+  void stop() {
+    const qint64 now = clock_.elapsed();
+    maxGap_ = std::max(maxGap_, now - last_);
+    timer_.stop();
+  }
+  [[nodiscard]] qint64 maxGap() const { return maxGap_; }
+  [[nodiscard]] int ticks() const { return ticks_; }
+
+ private:
+  QTimer timer_;
+  QElapsedTimer clock_;
+  qint64 last_ = 0;
+  qint64 maxGap_ = 0;
+  int ticks_ = 0;
+};
+
+// Runs the event loop (a real one: no sleeps between event batches) for `ms`.
+void spin(int ms) {
+  QEventLoop loop;
+  QTimer::singleShot(ms, &loop, &QEventLoop::quit);
+  loop.exec();
+}
+
+// Runs the event loop until the controller is idle or `ms` passed; true when idle.
+bool spinUntilIdle(PipelineController& controller, int ms) {
+  if (!controller.isBusy()) return true;
+  QEventLoop loop;
+  QObject::connect(&controller, &PipelineController::busyChanged, &loop, [&loop](bool busy) {
+    if (!busy) loop.quit();
+  });
+  QTimer::singleShot(ms, &loop, &QEventLoop::quit);
+  loop.exec();
+  return !controller.isBusy();
+}
+
+// Twelve blocks in two towers of six on t1 and t2, with only t3 free, to be rebuilt as one
+// interleaved tower on t1: A* with LM-cut does not finish this in seconds.
+std::string twelveBlockProblem() {
+  std::ostringstream p;
+  p << "(define (problem twelve)\n  (:domain blocksworld)\n  (:objects";
+  for (int i = 1; i <= 12; ++i) p << " b" << i;
+  p << " - block t1 t2 t3 - table)\n  (:init\n    (arm-empty)\n";
+  const auto tower = [&p](const std::vector<int>& blocks, const char* table) {
+    p << "    (on-table b" << blocks.front() << " " << table << ")\n";
+    for (std::size_t i = 1; i < blocks.size(); ++i) p << "    (on b" << blocks[i] << " b" << blocks[i - 1] << ")\n";
+    p << "    (clear b" << blocks.back() << ")\n";
+  };
+  tower({1, 2, 3, 4, 5, 6}, "t1");
+  tower({7, 8, 9, 10, 11, 12}, "t2");
+  p << "    (clear-table t3)\n  )\n  (:goal (and\n";
+  const std::vector<int> goal = {7, 1, 8, 2, 9, 3, 10, 4, 11, 5, 12, 6};
+  p << "    (on-table b" << goal.front() << " t1)\n";
+  for (std::size_t i = 1; i < goal.size(); ++i) p << "    (on b" << goal[i] << " b" << goal[i - 1] << ")\n";
+  p << "  ))\n)\n";
+  return p.str();
+}
+
+QtMessageHandler previousHandler = nullptr;
+void quietOffscreenHandler(QtMsgType type, const QMessageLogContext& context, const QString& message) {
+  if (type == QtWarningMsg && message.contains(QLatin1String("does not support propagateSizeHints"))) return;
+  previousHandler(type, context, message);
+}
+
+}  // namespace
+
+class TestGuiPipeline : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void initTestCase() {
+    previousHandler = qInstallMessageHandler(quietOffscreenHandler);
+    QStandardPaths::setTestModeEnabled(true);
+    QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates));
+    nesy::test::shared_robot_model();  // loaded once, before any clock runs
+  }
+
+  // (a) Describe → … → Dispatch through the action bar's buttons, zero fault rates.
+  void actionBarWalksTheStackSceneToItsGoal() {
+    Station s(stackInput(simulated(llm::FaultRates())));
+    showAndSettle(s.window);
+    QTest::keyClicks(s.window.goalDock()->lineEdit(), QString::fromLatin1(kGoal));
+    QCOMPARE(s.controller->goal(), QString::fromLatin1(kGoal));
+
+    struct Step {
+      ActionId id;
+      QStringList enabledBefore;  // the stage actions enabled just before the click
+    };
+    const std::vector<Step> steps = {
+        {ActionId::Describe, {"describeAction"}},
+        {ActionId::Formulate, {"describeAction", "formulateAction"}},
+        {ActionId::Plan, {"describeAction", "formulateAction", "planAction"}},
+        {ActionId::Translate, {"describeAction", "formulateAction", "planAction", "translateAction"}},
+        {ActionId::DryRun, {"describeAction", "formulateAction", "planAction", "translateAction", "dryRunAction"}},
+        {ActionId::Approve,
+         {"describeAction", "formulateAction", "planAction", "translateAction", "dryRunAction", "approveAction"}},
+        {ActionId::Dispatch,
+         {"describeAction", "formulateAction", "planAction", "translateAction", "dryRunAction", "approveAction",
+          "dispatchAction"}},
+    };
+    for (const Step& step : steps) {
+      const QString name = s.action(step.id)->objectName();
+      QCOMPARE(enabledStages(s), step.enabledBefore);
+      QVERIFY2(s.button(step.id) != nullptr && s.button(step.id)->isEnabled(), qPrintable(name));
+      QVERIFY(!s.action(ActionId::Replan)->isEnabled());
+      QTest::mouseClick(s.button(step.id), Qt::LeftButton);
+      // While it runs: every stage action off, STOP on.
+      QVERIFY2(s.controller->isBusy(), qPrintable(name));
+      QVERIFY(enabledStages(s).isEmpty());
+      QVERIFY(s.action(ActionId::Stop)->isEnabled());
+      QTRY_VERIFY_WITH_TIMEOUT(!s.controller->isBusy(), kStageTimeoutMs);
+      QVERIFY2(s.session().attempts.back().failure.empty(), s.session().attempts.back().failure_message.c_str());
+    }
+
+    const session::Session& session = s.session();
+    QVERIFY(session.goal_reached);
+    QCOMPARE(session.goal, std::string(kGoal));
+    // The docks hold the artifacts.
+    QVERIFY(!session.description.empty());
+    QCOMPARE(s.window.sceneDescriptionDock()->editor()->toPlainText(), QString::fromStdString(session.description));
+    QVERIFY(session.problem.find("(:init") != std::string::npos);
+    QCOMPARE(s.window.problemPddlDock()->editor()->toPlainText(), QString::fromStdString(session.problem));
+    QVERIFY(session.program.find("rw.") != std::string::npos);
+    QCOMPARE(s.window.programDock()->editor()->toPlainText(), QString::fromStdString(session.program));
+    // The check was clean: no error in the diagnostics dock.
+    QVERIFY(!column(s.window.diagnosticsDock()->list(), nesy::widgets::DiagnosticsDock::SeverityColumn)
+                 .contains(QStringLiteral("error")));
+
+    // The attempts dock: every attempt, in order.
+    const QTreeWidget* attempts = s.window.attemptsDock()->list();
+    const QStringList stages = {"perceive",  "describe",   "formulate", "check",   "plan",
+                                "translate", "check-code", "dry-run",   "approve", "dispatch"};
+    QCOMPARE(column(attempts, nesy::widgets::AttemptsDock::StageColumn), stages);
+    QCOMPARE(static_cast<int>(session.attempts.size()), static_cast<int>(stages.size()));
+    for (int i = 0; i < attempts->topLevelItemCount(); ++i) {
+      const QTreeWidgetItem* row = attempts->topLevelItem(i);
+      const session::Attempt& a = session.attempts[static_cast<std::size_t>(i)];
+      QCOMPARE(row->text(nesy::widgets::AttemptsDock::NumberColumn), QString::number(i + 1));
+      QCOMPARE(row->text(nesy::widgets::AttemptsDock::OutcomeColumn), QStringLiteral("ok"));
+      const QString detail = row->text(nesy::widgets::AttemptsDock::DetailColumn);
+      QVERIFY2(detail.contains(QStringLiteral("round 0")), qPrintable(detail));
+      QCOMPARE(detail.contains(QStringLiteral("simulated")), a.simulated);
+      if (a.prompt_tokens + a.completion_tokens > 0)
+        QVERIFY2(detail.contains(QStringLiteral("tokens")), qPrintable(detail));
+    }
+    for (const int llmRow : {1, 2, 5}) QVERIFY(session.attempts[static_cast<std::size_t>(llmRow)].simulated);
+
+    // The status bar: backend and model, the tokens so far, the last call's latency.
+    const auto* bar = s.window.operatorStatusBar();
+    QVERIFY2(bar->backendLabel()->text().contains(QStringLiteral("sim")), qPrintable(bar->backendLabel()->text()));
+    QVERIFY2(bar->backendLabel()->text().contains(QString::fromLatin1(llm::kSimulatedModel)),
+             qPrintable(bar->backendLabel()->text()));
+    QVERIFY(bar->tokensLabel()->text() != QStringLiteral("0 tokens"));
+    QVERIFY(bar->latencyLabel()->text().contains(QStringLiteral(" s")));
+  }
+
+  // (b) A syntax fault: the diagnostics dock shows it at its line; Replan repairs it.
+  void syntaxFaultIsListedAndReplanRepairsIt() {
+    llm::FaultRates rates;
+    rates.set(llm::FaultKind::UnbalancedParens, 1.0);
+    Station s(stackInput(simulated(rates, 1.0)));
+    showAndSettle(s.window);
+    QTest::keyClicks(s.window.goalDock()->lineEdit(), QString::fromLatin1(kGoal));
+
+    QTest::mouseClick(s.button(ActionId::Describe), Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(!s.controller->isBusy(), kStageTimeoutMs);
+    QVERIFY(s.action(ActionId::Formulate)->isEnabled());
+    QTest::mouseClick(s.button(ActionId::Formulate), Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(!s.controller->isBusy(), kStageTimeoutMs);
+
+    const auto& attempts = s.session().attempts;
+    QCOMPARE(attempts.back().stage, std::string("check"));
+    QCOMPARE(attempts.back().failure, std::string("problem.syntax"));
+    const std::string faulty = attempts[attempts.size() - 2].artifact;
+    QCOMPARE(attempts[attempts.size() - 2].injected_fault, std::string("unbalanced-parens"));
+    QVERIFY(!s.action(ActionId::Plan)->isEnabled());
+    QVERIFY(s.action(ActionId::Replan)->isEnabled());
+
+    const QTreeWidget* diagnostics = s.window.diagnosticsDock()->list();
+    using nesy::widgets::DiagnosticsDock;
+    const int row = static_cast<int>(
+        column(diagnostics, DiagnosticsDock::CodeColumn).indexOf(QStringLiteral("pddl.syntax.unbalanced")));
+    QVERIFY2(row >= 0, qPrintable(column(diagnostics, DiagnosticsDock::CodeColumn).join(QLatin1Char(','))));
+    const QTreeWidgetItem* item = diagnostics->topLevelItem(row);
+    QCOMPARE(item->text(DiagnosticsDock::SeverityColumn), QStringLiteral("error"));
+    const int line = item->data(DiagnosticsDock::LocationColumn, Qt::UserRole).toInt();
+    QVERIFY(item->text(DiagnosticsDock::LocationColumn).startsWith(QString::number(line) + QLatin1Char(':')));
+
+    // Replan: fix-problem with the diagnostics; the simulator repairs (probability 1).
+    QTest::mouseClick(s.button(ActionId::Replan), Qt::LeftButton);
+    QVERIFY(s.controller->isBusy());
+    QTRY_VERIFY_WITH_TIMEOUT(!s.controller->isBusy(), kStageTimeoutMs);
+    QCOMPARE(attempts.back().stage, std::string("check"));
+    QVERIFY2(attempts.back().failure.empty(), attempts.back().failure_message.c_str());
+    QCOMPARE(attempts.back().round, 1);
+    const session::Attempt& fixed = attempts[attempts.size() - 2];
+    QCOMPARE(fixed.stage, std::string("formulate"));
+    QCOMPARE(fixed.round, 1);
+    QVERIFY(fixed.feedback.find("unbalanced") != std::string::npos || fixed.feedback.find("')'") != std::string::npos);
+    QVERIFY(!column(diagnostics, DiagnosticsDock::SeverityColumn).contains(QStringLiteral("error")));
+    QVERIFY(s.action(ActionId::Plan)->isEnabled());
+    QVERIFY(!s.action(ActionId::Replan)->isEnabled());
+    QCOMPARE(s.window.problemPddlDock()->editor()->toPlainText(), QString::fromStdString(fixed.artifact));
+
+    // The right line: where the faulty answer differs from the repaired one (the fact whose
+    // ')' the simulator removed).
+    std::istringstream a(faulty), b(fixed.artifact);
+    std::string la, lb;
+    int first = 0;
+    for (int n = 1; std::getline(a, la) && std::getline(b, lb); ++n)
+      if (la != lb) {
+        first = n;
+        break;
+      }
+    QVERIFY(first > 0);
+    QCOMPARE(line, first);
+
+    // The attempts dock shows the failure and the replan round.
+    const QTreeWidget* list = s.window.attemptsDock()->list();
+    const QStringList outcomes = column(list, nesy::widgets::AttemptsDock::OutcomeColumn);
+    QVERIFY(outcomes.contains(QStringLiteral("problem.syntax")));
+    QVERIFY(list->topLevelItem(list->topLevelItemCount() - 2)
+                ->text(nesy::widgets::AttemptsDock::DetailColumn)
+                .contains(QStringLiteral("round 1")));
+  }
+
+  // (c) A 3 s LLM call over HTTP: the UI thread keeps ticking.
+  void uiStaysResponsiveDuringASlowLlmCall() {
+    nesy::test::HttpTestServer server;
+    nesy::test::CannedResponse reply =
+        nesy::test::chat_reply("Three blocks stand in one tower on the back centre section: blue on red on green.");
+    reply.delay_seconds = 3;
+    server.push(reply);
+    llm::HttpSettings settings;
+    settings.base_url = server.base_url();
+    settings.model = "test-model";
+    settings.api_key_env = "NESY_TEST_GUI_KEY_THAT_IS_NOT_SET";
+    settings.max_retries = 0;
+    Station s(stackInput(std::make_shared<llm::HttpBackend>(settings)));
+    showAndSettle(s.window);
+
+    GapMeter meter;
+    meter.start();
+    QTest::mouseClick(s.button(ActionId::Describe), Qt::LeftButton);
+    QVERIFY(s.controller->isBusy());
+    QVERIFY(spinUntilIdle(*s.controller, 60000));
+    meter.stop();
+
+    const session::Attempt& describe = s.session().attempts.back();
+    QCOMPARE(describe.stage, std::string("describe"));
+    QVERIFY2(describe.failure.empty(), describe.failure_message.c_str());
+    QVERIFY2(describe.llm_seconds >= 2.9, qPrintable(QString::number(describe.llm_seconds)));
+    QCOMPARE(server.request_count(), std::size_t{1});
+    QVERIFY(s.window.sceneDescriptionDock()->editor()->toPlainText().startsWith(QStringLiteral("Three blocks")));
+    qInfo("slow LLM call: %lld ms largest event-loop gap over %d ticks", meter.maxGap(), meter.ticks());
+    QVERIFY(meter.ticks() > 100);  // ~3 s of 10 ms ticks; the loop was not stalled
+    QVERIFY2(meter.maxGap() < 100, qPrintable(QStringLiteral("max gap %1 ms").arg(meter.maxGap())));
+    QVERIFY(s.window.operatorStatusBar()->latencyLabel()->text().contains(QStringLiteral("3.")));
+  }
+
+  // (c) A long planner search: the UI thread keeps ticking, and STOP cancels the search.
+  void uiStaysResponsiveDuringALongSearchAndStopCancelsIt() {
+    pipeline::PipelineInput input = stackInput(simulated(llm::FaultRates()));
+    input.settings.planner_time_limit = 120;  // STOP, not the limit, ends it
+    input.settings.planner_memory_mb = 1024;
+    Station s(std::move(input));
+    showAndSettle(s.window);
+
+    // The operator pastes a problem: Plan goes through set_problem, check, plan.
+    QVERIFY(!s.action(ActionId::Plan)->isEnabled());
+    s.window.problemPddlDock()->editor()->setPlainText(QString::fromStdString(twelveBlockProblem()));
+    QVERIFY(s.action(ActionId::Plan)->isEnabled());
+
+    GapMeter meter;
+    meter.start();
+    QTest::mouseClick(s.button(ActionId::Plan), Qt::LeftButton);
+    QVERIFY(s.controller->isBusy());
+    spin(1500);
+    if (!s.controller->isBusy()) {
+      const session::Attempt& last = s.session().attempts.back();
+      QFAIL(qPrintable(QStringLiteral("the search ended before STOP: %1 %2 %3")
+                           .arg(QString::fromStdString(last.stage), QString::fromStdString(last.failure),
+                                QString::fromStdString(last.failure_message))));
+    }
+    QVERIFY(s.action(ActionId::Stop)->isEnabled());
+    QVERIFY(enabledStages(s).isEmpty());
+    QElapsedTimer stopping;
+    stopping.start();
+    QTest::mouseClick(s.window.actionBar()->stopButton(), Qt::LeftButton);
+    QVERIFY(spinUntilIdle(*s.controller, 30000));
+    meter.stop();
+    qInfo("long search: %lld ms largest event-loop gap; stopped in %lld ms", meter.maxGap(), stopping.elapsed());
+    QVERIFY2(stopping.elapsed() < 5000, qPrintable(QString::number(stopping.elapsed())));
+    QVERIFY2(meter.maxGap() < 100, qPrintable(QStringLiteral("max gap %1 ms").arg(meter.maxGap())));
+
+    const auto& attempts = s.session().attempts;
+    QCOMPARE(attempts.size(), std::size_t{3});
+    QCOMPARE(attempts[0].stage, std::string("formulate"));
+    QVERIFY(attempts[0].edited_by_operator);
+    QCOMPARE(attempts[1].stage, std::string("check"));
+    QVERIFY2(attempts[1].failure.empty(), attempts[1].failure_message.c_str());
+    QCOMPARE(attempts[2].stage, std::string("plan"));
+    QVERIFY(attempts[2].cancelled);
+    QCOMPARE(attempts[2].failure, std::string(pipeline::kCancelledCode));
+    QCOMPARE(column(s.window.attemptsDock()->list(), nesy::widgets::AttemptsDock::OutcomeColumn).last(),
+             QStringLiteral("cancelled"));
+    // The session goes on after a Stop: the checked problem is still there, so Plan may run
+    // again (and Describe start over); a cancelled search is not the model's to fix.
+    QCOMPARE(enabledStages(s), (QStringList{QStringLiteral("describeAction"), QStringLiteral("planAction")}));
+    QVERIFY(!s.action(ActionId::Replan)->isEnabled());
+  }
+};
+
+QTEST_MAIN(TestGuiPipeline)
+#include "tst_gui_pipeline.moc"

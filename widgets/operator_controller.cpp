@@ -1,0 +1,262 @@
+#include "widgets/operator_controller.h"
+
+#include <QAction>
+#include <QLineEdit>
+#include <QLocale>
+#include <QPlainTextEdit>
+#include <QTreeWidget>
+#include <QTreeWidgetItem>
+#include <array>
+#include <utility>
+
+#include "widgets/action_registry.h"
+#include "widgets/docks/attempts_dock.h"
+#include "widgets/docks/diagnostics_dock.h"
+#include "widgets/docks/goal_dock.h"
+#include "widgets/docks/problem_pddl_dock.h"
+#include "widgets/docks/program_dock.h"
+#include "widgets/docks/scene_description_dock.h"
+#include "widgets/main_window.h"
+#include "widgets/operator_status_bar.h"
+#include "widgets/pipeline_controller.h"
+
+namespace nesy::widgets {
+
+using pipeline::Stage;
+
+namespace {
+
+constexpr std::array<std::pair<ActionId, Stage>, 7> kStageActions{{{ActionId::Describe, Stage::Describe},
+                                                                   {ActionId::Formulate, Stage::Formulate},
+                                                                   {ActionId::Plan, Stage::Plan},
+                                                                   {ActionId::Translate, Stage::Translate},
+                                                                   {ActionId::DryRun, Stage::DryRun},
+                                                                   {ActionId::Approve, Stage::Approve},
+                                                                   {ActionId::Dispatch, Stage::Dispatch}}};
+
+QString stageName(Stage stage) {
+  return QString::fromUtf8(pipeline::to_string(stage).data(),
+                           static_cast<qsizetype>(pipeline::to_string(stage).size()));
+}
+
+bool isCheck(const std::string& stage) {
+  return stage == "check" || stage == "check-code" || stage == "dry-run";
+}
+
+bool fromLlm(const session::Attempt& a) {
+  const std::optional<Stage> stage = pipeline::parse_stage(a.stage);
+  return stage && pipeline::asks_llm(*stage) && !a.edited_by_operator && !a.model.empty();
+}
+
+}  // namespace
+
+OperatorController::OperatorController(MainWindow& window, PipelineController& controller, QObject* parent)
+    : QObject(parent), window_(window), controller_(controller) {
+  ActionRegistry& registry = window_.actionRegistry();
+  for (const auto& [id, stage] : kStageActions) {
+    QAction* action = registry.action(id);
+    // The registry's tooltips say the stage is not wired yet; it is now.
+    action->setToolTip(action->statusTip());
+    connect(action, &QAction::triggered, this, [this, stage = stage] { runAction(stage); });
+  }
+  QAction* replan = registry.action(ActionId::Replan);
+  replan->setToolTip(replan->statusTip());
+  connect(replan, &QAction::triggered, this, [this] {
+    controller_.setGoal(window_.goalDock()->lineEdit()->text());
+    if (!controller_.replan()) window_.operatorStatusBar()->showMessage(tr("Nothing to replan."));
+  });
+  connect(registry.action(ActionId::Stop), &QAction::triggered, this, [this] {
+    if (controller_.isBusy()) {
+      controller_.cancel();
+      window_.operatorStatusBar()->showMessage(tr("Stopping: the running stage stops at its next check."));
+    } else {
+      window_.operatorStatusBar()->showMessage(tr("Stop: nothing is running."));
+    }
+  });
+
+  connect(window_.goalDock()->lineEdit(), &QLineEdit::textChanged, this, [this](const QString& goal) {
+    controller_.setGoal(goal);
+    updateActions();
+  });
+  for (QPlainTextEdit* editor :
+       {window_.sceneDescriptionDock()->editor(), window_.problemPddlDock()->editor(), window_.programDock()->editor()})
+    connect(editor, &QPlainTextEdit::textChanged, this, &OperatorController::updateActions);
+
+  connect(&controller_, &PipelineController::stageStarted, this, [this](Stage stage, int round) {
+    window_.operatorStatusBar()->showMessage(round > 0 ? tr("Running %1 (replan %2)…").arg(stageName(stage)).arg(round)
+                                                       : tr("Running %1…").arg(stageName(stage)));
+  });
+  connect(&controller_, &PipelineController::progress, this, [this](Stage stage, double fraction, const QString& text) {
+    const QString what = fraction >= 0 ? tr("%1: %2 (%3 %)").arg(stageName(stage), text).arg(qRound(fraction * 100))
+                                       : tr("%1: %2").arg(stageName(stage), text);
+    window_.operatorStatusBar()->showMessage(what);
+  });
+  connect(&controller_, &PipelineController::attemptRecorded, this, &OperatorController::appendAttempt);
+  connect(&controller_, &PipelineController::stageFinished, this, [this](Stage, const session::Attempt& attempt) {
+    if (isCheck(attempt.stage)) showDiagnostics(attempt);
+  });
+  connect(&controller_, &PipelineController::busyChanged, this, &OperatorController::updateActions);
+  connect(&controller_, &PipelineController::stageDone, this, &OperatorController::onStageDone);
+  connect(&controller_, &PipelineController::failed, this, [this](const QString& message) {
+    window_.operatorStatusBar()->showMessage(tr("Internal error: %1").arg(message));
+  });
+
+  controller_.setGoal(window_.goalDock()->lineEdit()->text());
+  refreshFromSession();
+  updateActions();
+}
+
+bool OperatorController::descriptionEdited() const {
+  const QString text = window_.sceneDescriptionDock()->editor()->toPlainText();
+  return text != shownDescription_ && !text.trimmed().isEmpty();
+}
+
+bool OperatorController::problemEdited() const {
+  const QString text = window_.problemPddlDock()->editor()->toPlainText();
+  return text != shownProblem_ && !text.trimmed().isEmpty();
+}
+
+bool OperatorController::programEdited() const {
+  const QString text = window_.programDock()->editor()->toPlainText();
+  return text != shownProgram_ && !text.trimmed().isEmpty();
+}
+
+void OperatorController::updateActions() {
+  ActionRegistry& registry = window_.actionRegistry();
+  const bool busy = controller_.isBusy();
+  const bool haveGoal = !window_.goalDock()->lineEdit()->text().trimmed().isEmpty();
+  for (const auto& [id, stage] : kStageActions) {
+    bool enabled = controller_.canRun(stage);
+    if (!busy && !controller_.pipeline().cancelled()) {
+      if (stage == Stage::Formulate) enabled = haveGoal && (enabled || descriptionEdited());
+      if (stage == Stage::Plan) enabled = enabled || problemEdited();
+      if (stage == Stage::DryRun)
+        enabled = enabled || (programEdited() && controller_.pipeline().current_plan().has_value());
+    }
+    registry.action(id)->setEnabled(enabled);
+  }
+  registry.action(ActionId::Replan)->setEnabled(controller_.replanStage().has_value());
+  registry.action(ActionId::Stop)->setEnabled(true);  // always: it is the operator's way out
+}
+
+void OperatorController::runAction(Stage stage) {
+  controller_.setGoal(window_.goalDock()->lineEdit()->text());
+  bool started = false;
+  if (stage == Stage::Formulate && descriptionEdited()) {
+    started = controller_.formulateFromDescription(window_.sceneDescriptionDock()->editor()->toPlainText());
+  } else if (stage == Stage::Plan && problemEdited()) {
+    started = controller_.planEditedProblem(window_.problemPddlDock()->editor()->toPlainText());
+  } else if (stage == Stage::DryRun && programEdited()) {
+    started = controller_.dryRunEditedProgram(window_.programDock()->editor()->toPlainText());
+  } else {
+    started = controller_.runStage(stage);
+  }
+  if (!started) window_.operatorStatusBar()->showMessage(tr("Cannot run %1 now.").arg(stageName(stage)));
+}
+
+void OperatorController::onStageDone(Stage stage, bool ok) {
+  refreshFromSession();
+  const auto& attempts = controller_.pipeline().session().attempts;
+  if (ok) {
+    window_.operatorStatusBar()->showMessage(tr("%1 done.").arg(stageName(stage)));
+  } else if (!attempts.empty()) {
+    const session::Attempt& last = attempts.back();
+    window_.operatorStatusBar()->showMessage(tr("%1 failed: %2 %3")
+                                                 .arg(QString::fromStdString(last.stage),
+                                                      QString::fromStdString(last.failure),
+                                                      QString::fromStdString(last.failure_message)));
+  }
+}
+
+void OperatorController::setEditorText(QPlainTextEdit* editor, QString& shown, const std::string& text) {
+  const QString value = QString::fromStdString(text);
+  if (value == shown && editor->toPlainText() == value) return;
+  shown = value;
+  editor->setPlainText(value);
+}
+
+void OperatorController::refreshFromSession() {
+  if (controller_.isBusy()) return;
+  const session::Session& s = controller_.pipeline().session();
+  setEditorText(window_.sceneDescriptionDock()->editor(), shownDescription_, s.description);
+  setEditorText(window_.problemPddlDock()->editor(), shownProblem_, s.problem);
+  setEditorText(window_.programDock()->editor(), shownProgram_, s.program);
+
+  QTreeWidget* list = window_.attemptsDock()->list();
+  list->clear();
+  for (const session::Attempt& a : s.attempts) appendAttempt(a);
+
+  window_.diagnosticsDock()->list()->clear();
+  for (auto it = s.attempts.rbegin(); it != s.attempts.rend(); ++it) {
+    if (isCheck(it->stage)) {
+      showDiagnostics(*it);
+      break;
+    }
+  }
+  updateStatusBar();
+  updateActions();
+}
+
+void OperatorController::showDiagnostics(const session::Attempt& attempt) {
+  QTreeWidget* list = window_.diagnosticsDock()->list();
+  list->clear();
+  for (const session::Diagnostic& d : attempt.diagnostics) {
+    auto* item = new QTreeWidgetItem(list);
+    item->setText(DiagnosticsDock::SeverityColumn, QString::fromStdString(d.severity));
+    item->setText(DiagnosticsDock::CodeColumn, QString::fromStdString(d.code));
+    item->setText(DiagnosticsDock::LocationColumn,
+                  d.line > 0 ? QStringLiteral("%1:%2").arg(d.line).arg(d.column) : QStringLiteral("—"));
+    item->setText(DiagnosticsDock::MessageColumn, QString::fromStdString(d.message));
+    item->setData(DiagnosticsDock::LocationColumn, Qt::UserRole, d.line);
+    item->setData(DiagnosticsDock::LocationColumn, Qt::UserRole + 1, d.column);
+    if (!d.hint.empty()) item->setToolTip(DiagnosticsDock::MessageColumn, QString::fromStdString(d.hint));
+  }
+}
+
+void OperatorController::appendAttempt(const session::Attempt& a) {
+  QTreeWidget* list = window_.attemptsDock()->list();
+  // Live rows arrive while the stage runs; stageDone rebuilds the list from the session.
+  for (int i = list->topLevelItemCount() - 1; i >= 0; --i)
+    if (list->topLevelItem(i)->data(AttemptsDock::NumberColumn, Qt::UserRole).toInt() == a.number) return;
+  auto* item = new QTreeWidgetItem(list);
+  item->setText(AttemptsDock::NumberColumn, QString::number(a.number));
+  item->setData(AttemptsDock::NumberColumn, Qt::UserRole, a.number);
+  item->setText(AttemptsDock::StageColumn, QString::fromStdString(a.stage));
+  item->setText(AttemptsDock::OutcomeColumn, a.failure.empty() ? tr("ok") : QString::fromStdString(a.failure));
+  QStringList detail;
+  detail << tr("round %1").arg(a.round);
+  const int tokens = a.prompt_tokens + a.completion_tokens;
+  if (tokens > 0) detail << tr("%1 tokens").arg(QLocale().toString(tokens));
+  detail << tr("%1 s").arg(QLocale().toString(a.seconds, 'f', 2));
+  if (a.simulated) detail << tr("simulated");
+  if (a.edited_by_operator) detail << tr("edited by the operator");
+  if (!a.failure_message.empty()) detail << QString::fromStdString(a.failure_message);
+  item->setText(AttemptsDock::DetailColumn, detail.join(QStringLiteral(" · ")));
+  item->setToolTip(AttemptsDock::DetailColumn, item->text(AttemptsDock::DetailColumn));
+  list->scrollToItem(item);
+  updateStatusBar();
+}
+
+void OperatorController::updateStatusBar() {
+  // Only while idle the session may be read; live attempts update the bar on stageDone.
+  if (controller_.isBusy()) return;
+  const session::Session& s = controller_.pipeline().session();
+  qint64 tokens = 0;
+  const session::Attempt* lastCall = nullptr;
+  for (const session::Attempt& a : s.attempts) {
+    tokens += a.prompt_tokens + a.completion_tokens;
+    if (fromLlm(a)) lastCall = &a;
+  }
+  OperatorStatusBar* bar = window_.operatorStatusBar();
+  QString backend = controller_.backendName();
+  if (lastCall != nullptr) {
+    backend =
+        QString::fromStdString(lastCall->backend) + QStringLiteral(" · ") + QString::fromStdString(lastCall->model);
+    if (lastCall->simulated) backend = tr("%1 (simulated)").arg(backend);
+    bar->setLastCallSeconds(lastCall->llm_seconds);
+  }
+  bar->setBackend(backend);
+  bar->setTokens(tokens);
+}
+
+}  // namespace nesy::widgets

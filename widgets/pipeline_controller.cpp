@@ -1,0 +1,265 @@
+#include "widgets/pipeline_controller.h"
+
+#include <QMetaObject>
+#include <QPointer>
+#include <exception>
+#include <mutex>
+#include <utility>
+
+#include "llm/chat.h"
+
+namespace nesy::widgets {
+
+using pipeline::Stage;
+
+// The core observer: called on the worker thread, it copies what it is told and posts it to
+// the controller's thread. Progress is coalesced (the planner reports thousands of times a
+// second): at most one progress event is queued at a time, and it delivers the latest.
+class PipelineController::Forwarder final : public pipeline::Observer {
+ public:
+  explicit Forwarder(PipelineController* controller) : controller_(controller) {}
+
+  void stage_started(Stage stage, int round) override {
+    post([stage, round](PipelineController* c) { emit c->stageStarted(stage, round); });
+  }
+  void progress(Stage stage, double fraction, const std::string& text) override {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      pending_ = Progress{stage, fraction, text};
+      if (progressPosted_) return;
+      progressPosted_ = true;
+    }
+    post([this](PipelineController* c) {
+      Progress latest;
+      {
+        const std::lock_guard<std::mutex> lock(mutex_);
+        latest = pending_;
+        progressPosted_ = false;
+      }
+      emit c->progress(latest.stage, latest.fraction, QString::fromStdString(latest.text));
+    });
+  }
+  void diagnostic(Stage stage, const session::Diagnostic& d) override {
+    post([stage, d](PipelineController* c) { emit c->diagnostic(stage, d); });
+  }
+  void attempt_recorded(const session::Attempt& attempt) override {
+    post([attempt](PipelineController* c) { emit c->attemptRecorded(attempt); });
+  }
+  void stage_finished(Stage stage, const session::Attempt& attempt) override {
+    post([stage, attempt](PipelineController* c) { emit c->stageFinished(stage, attempt); });
+  }
+  void log(const session::LogEntry& entry) override {
+    post([entry](PipelineController* c) { emit c->logEntry(entry); });
+  }
+
+ private:
+  struct Progress {
+    Stage stage = Stage::Perceive;
+    double fraction = -1;
+    std::string text;
+  };
+
+  template <typename F>
+  void post(F f) {
+    // Queued on the controller: dropped if it is gone by then (its events go with it).
+    PipelineController* c = controller_;
+    QMetaObject::invokeMethod(
+        c, [c, f = std::move(f)] { f(c); }, Qt::QueuedConnection);
+  }
+
+  PipelineController* controller_;
+  std::mutex mutex_;
+  Progress pending_;
+  bool progressPosted_ = false;
+};
+
+void PipelineController::registerMetaTypes() {
+  qRegisterMetaType<nesy::pipeline::Stage>("nesy::pipeline::Stage");
+  qRegisterMetaType<nesy::session::Attempt>("nesy::session::Attempt");
+  qRegisterMetaType<nesy::session::Diagnostic>("nesy::session::Diagnostic");
+  qRegisterMetaType<nesy::session::LogEntry>("nesy::session::LogEntry");
+}
+
+PipelineController::PipelineController(pipeline::PipelineInput input, QObject* parent)
+    : QObject(parent), input_(std::move(input)), forwarder_(std::make_unique<Forwarder>(this)) {
+  registerMetaTypes();
+  pool_.setMaxThreadCount(1);
+  // A worker that lives as long as the controller: no thread start per stage.
+  pool_.setExpiryTimeout(-1);
+  goal_ = input_.goal;
+  rebuild();
+}
+
+PipelineController::~PipelineController() {
+  if (pipeline_) pipeline_->cancel();
+  pool_.waitForDone();
+}
+
+void PipelineController::rebuild() {
+  Q_ASSERT(!busy_);
+  pipeline::PipelineInput in = input_;
+  in.goal = goal_;
+  in.observer = forwarder_.get();
+  pipeline_ = std::make_unique<pipeline::Pipeline>(std::move(in));
+}
+
+QString PipelineController::backendName() const {
+  return input_.llm ? QString::fromStdString(input_.llm->name()) : QString();
+}
+
+void PipelineController::setGoal(const QString& goal) {
+  goal_ = goal.trimmed().toStdString();
+}
+
+// A goal that differs from the session's restarts the problem loop (Pipeline::set_goal).
+PipelineController::Job PipelineController::prepareGoal() {
+  if (goal_ == pipeline_->session().goal) return {};
+  return [goal = goal_](pipeline::Pipeline& p) {
+    p.set_goal(goal);
+    return true;
+  };
+}
+
+bool PipelineController::submit(Stage stage, Job job, bool takesGoal) {
+  if (busy_) return false;
+  // After a Stop the session goes on: the next job starts with the flag cleared.
+  pipeline_->clear_cancel();
+  Job first = takesGoal ? prepareGoal() : Job();
+  busy_ = true;
+  emit busyChanged(true);
+  pipeline::Pipeline* p = pipeline_.get();
+  pool_.start([this, p, stage, first = std::move(first), job = std::move(job)] {
+    bool ok = false;
+    QString error;
+    try {
+      ok = (!first || first(*p)) && job(*p);
+    } catch (const std::exception& e) {
+      error = QString::fromStdString(e.what());
+    }
+    QMetaObject::invokeMethod(
+        this,
+        [this, stage, ok, error] {
+          busy_ = false;
+          if (!error.isEmpty()) emit failed(error);
+          emit stageDone(stage, ok);
+          emit busyChanged(false);
+        },
+        Qt::QueuedConnection);
+  });
+  return true;
+}
+
+bool PipelineController::runStage(Stage stage) {
+  if (!canRun(stage)) return false;
+  switch (stage) {
+    case Stage::Perceive:
+      return submit(stage, [](pipeline::Pipeline& p) { return p.perceive(); });
+    case Stage::Describe:
+      return submit(
+          stage, [](pipeline::Pipeline& p) { return p.perceive() && p.describe(); }, true);
+    case Stage::Formulate:
+      return submit(
+          stage, [](pipeline::Pipeline& p) { return p.formulate() && p.check(); }, true);
+    case Stage::Check:
+      return submit(stage, [](pipeline::Pipeline& p) { return p.check(); });
+    case Stage::Plan:
+      return submit(stage, [](pipeline::Pipeline& p) { return p.plan(); });
+    case Stage::Translate:
+      return submit(stage, [](pipeline::Pipeline& p) { return p.translate() && p.check_code(); });
+    case Stage::CheckCode:
+      return submit(stage, [](pipeline::Pipeline& p) { return p.check_code(); });
+    case Stage::DryRun:
+      return submit(stage, [](pipeline::Pipeline& p) { return p.dry_run(); });
+    case Stage::Approve:
+      return submit(stage, [](pipeline::Pipeline& p) { return p.approve("operator"); });
+    case Stage::Dispatch:
+      return submit(stage, [](pipeline::Pipeline& p) { return p.dispatch(); });
+  }
+  return false;
+}
+
+bool PipelineController::formulateFromDescription(const QString& description) {
+  if (busy_ || description.trimmed().isEmpty() || goal_.empty()) return false;
+  return submit(
+      Stage::Formulate,
+      [text = description.toStdString()](pipeline::Pipeline& p) {
+        p.set_description(text);
+        return p.formulate() && p.check();
+      },
+      true);
+}
+
+bool PipelineController::planEditedProblem(const QString& problem) {
+  if (busy_ || problem.trimmed().isEmpty()) return false;
+  return submit(Stage::Plan, [text = problem.toStdString()](pipeline::Pipeline& p) {
+    p.set_problem(text);
+    return p.check() && p.plan();
+  });
+}
+
+bool PipelineController::dryRunEditedProgram(const QString& program) {
+  if (busy_ || program.trimmed().isEmpty() || !pipeline_->current_plan()) return false;
+  return submit(Stage::DryRun, [text = program.toStdString()](pipeline::Pipeline& p) {
+    p.set_program(text);
+    return p.check_code() && p.dry_run();
+  });
+}
+
+bool PipelineController::replan() {
+  if (busy_) return false;
+  const std::optional<Stage> stage = replanStage();
+  if (!stage) return false;
+  if (*stage == Stage::Formulate)
+    return submit(Stage::Formulate, [](pipeline::Pipeline& p) { return p.formulate() && p.check(); });
+  return submit(Stage::Translate, [](pipeline::Pipeline& p) { return p.translate() && p.check_code(); });
+}
+
+bool PipelineController::runAll(bool execute) {
+  if (busy_ || goal_.empty()) return false;
+  return submit(
+      Stage::Dispatch,
+      [execute](pipeline::Pipeline& p) {
+        const pipeline::Execute mode = execute ? pipeline::Execute::Simulated : pipeline::Execute::None;
+        return p.run(mode, "operator") == "success";
+      },
+      true);
+}
+
+void PipelineController::cancel() {
+  if (busy_) pipeline_->cancel();
+}
+
+bool PipelineController::canRun(Stage stage) const {
+  if (busy_) return false;
+  const pipeline::Pipeline& p = *pipeline_;
+  const session::Session& s = p.session();
+  switch (stage) {
+    case Stage::Perceive:
+    case Stage::Describe:
+      return true;
+    case Stage::Formulate:
+      return !s.description.empty() && !goal_.empty();
+    case Stage::Check:
+      return !s.problem.empty();
+    case Stage::Plan:
+      return p.problem_checked();
+    case Stage::Translate:
+      return p.current_plan().has_value();
+    case Stage::CheckCode:
+      return !s.program.empty();
+    case Stage::DryRun:
+      return p.current_plan().has_value() && p.program_checked();
+    case Stage::Approve:
+      return p.dry_run_trace().has_value();
+    case Stage::Dispatch:
+      return p.dispatch_approved();
+  }
+  return false;
+}
+
+std::optional<Stage> PipelineController::replanStage() const {
+  if (busy_) return std::nullopt;
+  return pipeline_->replan_stage();
+}
+
+}  // namespace nesy::widgets

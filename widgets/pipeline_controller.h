@@ -1,0 +1,111 @@
+#pragma once
+
+#include <QMetaType>
+#include <QObject>
+#include <QString>
+#include <QThreadPool>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "pipeline/pipeline.h"
+#include "pipeline/stage.h"
+#include "session/session.h"
+
+Q_DECLARE_METATYPE(nesy::pipeline::Stage)
+Q_DECLARE_METATYPE(nesy::session::Attempt)
+Q_DECLARE_METATYPE(nesy::session::Diagnostic)
+Q_DECLARE_METATYPE(nesy::session::LogEntry)
+
+namespace nesy::widgets {
+
+// Runs one pipeline::Pipeline for the operator window (DESIGN.md §2, §6): every stage on one
+// worker thread, one at a time, so the UI thread never waits on the LLM, the planner or the
+// motion planner. The pipeline's observer callbacks arrive here as queued Qt signals carrying
+// copies of the session's plain structs, emitted on the controller's (the UI) thread.
+//
+// pipeline() may be read on the UI thread only while !isBusy(): the worker owns it meanwhile.
+class PipelineController : public QObject {
+  Q_OBJECT
+
+ public:
+  // `input.observer` is replaced by the controller's own.
+  explicit PipelineController(pipeline::PipelineInput input, QObject* parent = nullptr);
+  // Cancels what runs and waits for the worker.
+  ~PipelineController() override;
+
+  // qRegisterMetaType for the signal argument types; the constructor calls it.
+  static void registerMetaTypes();
+
+  // Starts the operator's step for `stage` on the worker: Describe runs perceive then
+  // describe, Formulate runs formulate then check, Translate runs translate then check-code,
+  // Approve approves as "operator"; Perceive, Check, Plan, CheckCode, DryRun and Dispatch
+  // run alone. False (nothing started) while busy or when canRun(stage) is false.
+  bool runStage(pipeline::Stage stage);
+  // Operator edits, then the stages that consume them, on the worker:
+  // set_description → formulate → check; set_problem → check → plan;
+  // set_program → check-code → dry-run. False while busy or when the input is empty.
+  bool formulateFromDescription(const QString& description);
+  bool planEditedProblem(const QString& problem);
+  bool dryRunEditedProgram(const QString& program);
+  // Re-runs the failed loop's LLM stage with its feedback: formulate (then check) after a
+  // check or plan failure, translate (then check-code) after check-code or dry-run.
+  bool replan();
+  // Every stage under the pipeline's replanning policy (Pipeline::run); with `execute`,
+  // approved as "operator" and executed on the simulated cell.
+  bool runAll(bool execute);
+  // Thread-safe. Stops the running stage at its next check; it records itself cancelled.
+  // The pipeline stays cancelled: the next Describe starts a new session.
+  void cancel();
+
+  // The operator's goal for the next Formulate (the goal dock's text). Applied when a job
+  // next starts; see the .cpp for how a goal changed mid-session is carried over.
+  void setGoal(const QString& goal);
+  [[nodiscard]] QString goal() const { return QString::fromStdString(goal_); }
+
+  // Whether runStage(stage) would start: not busy, and the artifact the stage consumes exists.
+  [[nodiscard]] bool canRun(pipeline::Stage stage) const;
+  // The stage replan() would run, if the last attempt failed in a way the LLM can fix.
+  [[nodiscard]] std::optional<pipeline::Stage> replanStage() const;
+  [[nodiscard]] bool isBusy() const { return busy_; }
+  // UI thread, while !isBusy() only.
+  [[nodiscard]] const pipeline::Pipeline& pipeline() const { return *pipeline_; }
+  // The LLM backend's name ("sim", "http", "replay").
+  [[nodiscard]] QString backendName() const;
+
+ signals:
+  void stageStarted(nesy::pipeline::Stage stage, int round);
+  // `fraction` in [0, 1], or < 0 when unknown. Coalesced: a burst delivers its latest.
+  void progress(nesy::pipeline::Stage stage, double fraction, const QString& text);
+  void diagnostic(nesy::pipeline::Stage stage, const nesy::session::Diagnostic& diagnostic);
+  void attemptRecorded(const nesy::session::Attempt& attempt);
+  void stageFinished(nesy::pipeline::Stage stage, const nesy::session::Attempt& attempt);
+  void logEntry(const nesy::session::LogEntry& entry);
+  void busyChanged(bool busy);
+  // The operator's step started by runStage/replan/… is over; `stage` is the step's
+  // (Formulate for formulate + check). pipeline() is readable again.
+  void stageDone(nesy::pipeline::Stage stage, bool ok);
+  // A stage threw (a bug in core, not a stage failure): the message.
+  void failed(const QString& message);
+
+ private:
+  class Forwarder;
+  using Job = std::function<bool(pipeline::Pipeline&)>;
+
+  // `takesGoal`: the job reads the goal (describe, formulate, run), so a changed one applies.
+  bool submit(pipeline::Stage stage, Job job, bool takesGoal = false);
+  // A new pipeline (new session) for `goal_`; the old one must be idle.
+  void rebuild();
+  // Applies a changed goal_ before a job: returns what the job must redo first.
+  Job prepareGoal();
+
+  pipeline::PipelineInput input_;  // what the pipeline is (re)built from
+  std::unique_ptr<Forwarder> forwarder_;
+  std::unique_ptr<pipeline::Pipeline> pipeline_;
+  std::string goal_;
+  bool busy_ = false;
+  QThreadPool pool_;  // one thread: stages run one at a time, in order
+};
+
+}  // namespace nesy::widgets
