@@ -31,6 +31,8 @@ fi
 
 bin="$root/build/release/app"
 if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
+  # Without options: the stacking cell with the simulated LLM, ready for Describe.
+  if [ "$#" -eq 0 ]; then set -- --scene "$root/resources/scenes/stack.scene.json"; fi
   exec "$bin/operator/nesyplan-operator" "$@"
 fi
 
@@ -47,6 +49,10 @@ for task in pickplace stack rearrange; do
 done
 echo "== a broken problem, as an LLM might write it"
 "$bin/nesyplan" check "$domain" "$root/tests/data/pddl/bad/06-space-in-name.pddl" || true
+echo
+echo "== the whole pipeline on the stacking cell (simulated LLM, simulated cell)"
+"$bin/nesyplan" run --scene "$root/resources/scenes/stack.scene.json" --execute sim \
+  --goal "Stack the blocks in a new order at the right side of the table. Red at the bottom, green in the middle, and blue at the top."
 echo
 echo "== parse + check speed"
 "$bin/nesyplan" bench parse --runs 3
