@@ -9,16 +9,19 @@
 #include <array>
 #include <utility>
 
+#include "pddl/writer.h"
 #include "widgets/action_registry.h"
 #include "widgets/docks/attempts_dock.h"
 #include "widgets/docks/diagnostics_dock.h"
 #include "widgets/docks/goal_dock.h"
+#include "widgets/docks/plan_timeline_dock.h"
 #include "widgets/docks/problem_pddl_dock.h"
 #include "widgets/docks/program_dock.h"
 #include "widgets/docks/scene_description_dock.h"
 #include "widgets/main_window.h"
 #include "widgets/operator_status_bar.h"
 #include "widgets/pipeline_controller.h"
+#include "widgets/views/plan_timeline_view.h"
 
 namespace nesy::widgets {
 
@@ -181,6 +184,7 @@ void OperatorController::refreshFromSession() {
   setEditorText(window_.sceneDescriptionDock()->editor(), shownDescription_, s.description);
   setEditorText(window_.problemPddlDock()->editor(), shownProblem_, s.problem);
   setEditorText(window_.programDock()->editor(), shownProgram_, s.program);
+  showPlan();
 
   QTreeWidget* list = window_.attemptsDock()->list();
   list->clear();
@@ -195,6 +199,29 @@ void OperatorController::refreshFromSession() {
   }
   updateStatusBar();
   updateActions();
+}
+
+void OperatorController::showPlan() {
+  // The plan on the planner's two-arm schedule; without one (a plan too long to schedule),
+  // every step on the left lane in order.
+  const pipeline::Pipeline& p = controller_.pipeline();
+  QList<PlanTimelineView::Action> actions;
+  int makespan = 0;
+  if (const auto& plan = p.current_plan()) {
+    const auto text = [&plan](std::size_t step) {
+      return step < plan->steps.size() ? QString::fromStdString(pddl::to_pddl(plan->steps[step])) : QString();
+    };
+    if (const auto& schedule = p.schedule()) {
+      for (int lane = 0; lane < 2; ++lane)
+        for (const planner::ScheduledStep& step : schedule->lanes[static_cast<std::size_t>(lane)])
+          actions.push_back({lane, step.start, step.end, text(step.step)});
+      makespan = schedule->makespan;
+    } else {
+      for (std::size_t i = 0; i < plan->steps.size(); ++i)
+        actions.push_back({0, static_cast<int>(i), static_cast<int>(i) + 1, text(i)});
+    }
+  }
+  window_.planTimelineDock()->view()->setActions(std::move(actions), makespan);
 }
 
 void OperatorController::showDiagnostics(const session::Attempt& attempt) {

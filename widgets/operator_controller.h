@@ -41,6 +41,7 @@ class OperatorController : public QObject {
   void onStageDone(pipeline::Stage stage, bool ok);
   void refreshFromSession();
   void showDiagnostics(const session::Attempt& attempt);
+  void showPlan();
   void appendAttempt(const session::Attempt& attempt);
   void updateStatusBar();
   void setEditorText(QPlainTextEdit* editor, QString& shown, const std::string& text);

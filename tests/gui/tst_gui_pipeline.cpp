@@ -9,6 +9,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPlainTextEdit>
+#include <QSet>
 #include <QStandardPaths>
 #include <QTest>
 #include <QTimer>
@@ -30,6 +31,7 @@
 #include "widgets/docks/attempts_dock.h"
 #include "widgets/docks/diagnostics_dock.h"
 #include "widgets/docks/goal_dock.h"
+#include "widgets/docks/plan_timeline_dock.h"
 #include "widgets/docks/problem_pddl_dock.h"
 #include "widgets/docks/program_dock.h"
 #include "widgets/docks/scene_description_dock.h"
@@ -37,6 +39,7 @@
 #include "widgets/operator_controller.h"
 #include "widgets/operator_status_bar.h"
 #include "widgets/pipeline_controller.h"
+#include "widgets/views/plan_timeline_view.h"
 
 using nesy::widgets::ActionId;
 using nesy::widgets::MainWindow;
@@ -254,6 +257,19 @@ class TestGuiPipeline : public QObject {
     QCOMPARE(s.window.problemPddlDock()->editor()->toPlainText(), QString::fromStdString(session.problem));
     QVERIFY(session.program.find("rw.") != std::string::npos);
     QCOMPARE(s.window.programDock()->editor()->toPlainText(), QString::fromStdString(session.program));
+    // The timeline: the plan's 8 actions on the two arms' lanes, in the schedule's slots.
+    const auto& timeline = s.window.planTimelineDock()->view()->actions();
+    QCOMPARE(timeline.size(), 8);
+    QSet<int> lanes;
+    QStringList texts;
+    for (const auto& a : timeline) {
+      lanes.insert(a.lane);
+      texts << a.text;
+      QVERIFY(a.end > a.start);
+    }
+    QCOMPARE(lanes, (QSet<int>{0, 1}));
+    QVERIFY(texts.contains(QStringLiteral("(unstack blue red)")));
+    QVERIFY(texts.contains(QStringLiteral("(stack blue green)")));
     // The check was clean: no error in the diagnostics dock.
     QVERIFY(!column(s.window.diagnosticsDock()->list(), nesy::widgets::DiagnosticsDock::SeverityColumn)
                  .contains(QStringLiteral("error")));
