@@ -18,6 +18,7 @@ add_library(nesyplan_widgets STATIC
   docks/problem_pddl_dock.cpp docks/problem_pddl_dock.h
   docks/program_dock.cpp docks/program_dock.h
   docks/scene_description_dock.cpp docks/scene_description_dock.h
+  views/camera_frame_view.cpp views/camera_frame_view.h
   views/code_font.cpp views/code_font.h
   views/placeholder_view.cpp views/placeholder_view.h
   views/plan_timeline_view.cpp views/plan_timeline_view.h

@@ -1,6 +1,7 @@
 #include "widgets/operator_controller.h"
 
 #include <QAction>
+#include <QImage>
 #include <QLineEdit>
 #include <QLocale>
 #include <QPlainTextEdit>
@@ -12,6 +13,7 @@
 #include "pddl/writer.h"
 #include "widgets/action_registry.h"
 #include "widgets/docks/attempts_dock.h"
+#include "widgets/docks/camera_dock.h"
 #include "widgets/docks/diagnostics_dock.h"
 #include "widgets/docks/goal_dock.h"
 #include "widgets/docks/plan_timeline_dock.h"
@@ -21,6 +23,7 @@
 #include "widgets/main_window.h"
 #include "widgets/operator_status_bar.h"
 #include "widgets/pipeline_controller.h"
+#include "widgets/views/camera_frame_view.h"
 #include "widgets/views/plan_timeline_view.h"
 
 namespace nesy::widgets {
@@ -185,6 +188,7 @@ void OperatorController::refreshFromSession() {
   setEditorText(window_.problemPddlDock()->editor(), shownProblem_, s.problem);
   setEditorText(window_.programDock()->editor(), shownProgram_, s.program);
   showPlan();
+  showFrame();
 
   QTreeWidget* list = window_.attemptsDock()->list();
   list->clear();
@@ -199,6 +203,22 @@ void OperatorController::refreshFromSession() {
   }
   updateStatusBar();
   updateActions();
+}
+
+void OperatorController::showFrame() {
+  // What the camera saw at the last perceive, with what the detector found in it.
+  const pipeline::Pipeline& p = controller_.pipeline();
+  CameraDock* dock = window_.cameraDock();
+  const std::string& png = p.session().frame_png;
+  QImage frame;
+  if (!png.empty()) frame.loadFromData(reinterpret_cast<const uchar*>(png.data()), static_cast<int>(png.size()), "PNG");
+  QList<CameraFrameView::Box> boxes;
+  if (const auto& seen = p.perception())
+    for (const perception::Detection& d : seen->detections)
+      boxes.push_back({QRectF(d.box.x_min, d.box.y_min, d.box.x_max - d.box.x_min, d.box.y_max - d.box.y_min),
+                       QString::fromStdString(d.label), d.score});
+  dock->frameView()->setFrame(frame, std::move(boxes));
+  dock->showFrame(!frame.isNull());
 }
 
 void OperatorController::showPlan() {

@@ -42,6 +42,7 @@ class OperatorController : public QObject {
   void refreshFromSession();
   void showDiagnostics(const session::Attempt& attempt);
   void showPlan();
+  void showFrame();
   void appendAttempt(const session::Attempt& attempt);
   void updateStatusBar();
   void setEditorText(QPlainTextEdit* editor, QString& shown, const std::string& text);

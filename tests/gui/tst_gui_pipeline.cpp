@@ -29,6 +29,7 @@
 #include "widgets/action_bar.h"
 #include "widgets/action_registry.h"
 #include "widgets/docks/attempts_dock.h"
+#include "widgets/docks/camera_dock.h"
 #include "widgets/docks/diagnostics_dock.h"
 #include "widgets/docks/goal_dock.h"
 #include "widgets/docks/plan_timeline_dock.h"
@@ -39,6 +40,7 @@
 #include "widgets/operator_controller.h"
 #include "widgets/operator_status_bar.h"
 #include "widgets/pipeline_controller.h"
+#include "widgets/views/camera_frame_view.h"
 #include "widgets/views/plan_timeline_view.h"
 
 using nesy::widgets::ActionId;
@@ -257,6 +259,17 @@ class TestGuiPipeline : public QObject {
     QCOMPARE(s.window.problemPddlDock()->editor()->toPlainText(), QString::fromStdString(session.problem));
     QVERIFY(session.program.find("rw.") != std::string::npos);
     QCOMPARE(s.window.programDock()->editor()->toPlainText(), QString::fromStdString(session.program));
+    // The camera dock: the captured frame with a box per detection (three blocks, a basket).
+    const auto* frame = s.window.cameraDock()->frameView();
+    QVERIFY(frame->isVisible());
+    QCOMPARE(frame->frame().size(), QSize(1280, 720));
+    QCOMPARE(frame->boxes().size(), 4);
+    QStringList labels;
+    for (const auto& b : frame->boxes()) labels << b.label;
+    QVERIFY2(labels.contains(QStringLiteral("blue block")), qPrintable(labels.join(", ")));
+    // For looking at it: NESY_GUI_SCREENSHOT=/tmp/walk.png writes what the operator sees now.
+    if (const QByteArray out = qgetenv("NESY_GUI_SCREENSHOT"); !out.isEmpty())
+      QVERIFY(s.window.grab().save(QString::fromLocal8Bit(out)));
     // The timeline: the plan's 8 actions on the two arms' lanes, in the schedule's slots.
     const auto& timeline = s.window.planTimelineDock()->view()->actions();
     QCOMPARE(timeline.size(), 8);

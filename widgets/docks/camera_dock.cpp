@@ -4,6 +4,7 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include "widgets/views/camera_frame_view.h"
 #include "widgets/views/placeholder_view.h"
 
 namespace nesy::widgets {
@@ -35,6 +36,9 @@ CameraDock::CameraDock(QWidget* parent) : QDockWidget(tr("Camera"), parent) {
                           PlaceholderView::Tone::Dark, body);
   view_->setObjectName(QStringLiteral("cameraView"));
   layout->addWidget(view_, 1);
+  frame_ = new CameraFrameView(body);
+  frame_->hide();
+  layout->addWidget(frame_, 1);
 
   auto* toggles = new QHBoxLayout;
   toggles->setSpacing(4);
@@ -46,6 +50,11 @@ CameraDock::CameraDock(QWidget* parent) : QDockWidget(tr("Camera"), parent) {
   layout->addLayout(toggles);
 
   setWidget(body);
+}
+
+void CameraDock::showFrame(bool shown) {
+  frame_->setVisible(shown);
+  view_->setVisible(!shown);
 }
 
 }  // namespace nesy::widgets
