@@ -161,6 +161,7 @@ void OperatorController::runAction(Stage stage) {
 }
 
 void OperatorController::onStageDone(Stage stage, bool ok) {
+  if (controller_.isBusy()) return;  // a slot before this one started the next job
   refreshFromSession();
   const auto& attempts = controller_.pipeline().session().attempts;
   if (ok) {

@@ -135,14 +135,16 @@ bool PipelineController::submit(Stage stage, Job job, bool takesGoal) {
       ok = (!first || first(*p)) && job(*p);
     } catch (const std::exception& e) {
       error = QString::fromStdString(e.what());
+      p->fail_open_attempts(e.what());  // on the worker, before the UI may read the session
     }
     QMetaObject::invokeMethod(
         this,
         [this, stage, ok, error] {
+          // Idle first: slots of the signals below may read the session or start a job.
           busy_ = false;
+          emit busyChanged(false);
           if (!error.isEmpty()) emit failed(error);
           emit stageDone(stage, ok);
-          emit busyChanged(false);
         },
         Qt::QueuedConnection);
   });

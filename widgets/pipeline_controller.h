@@ -55,8 +55,8 @@ class PipelineController : public QObject {
   // Every stage under the pipeline's replanning policy (Pipeline::run); with `execute`,
   // approved as "operator" and executed on the simulated cell.
   bool runAll(bool execute);
-  // Thread-safe. Stops the running stage at its next check; it records itself cancelled.
-  // The pipeline stays cancelled: the next Describe starts a new session.
+  // UI thread. Stops the running stage at its next check; it records itself cancelled.
+  // The session goes on: the next job starts with the flag cleared.
   void cancel();
 
   // The operator's goal for the next Formulate (the goal dock's text). Applied when a job
@@ -95,7 +95,7 @@ class PipelineController : public QObject {
 
   // `takesGoal`: the job reads the goal (describe, formulate, run), so a changed one applies.
   bool submit(pipeline::Stage stage, Job job, bool takesGoal = false);
-  // A new pipeline (new session) for `goal_`; the old one must be idle.
+  // Builds the pipeline for `goal_` (at construction).
   void rebuild();
   // Applies a changed goal_ before a job: returns what the job must redo first.
   Job prepareGoal();

@@ -35,6 +35,11 @@ int run_replan_bench(const ReplanBenchOptions& o) {
     std::cerr << "nesyplan bench replan: unknown domain '" << o.domain << "' (pickplace, stack, rearrange)\n";
     return kExitUsage;
   }
+  if (o.pipeline.llm == "sim" && !o.pipeline.record.empty()) {
+    // One simulator per problem and mode: there is no one conversation to record.
+    std::cerr << "nesyplan bench replan: --record needs --llm http (the simulator is seeded per problem)\n";
+    return kExitUsage;
+  }
   PipelineParts parts = make_pipeline_parts(o.pipeline);
   if (!parts.error.empty()) {
     std::cerr << "nesyplan bench replan: " << parts.error << "\n";
@@ -61,7 +66,6 @@ int run_replan_bench(const ReplanBenchOptions& o) {
     if (spec.backend != "sim") return shared;
     llm::BackendSpec per_problem = spec;
     per_problem.sim.seed = seed;
-    per_problem.record.clear();
     return llm::make_backend(per_problem).backend;
   };
   std::ostream& progress = o.json ? std::cerr : std::cout;
@@ -77,7 +81,13 @@ int run_replan_bench(const ReplanBenchOptions& o) {
                             r.replanning ? "replan" : "no-replan", r.problem, r.seed, r.outcome,
                             r.failure.empty() ? "" : r.failure, r.replans, r.seconds);
   };
-  const pipeline::ReplanBenchResult result = pipeline::run_replan_benchmark(b);
+  pipeline::ReplanBenchResult result;
+  try {
+    result = pipeline::run_replan_benchmark(b);
+  } catch (const std::exception& e) {
+    std::cerr << "nesyplan bench replan: " << e.what() << "\n";
+    return kExitErrors;
+  }
   if (!session_error.empty()) {
     std::cerr << "nesyplan bench replan: " << session_error << "\n";
     return kExitErrors;

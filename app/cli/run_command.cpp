@@ -11,10 +11,10 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "commands.h"
 #include "llm/backend_factory.h"
-#include "llm/fault.h"
 #include "pddl/writer.h"
 #include "pipeline/pipeline.h"
 #include "pipeline_options.h"
@@ -95,7 +95,14 @@ int run(const RunOptions& o) {
   input.recorded.execute = o.execute;
   input.settings = parts.settings;
   input.observer = &printer;
-  pipeline::Pipeline p(std::move(input));
+  std::optional<pipeline::Pipeline> built;
+  try {
+    built.emplace(std::move(input));
+  } catch (const std::exception& e) {
+    std::cerr << "nesyplan run: " << e.what() << "\n";
+    return kExitErrors;
+  }
+  pipeline::Pipeline& p = *built;
   const std::string outcome =
       p.run(o.execute == "sim" ? pipeline::Execute::Simulated : pipeline::Execute::None, "cli --execute sim");
 

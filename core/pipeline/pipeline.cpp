@@ -1,17 +1,20 @@
 #include "pipeline/pipeline.h"
 
+#include <absl/strings/ascii.h>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include "about/resource_path.h"
 #include "llm/extract.h"
 #include "llm/fingerprint.h"
 #include "llm/prompt_template.h"
 #include "llm/prompt_values.h"
-#include "llm/simulated_backend.h"
+#include "llm/simulated_backend.h"  // match_task: the scene catalogue's task for a goal
 #include "llm/simulation_context.h"
 #include "pddl/diagnostic.h"
 #include "pddl/parse.h"
@@ -29,18 +32,26 @@
 namespace nesy::pipeline {
 namespace {
 
+// Shipped files the pipeline cannot work without: a missing one is a broken installation,
+// said as such, not an empty prompt or an empty domain the LLM is then blamed for.
 std::string read_resource(const std::string& relative) {
-  std::ifstream in(about::resource_path(relative), std::ios::binary);
+  const std::string path = about::resource_path(relative);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path + " (a file NeSyPlan ships; is the installation complete?)");
   std::stringstream text;
   text << in.rdbuf();
   return text.str();
 }
 
-std::string trimmed(std::string text) {
-  const auto not_space = [](unsigned char c) { return !std::isspace(c); };
-  text.erase(text.begin(), std::find_if(text.begin(), text.end(), not_space));
-  text.erase(std::find_if(text.rbegin(), text.rend(), not_space).base(), text.end());
-  return text;
+// (Debian's abseil has its own string_view, hence the conversion.)
+std::string trimmed(std::string_view text) {
+  return std::string(absl::StripAsciiWhitespace(absl::string_view(text.data(), text.size())));
+}
+
+// Failures no re-prompt can fix: the loop ends with them.
+bool ends_loop(const std::string& failure) {
+  return failure == kCancelledCode || failure == kStuck || failure == llm::kTransportError ||
+         failure.starts_with("pipeline.") || failure == "planner.error";
 }
 
 // The sandbox's budgets for a run that plans motions as it goes: the wall-clock bound is
@@ -72,11 +83,13 @@ session::Attempt& Pipeline::begin(Stage stage, int round) {
   a.round = round;
   a.started_at = now();
   session_.attempts.push_back(std::move(a));
+  open_attempts_.push_back(session_.attempts.size() - 1);
   if (in_.observer != nullptr) in_.observer->stage_started(stage, round);
   return session_.attempts.back();
 }
 
 bool Pipeline::finish(session::Attempt& a, const std::string& failure, const std::string& message) {
+  std::erase(open_attempts_, static_cast<std::size_t>(a.number - 1));
   a.seconds = now() - a.started_at;
   if (cancel_.load() && failure.empty() == false) a.cancelled = true;
   a.failure = a.cancelled ? std::string(kCancelledCode) : failure;
@@ -397,13 +410,14 @@ bool Pipeline::dry_run() {
   // Then with motions: every primitive planned with OMPL and checked with FCL.
   std::string error;
   std::vector<std::vector<pddl::Atom>> predicted = predicted_states(*domain_, problem_->init, *plan_, error);
+  if (!error.empty()) return finish(a, "pipeline.input", "the plan does not apply to the problem: " + error);
   exec::SimulatedExecutor executor(world_, *in_.robot, in_.settings.executor);
   std::string steps;
   const double total = static_cast<double>(plan_->steps.size());
   WatchedExecution watch(executor, std::move(predicted), in_.settings.camera, false, &cancel_, {},
                          [this, &steps, total](const std::string&, int step, const std::string& text) {
                            steps += text + "\n";
-                           progress(Stage::DryRun, step / total, text);
+                           progress(Stage::DryRun, total > 0 ? std::min(1.0, step / total) : -1.0, text);
                          });
   const script::RunResult run = script::run_robot_program(session_.program, watch, world_.cell, execution_budgets());
   if (!run.ok()) {
@@ -441,10 +455,7 @@ bool Pipeline::dispatch_approved() const {
 std::optional<Stage> Pipeline::replan_stage() const {
   if (session_.attempts.empty()) return std::nullopt;
   const session::Attempt& last = session_.attempts.back();
-  const std::string& f = last.failure;
-  if (f.empty() || f == kCancelledCode || f == kStuck || f == llm::kTransportError || f.rfind("pipeline.", 0) == 0 ||
-      f == "planner.error")
-    return std::nullopt;
+  if (last.failure.empty() || ends_loop(last.failure)) return std::nullopt;
   const bool problem_side = last.stage == "formulate" || last.stage == "check" || last.stage == "plan";
   const bool program_side = last.stage == "translate" || last.stage == "check-code" || last.stage == "dry-run";
   if (problem_side && problem_loop_.round < in_.settings.max_replans) return Stage::Formulate;
@@ -466,10 +477,7 @@ bool Pipeline::run_problem_loop() {
   problem_loop_ = {};
   for (;;) {
     if (formulate() && check() && plan()) return true;
-    const std::string failure = session_.attempts.back().failure;
-    if (failure == kCancelledCode || failure == kStuck || failure == llm::kTransportError ||
-        failure == "pipeline.input" || failure == "pipeline.prompt" || failure == "planner.error")
-      return false;
+    if (ends_loop(session_.attempts.back().failure)) return false;
     if (problem_loop_.round >= in_.settings.max_replans) return false;
   }
 }
@@ -479,10 +487,8 @@ bool Pipeline::run_program_loop() {
   for (;;) {
     if (translate() && check_code() && dry_run()) return true;
     const std::string failure = session_.attempts.back().failure;
-    if (failure == kCancelledCode || failure == llm::kTransportError || failure == "pipeline.input" ||
-        failure == "pipeline.prompt")
-      return false;
-    if (failure == kStuck || program_loop_.round >= in_.settings.max_replans) break;
+    if (failure == kStuck || program_loop_.round >= in_.settings.max_replans) break;  // to the fallback, if set
+    if (ends_loop(failure)) return false;
   }
   if (!in_.settings.fallback_translator) return false;
   // The built-in translator writes the program the plan implies; it is checked and
@@ -505,11 +511,27 @@ std::string Pipeline::end(const std::string& outcome, const std::string& failure
   return outcome;
 }
 
+void Pipeline::fail_open_attempts(const std::string& why) {
+  // Innermost first: a dispatch attempt stays open while its replan's attempts run.
+  while (!open_attempts_.empty()) finish(session_.attempts[open_attempts_.back()], "pipeline.internal", why);
+}
+
 std::string Pipeline::run(Execute execute_mode, const std::string& approved_by) {
+  try {
+    return run_stages(execute_mode, approved_by);
+  } catch (const std::exception& e) {
+    // A bug or a broken installation, not the model's fault: the record stays consistent.
+    fail_open_attempts(e.what());
+    return end("failure", "pipeline.internal");
+  }
+}
+
+std::string Pipeline::run_stages(Execute execute_mode, const std::string& approved_by) {
   const auto failed = [this] {
     const std::string f = session_.attempts.empty() ? std::string("pipeline.input") : session_.attempts.back().failure;
     return end(f == kCancelledCode ? "cancelled" : "failure", f);
   };
+  replan_approver_ = execute_mode == Execute::Simulated ? approved_by : std::string();
   if (!perceive() || !describe()) return failed();
   if (!run_problem_loop()) return failed();
   if (!run_program_loop()) return failed();
@@ -534,6 +556,11 @@ bool Pipeline::execute() {
   for (int replans = 0;; ++replans) {
     std::string error;
     auto predicted = predicted_states(*domain_, problem_->init, *plan_, error);
+    if (!error.empty()) {
+      failure = "pipeline.input";
+      message = "the plan does not apply to the problem: " + error;
+      break;
+    }
     WatchedExecution::Disturbance disturbance;
     if (disturbance_)
       disturbance = [this, steps_before](int step, world::World& w) { return disturbance_(steps_before + step, w); };
@@ -558,10 +585,12 @@ bool Pipeline::execute() {
       world_ = executor.world();
       session_.final_world = world_;
       session_.goal_reached = goal_satisfied(world_);
-      const std::string why = session_.attempts.back().failure;
-      return finish(attempt(), why, "replanning from the observed state failed");
+      const session::Attempt& failed = session_.attempts.back();
+      const std::string code = failed.failure, why = failed.failure_message;
+      return finish(attempt(), code, "replanning from the observed state failed: " + why);
     }
     failure.clear();
+    message.clear();
   }
   world_ = executor.world();
   session_.final_world = world_;
@@ -574,13 +603,13 @@ bool Pipeline::replan_from(const Deviation& deviation, exec::SimulatedExecutor& 
   // What the camera sees, plus what the grippers hold (the robot knows that without looking).
   std::vector<pddl::Atom> atoms = deviation.seen.atoms.plain();
   const world::World& actual = executor.world();
-  std::string held_arm;
+  bool holding = false;
   for (const world::Arm& arm : actual.cell.arms)
     if (const world::Block* b = actual.held_by(arm.id)) {
       atoms.push_back(world::make_atom("holding", {b->id}));
-      held_arm = arm.id;
+      holding = true;
     }
-  if (held_arm.empty()) atoms.push_back(world::make_atom("arm-empty", {}));
+  if (!holding) atoms.push_back(world::make_atom("arm-empty", {}));
   world::AtomsToWorld observed = world::from_atoms(actual, atoms);
   if (!observed.ok()) {
     std::string why;
@@ -589,8 +618,11 @@ bool Pipeline::replan_from(const Deviation& deviation, exec::SimulatedExecutor& 
     session::Attempt& a = begin(Stage::Formulate, 0);
     return finish(a, "problem.semantic.perception-mismatch", "the observed state is inconsistent: " + why);
   }
+  // The domain's `holding` names no arm; the executor knows which gripper holds what.
   for (world::Block& b : observed.world->blocks)
-    if (b.on.kind == world::Support::Kind::Held) b.on.id = held_arm;
+    if (b.on.kind == world::Support::Kind::Held)
+      for (const world::Arm& arm : actual.cell.arms)
+        if (const world::Block* held = actual.held_by(arm.id); held && held->id == b.id) b.on.id = arm.id;
   log("replan", fmt::format("replanning from the observed state after step {}", deviation.step));
 
   // The new problem: :init as seen now, the goal unchanged. Written by the pipeline, not
@@ -610,7 +642,13 @@ bool Pipeline::replan_from(const Deviation& deviation, exec::SimulatedExecutor& 
   invalidate_after(Stage::Formulate);
   finish(a);
   if (!check() || !plan() || !run_program_loop()) return false;
-  return approve(session_.approvals.empty() ? "pipeline" : session_.approvals.back().by + " (replan)");
+  // Nothing moves on a program nobody approved: run(Simulated) was told who approves (the
+  // CLI's --execute sim, the benchmark); a dispatch from the GUI stops here for the operator.
+  if (replan_approver_.empty()) {
+    session::Attempt& wait = begin(Stage::Approve);
+    return finish(wait, kNotApproved, "the replanned program waits for the operator's approval");
+  }
+  return approve(replan_approver_ + " (replan)");
 }
 
 // ---- edits and bookkeeping ------------------------------------------------------------
@@ -642,6 +680,7 @@ void Pipeline::record_edit(Stage stage, const std::string& text) {
 
 void Pipeline::set_description(std::string text) {
   session_.description = std::move(text);
+  problem_loop_ = {};  // a new description is a new question, not a fix of the old answer
   record_edit(Stage::Describe, session_.description);
   invalidate_after(Stage::Describe);
 }

@@ -61,6 +61,7 @@ enum class Execute { None, Simulated };
 
 class Pipeline {
  public:
+  // Throws std::runtime_error when a file NeSyPlan ships (the domain) cannot be read.
   explicit Pipeline(PipelineInput input);
 
   // Stages, each one attempt; true when it succeeded. Inputs a stage lacks are a failure
@@ -81,11 +82,16 @@ class Pipeline {
   // executes on the simulated cell, closed loop.
   std::string run(Execute execute, const std::string& approved_by = "cli --execute sim");
 
+  // After a stage threw (a bug, a broken installation): every attempt still open is
+  // finished as pipeline.internal with `why`, so the session stays consistent. run() does
+  // this itself; callers of single stages that catch call it.
+  void fail_open_attempts(const std::string& why);
+
   // Thread-safe; the running stage stops at its next check and records itself cancelled.
   void cancel() { cancel_.store(true); }
   [[nodiscard]] bool cancelled() const { return cancel_.load(); }
-  // Before the next job after a Stop (never while a stage runs: run() checks the flag
-  // between stages).
+  // Before the next job after a Stop; never while a stage runs (a Stop during run() must
+  // stay set until the stage that sees it has recorded itself cancelled).
   void clear_cancel() { cancel_.store(false); }
 
   // What the GUI enables its buttons from.
@@ -157,6 +163,7 @@ class Pipeline {
   void record_edit(Stage stage, const std::string& text);
   std::string approval_hash() const;
   std::string end(const std::string& outcome, const std::string& failure);
+  std::string run_stages(Execute execute, const std::string& approved_by);
   [[nodiscard]] bool goal_satisfied(const world::World& world) const;
   [[nodiscard]] double now() const;
 
@@ -165,6 +172,8 @@ class Pipeline {
   std::chrono::steady_clock::time_point started_;
   std::atomic<bool> cancel_{false};
   WatchedExecution::Disturbance disturbance_;
+  std::vector<std::size_t> open_attempts_;  // begun, not yet finished (indices; nested in dispatch)
+  std::string replan_approver_;             // who approves closed-loop replans; "" = the operator must
 
   pddl::SourceText domain_source_;
   std::optional<pddl::Domain> domain_;

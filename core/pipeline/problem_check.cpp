@@ -1,6 +1,7 @@
 #include "pipeline/problem_check.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <algorithm>
 #include <set>
 
@@ -15,21 +16,11 @@ namespace {
 constexpr const char* kPerceptionMismatch = "problem.semantic.perception-mismatch";
 constexpr const char* kGoalMismatch = "problem.semantic.goal-mismatch";
 
-bool starts_with(const std::string& text, std::string_view prefix) {
-  return text.rfind(prefix, 0) == 0;
-}
-
 // The :init atom a perception finding is about, for its location.
 const pddl::Atom* init_atom(const pddl::Problem& problem, const std::string& text) {
   for (const pddl::Atom& a : problem.init)
     if (pddl::to_pddl(a) == text) return &a;
   return nullptr;
-}
-
-std::string joined(const std::vector<std::string>& items) {
-  std::string out;
-  for (const std::string& s : items) out += (out.empty() ? "" : " ") + s;
-  return out;
 }
 
 void check_perception(const pddl::Problem& problem, const perception::PerceivedAtoms& perceived,
@@ -59,8 +50,10 @@ void check_goal(const pddl::Problem& problem, const world::StructuredGoal& expec
   std::set_difference(wanted.begin(), wanted.end(), written.begin(), written.end(), std::back_inserter(missing));
   std::set_difference(written.begin(), written.end(), wanted.begin(), wanted.end(), std::back_inserter(extra));
   std::string message = "the :goal does not say what the operator asked for:";
-  if (!extra.empty()) message += " it asks for " + joined(extra);
-  if (!missing.empty()) message += std::string(extra.empty() ? "" : ";") + " the request needs " + joined(missing);
+  if (!extra.empty()) message += " it asks for " + fmt::format("{}", fmt::join(extra, " "));
+  if (!missing.empty())
+    message +=
+        std::string(extra.empty() ? "" : ";") + " the request needs " + fmt::format("{}", fmt::join(missing, " "));
   out.error(kGoalMismatch, kProblemFile, problem.goal.origin.range, message,
             "read the goal again: which block goes where, bottom to top");
 }
@@ -77,12 +70,12 @@ std::vector<pddl::Atom> goal_atoms_of(const pddl::Condition& goal) {
 }
 
 std::string failure_code_of(const std::string& code) {
-  if (starts_with(code, "pddl.syntax.") || starts_with(code, "pddl.input.") || code == "pddl.unsupported" ||
+  if (code.starts_with("pddl.syntax.") || code.starts_with("pddl.input.") || code == "pddl.unsupported" ||
       code == "pddl.too-many-diagnostics")
     return "problem.syntax";
   if (code == "pddl.check.invariant") return "problem.semantic.invariant";
   if (code == "pddl.check.goal-unreachable") return "problem.semantic.unreachable";
-  if (starts_with(code, "problem.")) return code;  // ours, already in the taxonomy
+  if (code.starts_with("problem.")) return code;  // ours, already in the taxonomy
   return "problem.semantic.unknown-name";
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <exception>
 #include <mutex>
 #include <thread>
 
@@ -112,6 +113,8 @@ ReplanBenchResult run_replan_benchmark(const ReplanBenchOptions& o) {
         input.recorded.llm_backend = o.llm;
         input.recorded.max_replans = input.settings.max_replans;
         const auto run_began = std::chrono::steady_clock::now();
+        // run() keeps stage exceptions in the session; only a broken installation (the
+        // domain unreadable) throws here, and then every run would: stop the benchmark.
         Pipeline pipeline(std::move(input));
         pipeline.run(Execute::Simulated, "benchmark");
         BenchRun run = bench_run_of(pipeline.session());
@@ -124,10 +127,23 @@ ReplanBenchResult run_replan_benchmark(const ReplanBenchOptions& o) {
         runs[static_cast<std::size_t>(i - 1)] = std::move(run);
       }
     };
+    // An exception in a worker would terminate the process: keep the first and rethrow it here.
+    std::exception_ptr failure;
+    std::mutex failure_mutex;
+    const auto guarded = [&] {
+      try {
+        work();
+      } catch (...) {
+        const std::lock_guard lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+        next = o.problems + 1;  // the others stop after their current problem
+      }
+    };
     std::vector<std::thread> workers;
-    for (int t = 1; t < std::max(1, o.threads); ++t) workers.emplace_back(work);
-    work();
+    for (int t = 1; t < std::max(1, o.threads); ++t) workers.emplace_back(guarded);
+    guarded();
     for (std::thread& w : workers) w.join();
+    if (failure) std::rethrow_exception(failure);
     for (const BenchRun& run : runs)
       for (const BenchAttempt& a : run.attempts)
         if (!a.injected_fault.empty()) ++result.confusion[a.injected_fault][a.detected];

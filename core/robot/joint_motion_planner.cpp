@@ -232,7 +232,7 @@ MotionResult JointMotionPlanner::plan(int arm, Joints start, Joints goal, const 
   // corner cut close past an obstacle can still touch it. Such a path is planned again (the
   // sampler's next path takes another way), a few times within the same time budget.
   constexpr int kTries = 3;
-  constexpr double kFineStep = 0.001;
+  const double fine_step = std::min(settings_.max_step, 0.001);
   std::optional<Contact> fine;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(settings_.timeout_s);
   for (int attempt = 0; attempt < kTries; ++attempt) {
@@ -240,6 +240,7 @@ MotionResult JointMotionPlanner::plan(int arm, Joints start, Joints goal, const 
     if (attempt > 0 && left <= 0) break;
     if (attempt > 0) setup.clear();
     const ob::PlannerStatus status = setup.solve(attempt == 0 ? settings_.timeout_s : left);
+    if (status != ob::PlannerStatus::EXACT_SOLUTION && fine) break;  // say what the last path touched
     if (status != ob::PlannerStatus::EXACT_SOLUTION) {
       return fail(kMotionTimeout,
                   fmt::format("no collision-free path for the {} arm from {} to {} within {:g} s ({} planner); "
@@ -252,7 +253,7 @@ MotionResult JointMotionPlanner::plan(int arm, Joints start, Joints goal, const 
     for (const ob::State* s : setup.getSolutionPath().getStates()) waypoints.push_back(to_joints(s));
     waypoints.front() = start;
     waypoints.back() = goal;
-    fine = check_path(arm, waypoints, kFineStep);
+    fine = check_path(arm, waypoints, fine_step);
     if (!fine) return done(std::move(waypoints), false);
   }
   return fail(kMotionCollision,
