@@ -200,6 +200,34 @@ class TestPipeline : public QObject {
     QCOMPARE(dry.back(), 1.0);
   }
 
+  void aReplanFromTheGuiWaitsForTheOperator() {
+    // Dispatched stage by stage (the GUI's way): the replanned program is dry-run, but
+    // nothing moves on it until the operator approves it.
+    Pipeline p(test::pipeline_input("stack", test::kStackRedGreenBlue, test::simulated_llm(false)));
+    p.set_disturbance([](int step, world::World& w) {
+      if (step != 2) return false;
+      w.block("blue")->on = world::Support::table("t3");
+      return true;
+    });
+    QVERIFY(p.perceive() && p.describe() && p.formulate() && p.check() && p.plan() && p.translate() && p.check_code() &&
+            p.dry_run() && p.approve("operator"));
+    QVERIFY(!p.dispatch());
+    const session::Session& s = p.session();
+    const auto approval = std::find_if(s.attempts.rbegin(), s.attempts.rend(),
+                                       [](const session::Attempt& a) { return a.stage == "approve"; });
+    QCOMPARE(approval->failure, std::string(pipeline::kNotApproved));
+    const auto dispatch = std::find_if(s.attempts.begin(), s.attempts.end(),
+                                       [](const session::Attempt& a) { return a.stage == "dispatch"; });
+    QCOMPARE(dispatch->failure, std::string(pipeline::kNotApproved));
+    QCOMPARE(s.approvals.size(), std::size_t{1});  // only the operator's first one
+    // The new plan is there, dry-run, waiting; the cell stands where the disturbance left it.
+    QVERIFY(p.dry_run_trace().has_value());
+    QVERIFY(!p.dispatch_approved());
+    QVERIFY(p.world().block("blue")->on == world::Support::table("t3"));
+    QVERIFY(p.approve("operator") && p.dispatch());
+    QVERIFY(p.session().goal_reached);
+  }
+
   void undisturbedCellIsNeverReplanned() {
     Pipeline p(test::pipeline_input("rearrange", test::kAlphabetical, test::simulated_llm(false)));
     QCOMPARE(p.run(Execute::Simulated), std::string("success"));
