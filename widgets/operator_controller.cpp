@@ -211,8 +211,14 @@ void OperatorController::showFrame() {
   const pipeline::Pipeline& p = controller_.pipeline();
   CameraDock* dock = window_.cameraDock();
   const std::string& png = p.session().frame_png;
-  QImage frame;
-  if (!png.empty()) frame.loadFromData(reinterpret_cast<const uchar*>(png.data()), static_cast<int>(png.size()), "PNG");
+  // Decoded once per new frame, not on every refresh (a 1280×720 PNG costs the UI thread ms).
+  if (png != shownFramePng_) {
+    shownFramePng_ = png;
+    shownFrame_ = QImage();
+    if (!png.empty())
+      shownFrame_.loadFromData(reinterpret_cast<const uchar*>(png.data()), static_cast<int>(png.size()), "PNG");
+  }
+  const QImage& frame = shownFrame_;
   QList<CameraFrameView::Box> boxes;
   if (const auto& seen = p.perception())
     for (const perception::Detection& d : seen->detections)

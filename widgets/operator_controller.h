@@ -1,7 +1,9 @@
 #pragma once
 
+#include <QImage>
 #include <QObject>
 #include <QString>
+#include <string>
 
 #include "pipeline/stage.h"
 #include "session/session.h"
@@ -53,6 +55,8 @@ class OperatorController : public QObject {
   QString shownDescription_;
   QString shownProblem_;
   QString shownProgram_;
+  std::string shownFramePng_;  // the frame last decoded, and its image
+  QImage shownFrame_;
 };
 
 }  // namespace nesy::widgets
