@@ -1,7 +1,6 @@
 #include "widgets/pipeline_controller.h"
 
 #include <QMetaObject>
-#include <QPointer>
 #include <exception>
 #include <mutex>
 #include <utility>

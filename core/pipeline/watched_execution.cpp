@@ -55,7 +55,6 @@ void WatchedExecution::after_step() {
     }
   }
   if (!look_) return;
-  ++looks_;
   ScenePerception seen = perceive_world(executor_.world(), camera_, static_cast<std::uint64_t>(100 + steps_));
   if (steps_ > static_cast<int>(predicted_.size())) {
     // More picks and places than the plan has steps: the effect check should have said so.

@@ -51,7 +51,6 @@ class WatchedExecution final : public script::RobotBackend {
 
   [[nodiscard]] int steps_done() const { return steps_; }
   [[nodiscard]] const std::optional<Deviation>& deviation() const { return deviation_; }
-  [[nodiscard]] int looks() const { return looks_; }
 
  private:
   void check_cancel() const;
@@ -65,7 +64,6 @@ class WatchedExecution final : public script::RobotBackend {
   Disturbance disturbance_;
   Log log_;
   int steps_ = 0;
-  int looks_ = 0;
   std::optional<Deviation> deviation_;
 };
 
