@@ -19,6 +19,11 @@ find_package(PNG 1.6.29 REQUIRED)            # PNG::PNG: platform/png_encoder (w
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(httplib REQUIRED IMPORTED_TARGET cpp-httplib)  # PkgConfig::httplib
 
+# dtl (header-only): the line diffs between attempts' artifacts in the operator window.
+find_path(DTL_INCLUDE_DIR dtl/dtl.hpp REQUIRED)
+add_library(nesy_dtl INTERFACE)
+target_include_directories(nesy_dtl SYSTEM INTERFACE ${DTL_INCLUDE_DIR})
+
 # The slim Debian OpenCV subset (core, imgproc, imgcodecs, videoio) ships no CMake config.
 # videoio is for perception's VideoSource; it comes without highgui (never link highgui).
 find_package(OpenCV 4 QUIET COMPONENTS core imgproc imgcodecs videoio)

@@ -15,7 +15,7 @@ packages=(
   libcurl4-openssl-dev libssl-dev
   nlohmann-json3-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev libpng-dev
-  libcli11-dev libfmt-dev libcpp-httplib-dev libabsl-dev
+  libcli11-dev libfmt-dev libcpp-httplib-dev libabsl-dev libdtl-dev
   # headless GUI runs and screenshots
   xvfb xauth
   # Korean UI text (the operator window ships a Korean translation)
