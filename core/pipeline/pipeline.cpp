@@ -707,6 +707,41 @@ void Pipeline::set_program(std::string program) {
   invalidate_after(Stage::Translate);
 }
 
+bool Pipeline::set_detections(std::vector<perception::Detection> detections) {
+  if (!perception_) return false;
+  perception_->detections = std::move(detections);
+  perception_->atoms = perception::perceive_atoms(perception_->detections, world_.cell, &world_);
+  record_edit(Stage::Perceive, perception_->summary());
+  invalidate_after(Stage::Perceive);
+  return true;
+}
+
+std::string Pipeline::pending_feedback(Stage loop) const {
+  const Loop& l = loop == Stage::Translate ? program_loop_ : problem_loop_;
+  return l.round < 0 ? std::string() : l.feedback;
+}
+
+void Pipeline::set_pending_feedback(Stage loop, std::string feedback) {
+  (loop == Stage::Translate ? program_loop_ : problem_loop_).feedback = std::move(feedback);
+}
+
+bool Pipeline::revert_to(int number) {
+  if (number < 1 || number > static_cast<int>(session_.attempts.size())) return false;
+  const session::Attempt& a = session_.attempts[static_cast<std::size_t>(number - 1)];
+  if (a.artifact.empty()) return false;
+  std::string artifact = a.artifact;  // copied: the edit appends an attempt
+  if (a.stage == "describe") {
+    set_description(std::move(artifact));
+  } else if (a.stage == "formulate") {
+    set_problem(std::move(artifact));
+  } else if (a.stage == "translate") {
+    set_program(std::move(artifact));
+  } else {
+    return false;
+  }
+  return true;
+}
+
 std::string Pipeline::approval_hash() const {
   std::string text = session_.problem + "\n--\n" + session_.plan + "\n--\n" + session_.program + "\n--\n";
   if (trace_)

@@ -113,6 +113,24 @@ class Pipeline {
   void set_problem(std::string pddl);
   void set_program(std::string program);
 
+  // Operator edits of perception (the camera dock's rename and delete of a box): the
+  // detections are replaced, the atoms derived from them again, and the change recorded as
+  // a perceive attempt edited by the operator; the problem must be checked again. False
+  // when nothing has been perceived yet.
+  bool set_detections(std::vector<perception::Detection> detections);
+  // The feedback the next fix request of a loop (Stage::Formulate or Stage::Translate) will
+  // send; the operator may rewrite it before Replan. "" when that loop has nothing pending.
+  [[nodiscard]] std::string pending_feedback(Stage loop) const;
+  void set_pending_feedback(Stage loop, std::string feedback);
+  // The artifact of attempt `number` (a description, problem or program) becomes the
+  // current one, as an operator edit. False when that attempt left none of those.
+  bool revert_to(int number);
+  // Reopening a saved session: it replaces this one, and what the stages had derived from
+  // its artifacts is derived again without recording attempts (perception, the checked
+  // problem, the plan, the program's static check) along with the loops' conversations.
+  // Dry-run trajectories are not saved, so a reopened session's approvals are history:
+  // dispatching needs a new dry-run and approval. Throws what the stages throw.
+  void resume(session::Session saved);
   // Tests: change the cell between primitives while executing.
   void set_disturbance(WatchedExecution::Disturbance disturbance) { disturbance_ = std::move(disturbance); }
 
@@ -160,6 +178,8 @@ class Pipeline {
   bool execute();
   bool replan_from(const Deviation& deviation, exec::SimulatedExecutor& executor);
   void invalidate_after(Stage stage);
+  void rebuild_loops();
+  void derive_after_load();
   void record_edit(Stage stage, const std::string& text);
   std::string approval_hash() const;
   std::string end(const std::string& outcome, const std::string& failure);

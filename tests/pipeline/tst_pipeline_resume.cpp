@@ -1,0 +1,160 @@
+// Pipeline::resume (a saved session reopened) and the operator's edits the window makes:
+// revert to an attempt, rewrite the pending feedback, rename or delete a detection.
+#include <QtTest>
+#include <algorithm>
+#include <memory>
+#include <string>
+
+#include "session/session_file.h"
+#include "support/pipeline_test_helpers.h"
+
+using namespace nesy;
+using pipeline::Stage;
+
+namespace {
+
+std::shared_ptr<llm::Backend> llm_with(llm::FaultKind kind, double repair) {
+  llm::SimulatedConfig c;
+  c.seed = 3;
+  c.rates = llm::FaultRates();
+  c.rates.set(kind, 1.0);
+  c.repair_probability = repair;
+  return std::make_shared<llm::SimulatedBackend>(c);
+}
+
+// Through the file, as the GUI does it: what a reopened window gets.
+session::Session saved_and_loaded(const session::Session& s) {
+  const session::SessionLoad load = session::parse_session(session::write_session(s), "test.nesy");
+  if (!load.ok()) throw std::runtime_error(load.error);
+  return *load.session;
+}
+
+std::unique_ptr<pipeline::Pipeline> reopened(const pipeline::Pipeline& p, std::shared_ptr<llm::Backend> llm) {
+  auto q = std::make_unique<pipeline::Pipeline>(
+      test::pipeline_input("stack", "unused: the session's goal wins", std::move(llm)));
+  q->resume(saved_and_loaded(p.session()));
+  return q;
+}
+
+}  // namespace
+
+class TestPipelineResume : public QObject {
+  Q_OBJECT
+
+ private slots:
+  // Saved after a dry-run: the checked problem, the plan and the checked program come
+  // back; the approval does not (its trajectories are not in the file); a new dry-run,
+  // approval and dispatch finish the job.
+  void resumesAfterDryRunAndDispatches() {
+    pipeline::Pipeline p(test::pipeline_input("stack", test::kStackRedGreenBlue, test::simulated_llm(false)));
+    QVERIFY(p.perceive() && p.describe() && p.formulate() && p.check() && p.plan() && p.translate() && p.check_code() &&
+            p.dry_run() && p.approve("operator"));
+    QVERIFY(p.dispatch_approved());
+    auto q = reopened(p, test::simulated_llm(false));
+    QCOMPARE(q->session().attempts, p.session().attempts);
+    QCOMPARE(q->session().problem, p.session().problem);
+    QCOMPARE(q->session().plan, p.session().plan);
+    QCOMPARE(q->session().program, p.session().program);
+    QCOMPARE(q->session().frame_png, p.session().frame_png);
+    QCOMPARE(q->session().goal, std::string(test::kStackRedGreenBlue));
+    QVERIFY(q->problem_checked());
+    QVERIFY(q->current_plan().has_value());
+    QCOMPARE(q->current_plan()->steps.size(), p.current_plan()->steps.size());
+    QVERIFY(q->schedule().has_value());
+    QVERIFY(q->perception().has_value());
+    QCOMPARE(q->perception()->detections.size(), p.perception()->detections.size());
+    QVERIFY(q->program_checked());
+    QVERIFY(!q->dispatch_approved());
+    QVERIFY(!q->dry_run_trace().has_value());
+    const std::size_t before = q->session().attempts.size();
+    QVERIFY(q->dry_run() && q->approve("operator") && q->dispatch());
+    QCOMPARE(q->session().attempts.size(), before + 3);
+    // New attempts continue the numbering and the clock.
+    const session::Attempt& first_new = q->session().attempts[before];
+    QCOMPARE(first_new.number, static_cast<int>(before) + 1);
+    QVERIFY(first_new.started_at >= q->session().attempts[before - 1].started_at);
+    QVERIFY(q->session().goal_reached);
+  }
+
+  // Saved right after a failed check: Replan is offered, with the same feedback the
+  // pipeline would have sent, in the same conversation (the fix prompt quotes it).
+  void resumesAFailedCheckWithItsFeedback() {
+    pipeline::Pipeline p(
+        test::pipeline_input("stack", test::kStackRedGreenBlue, llm_with(llm::FaultKind::UnbalancedParens, 1.0)));
+    QVERIFY(p.perceive() && p.describe() && p.formulate());
+    QVERIFY(!p.check());
+    QCOMPARE(p.session().attempts.back().failure, std::string("problem.syntax"));
+    const std::string feedback = p.pending_feedback(Stage::Formulate);
+    QVERIFY(!feedback.empty());
+    auto q = reopened(p, llm_with(llm::FaultKind::UnbalancedParens, 1.0));
+    QCOMPARE(q->replan_stage(), std::optional<Stage>(Stage::Formulate));
+    QCOMPARE(q->pending_feedback(Stage::Formulate), feedback);
+    QVERIFY(!q->problem_checked());
+    QVERIFY(q->formulate());
+    const session::Attempt& fix = q->session().attempts.back();
+    QCOMPARE(fix.round, 1);
+    QCOMPARE(fix.feedback, feedback);
+    QVERIFY(q->check() && q->plan());
+  }
+
+  // The operator rewrites the feedback before Replan: that text is what the model is sent.
+  void pendingFeedbackIsEditable() {
+    pipeline::Pipeline p(
+        test::pipeline_input("stack", test::kStackRedGreenBlue, llm_with(llm::FaultKind::UnbalancedParens, 1.0)));
+    QVERIFY(p.perceive() && p.describe() && p.formulate());
+    QVERIFY(!p.check());
+    p.set_pending_feedback(Stage::Formulate, "Line 7 lacks a closing parenthesis; count them again.");
+    QVERIFY(p.formulate());
+    QCOMPARE(p.session().attempts.back().feedback,
+             std::string("Line 7 lacks a closing parenthesis; count them again."));
+    QVERIFY(p.session().attempts.back().prompt.find("count them again") != std::string::npos);
+    QVERIFY(p.pending_feedback(Stage::Translate).empty());  // that loop has not started
+  }
+
+  // Revert: an earlier problem comes back as an operator edit; what followed is invalidated.
+  void revertRestoresAnEarlierArtifact() {
+    pipeline::Pipeline p(
+        test::pipeline_input("stack", test::kStackRedGreenBlue, llm_with(llm::FaultKind::UnbalancedParens, 1.0)));
+    QVERIFY(p.perceive() && p.describe() && p.formulate());
+    const int broken = p.session().attempts.back().number;
+    const std::string broken_text = p.session().problem;
+    QVERIFY(!p.check());
+    QVERIFY(p.formulate() && p.check());
+    QVERIFY(p.problem_checked());
+    QVERIFY(p.revert_to(broken));
+    QCOMPARE(p.session().problem, broken_text);
+    QVERIFY(p.session().attempts.back().edited_by_operator);
+    QCOMPARE(p.session().attempts.back().stage, std::string("formulate"));
+    QVERIFY(!p.problem_checked());
+    // Attempts without one of the three artifacts cannot be reverted to.
+    const auto check = std::find_if(p.session().attempts.begin(), p.session().attempts.end(),
+                                    [](const session::Attempt& a) { return a.stage == "check"; });
+    QVERIFY(!p.revert_to(check->number));
+    QVERIFY(!p.revert_to(0));
+    QVERIFY(!p.revert_to(1000));
+  }
+
+  // Deleting the detection of a block: its atoms go, the edit is an attempt, the problem
+  // must be checked again — and now disagrees with what the camera is said to see.
+  void detectionEditsRederiveAtoms() {
+    pipeline::Pipeline p(test::pipeline_input("stack", test::kStackRedGreenBlue, test::simulated_llm(false)));
+    QVERIFY(!p.set_detections({}));  // nothing perceived yet
+    QVERIFY(p.perceive() && p.describe() && p.formulate() && p.check());
+    std::vector<perception::Detection> detections = p.perception()->detections;
+    const auto red = std::find_if(detections.begin(), detections.end(),
+                                  [](const perception::Detection& d) { return d.colour == "red"; });
+    QVERIFY(red != detections.end());
+    detections.erase(red);
+    const std::size_t atoms = p.perception()->atoms.atoms.size();
+    QVERIFY(p.set_detections(detections));
+    QVERIFY(p.perception()->atoms.atoms.size() < atoms);
+    QVERIFY(p.session().attempts.back().edited_by_operator);
+    QCOMPARE(p.session().attempts.back().stage, std::string("perceive"));
+    QVERIFY(!p.problem_checked());
+    QVERIFY(!p.check());
+    QCOMPARE(p.session().attempts.back().failure, std::string("problem.semantic.perception-mismatch"));
+  }
+};
+
+QTEST_GUILESS_MAIN(TestPipelineResume)
+#include "tst_pipeline_resume.moc"
