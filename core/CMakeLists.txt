@@ -67,6 +67,7 @@ add_library(nesyplan_core STATIC
   pipeline/bench_chart.cpp
   pipeline/bench_report.cpp
   pipeline/pipeline.cpp
+  pipeline/pipeline_parts.cpp
   pipeline/pipeline_resume.cpp
   pipeline/problem_check.cpp
   pipeline/replan_benchmark.cpp

@@ -84,6 +84,7 @@ add_dependencies(tst_run_cli nesyplan)
 # Dozens of whole runs of the binary: minutes under AddressSanitizer, past Qt Test's 5-minute default.
 set_tests_properties(tst_run_cli PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QTEST_FUNCTION_TIMEOUT=1200000")
 nesy_add_qtest(tst_pipeline_policy LABELS integration SOURCES pipeline/tst_pipeline_policy.cpp)
+nesy_add_qtest(tst_pipeline_parts LABELS unit SOURCES pipeline/tst_pipeline_parts.cpp)
 nesy_add_qtest(tst_pipeline_resume LABELS integration SOURCES pipeline/tst_pipeline_resume.cpp)
 
 if(NESY_BUILD_GUI)

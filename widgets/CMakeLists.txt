@@ -4,10 +4,16 @@
 add_library(nesyplan_widgets STATIC
   action_bar.cpp action_bar.h
   action_registry.cpp action_registry.h
+  live_camera_feed.cpp live_camera_feed.h
   main_window.cpp main_window.h
   operator_controller.cpp operator_controller.h
+  operator_edits.cpp operator_edits.h
+  operator_settings.cpp operator_settings.h
   operator_status_bar.cpp operator_status_bar.h
+  pddl_live_checker.cpp pddl_live_checker.h
   pipeline_controller.cpp pipeline_controller.h
+  session_document.cpp session_document.h
+  settings_dialog.cpp settings_dialog.h
   translation.cpp translation.h
   docks/attempts_dock.cpp docks/attempts_dock.h
   docks/camera_dock.cpp docks/camera_dock.h
@@ -18,16 +24,32 @@ add_library(nesyplan_widgets STATIC
   docks/problem_pddl_dock.cpp docks/problem_pddl_dock.h
   docks/program_dock.cpp docks/program_dock.h
   docks/scene_description_dock.cpp docks/scene_description_dock.h
+  models/attempts_model.cpp models/attempts_model.h
+  views/attempt_detail_view.cpp views/attempt_detail_view.h
   views/camera_frame_view.cpp views/camera_frame_view.h
   views/code_font.cpp views/code_font.h
+  views/perceived_atoms_view.cpp views/perceived_atoms_view.h
   views/placeholder_view.cpp views/placeholder_view.h
   views/plan_timeline_view.cpp views/plan_timeline_view.h
   views/scene_view_placeholder.cpp views/scene_view_placeholder.h
+  views/playback_bar.cpp views/playback_bar.h
+  views/scene_camera.cpp views/scene_camera.h
+  views/scene_geometry.cpp views/scene_geometry.h
+  views/scene_view_3d.cpp views/scene_view_3d.h
+  views/triangle_renderer.cpp views/triangle_renderer.h
+  views/text_diff_view.cpp views/text_diff_view.h
+  views/code_editor.cpp views/code_editor.h
+  views/pddl_highlighter.cpp views/pddl_highlighter.h
+  views/program_highlighter.cpp views/program_highlighter.h
 )
 set_target_properties(nesyplan_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(nesyplan_widgets PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(nesyplan_widgets PUBLIC nesyplan_core Qt6::Widgets)
 nesy_set_warnings(nesyplan_widgets)
+# The line diffs of views/text_diff_view (header-only dtl).
+target_link_libraries(nesyplan_widgets PRIVATE nesy_dtl)
+# The live PDDL check of widgets/pddl_live_checker runs on the thread pool.
+target_link_libraries(nesyplan_widgets PRIVATE Qt6::Concurrent)
 
 # English source strings, Korean translation. The .qm is compiled into the library's
 # resources under :/i18n, so the app and the GUI tests load the same translation.

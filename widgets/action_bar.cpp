@@ -32,6 +32,7 @@ ActionBar::ActionBar(const ActionRegistry& registry, QWidget* parent) : QToolBar
   }
   addSeparator();
   addAction(registry.action(ActionId::Replan));
+  addAction(registry.action(ActionId::Edit));
 
   auto* spacer = new QWidget(this);
   spacer->setObjectName(QStringLiteral("actionBarSpacer"));

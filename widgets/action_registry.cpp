@@ -51,21 +51,38 @@ ActionRegistry::ActionRegistry(QObject* parent) : QObject(parent) {
   stage(ActionId::Replan, "replanAction", tr("Replan"),
         tr("Replan: send the last failure back to the LLM and repeat the failed stage."));
 
+  stage(ActionId::Edit, "editAction", tr("Edit"),
+        tr("Apply your edits of the scene description, the problem or the program as the current artifacts, "
+           "without running anything (Ctrl+E)."))
+      ->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+
   QAction* stop = create(ActionId::Stop, "stopAction", tr("STOP"), tr("Stop both arms now (Esc). Always available."));
   stop->setIcon(stopIcon());
   stop->setShortcut(QKeySequence(Qt::Key_Escape));
   stop->setShortcutContext(Qt::ApplicationShortcut);
   stop->setPriority(QAction::HighPriority);
 
-  const QString noSessions = tr("Not available yet: arrives with the session file format.");
-  create(ActionId::Open, "openAction", tr("&Open Session…"), noSessions)->setShortcut(QKeySequence::Open);
-  create(ActionId::Save, "saveAction", tr("&Save Session"), noSessions)->setShortcut(QKeySequence::Save);
-  create(ActionId::SaveAs, "saveAsAction", tr("Save Session &As…"), noSessions)->setShortcut(QKeySequence::SaveAs);
-  for (const ActionId id : {ActionId::Open, ActionId::Save, ActionId::SaveAs}) action(id)->setEnabled(false);
+  create(ActionId::New, "newAction", tr("&New Session"), tr("Start a new session on the same scene"))
+      ->setShortcut(QKeySequence::New);
+  create(ActionId::Open, "openAction", tr("&Open Session…"), tr("Open a saved session file (.nesy)"))
+      ->setShortcut(QKeySequence::Open);
+  create(ActionId::Save, "saveAction", tr("&Save Session"), tr("Save the session: every artifact and attempt"))
+      ->setShortcut(QKeySequence::Save);
+  create(ActionId::SaveAs, "saveAsAction", tr("Save Session &As…"), tr("Save the session under a new name"))
+      ->setShortcut(QKeySequence::SaveAs);
+  for (const ActionId id : {ActionId::New, ActionId::Open, ActionId::Save, ActionId::SaveAs})
+    action(id)->setEnabled(false);  // until a session is loaded into the window
 
   QAction* quit = create(ActionId::Quit, "quitAction", tr("&Quit"), tr("Quit NeSyPlan"));
   quit->setShortcut(QKeySequence::Quit);
   quit->setMenuRole(QAction::QuitRole);
+
+  create(ActionId::Undo, "undoAction", tr("&Undo"), tr("Undo your last edit"))->setShortcut(QKeySequence::Undo);
+  create(ActionId::Redo, "redoAction", tr("&Redo"), tr("Redo the edit you undid"))->setShortcut(QKeySequence::Redo);
+  for (const ActionId id : {ActionId::Undo, ActionId::Redo}) action(id)->setEnabled(false);
+  create(ActionId::Settings, "settingsAction", tr("&Settings…"),
+         tr("LLM backend, planner, replanning, detector, executor and the arm controllers"))
+      ->setMenuRole(QAction::PreferencesRole);
 
   create(ActionId::ResetLayout, "resetLayoutAction", tr("&Reset Layout"), tr("Put every dock back where it starts"));
 }

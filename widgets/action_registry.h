@@ -19,11 +19,16 @@ enum class ActionId {
   Approve,
   Dispatch,
   Replan,
+  Edit,
   Stop,
+  New,
   Open,
   Save,
   SaveAs,
   Quit,
+  Undo,
+  Redo,
+  Settings,
   ResetLayout,
 };
 

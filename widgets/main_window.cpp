@@ -1,6 +1,7 @@
 #include "widgets/main_window.h"
 
 #include <QAction>
+#include <QCloseEvent>
 #include <QDockWidget>
 #include <QFileInfo>
 #include <QMenu>
@@ -77,6 +78,15 @@ QList<QDockWidget*> MainWindow::docks() const {
   return {camera_, sceneDescription_, goal_, problemPddl_, domain_, diagnostics_, program_, planTimeline_, attempts_};
 }
 
+void MainWindow::closeEvent(QCloseEvent* event) {
+  // Unsaved work is the guard's to ask about (the session document); a refusal keeps the window.
+  if (closeGuard_ && !closeGuard_()) {
+    event->ignore();
+    return;
+  }
+  QMainWindow::closeEvent(event);
+}
+
 void MainWindow::setSessionPath(const QString& path) {
   sessionPath_ = path;
   updateTitle();
@@ -91,12 +101,25 @@ void MainWindow::updateTitle() {
 void MainWindow::createMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   file->setObjectName(QStringLiteral("fileMenu"));
+  file->addAction(registry_->action(ActionId::New));
   file->addAction(registry_->action(ActionId::Open));
+  recentMenu_ = file->addMenu(tr("Open &Recent"));
+  recentMenu_->setObjectName(QStringLiteral("recentMenu"));
+  recentMenu_->setEnabled(false);
   file->addSeparator();
   file->addAction(registry_->action(ActionId::Save));
   file->addAction(registry_->action(ActionId::SaveAs));
   file->addSeparator();
   file->addAction(registry_->action(ActionId::Quit));
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  edit->setObjectName(QStringLiteral("editMenu"));
+  edit->addAction(registry_->action(ActionId::Undo));
+  edit->addAction(registry_->action(ActionId::Redo));
+  edit->addSeparator();
+  edit->addAction(registry_->action(ActionId::Edit));
+  edit->addSeparator();
+  edit->addAction(registry_->action(ActionId::Settings));
 
   QMenu* run = menuBar()->addMenu(tr("&Run"));
   run->setObjectName(QStringLiteral("runMenu"));

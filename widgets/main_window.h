@@ -3,6 +3,7 @@
 #include <QList>
 #include <QMainWindow>
 #include <QString>
+#include <functional>
 
 class QDockWidget;
 class QSettings;
@@ -70,6 +71,13 @@ class MainWindow : public QMainWindow {
   void resetLayout();
 
   QMenu* createPopupMenu() override;
+  // File › Open Recent; the session document fills it.
+  [[nodiscard]] QMenu* recentMenu() const { return recentMenu_; }
+  // Asked before the window closes; false keeps it open (unsaved work the operator kept).
+  void setCloseGuard(std::function<bool()> guard) { closeGuard_ = std::move(guard); }
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
 
  private:
   void createMenus();
@@ -88,6 +96,8 @@ class MainWindow : public QMainWindow {
   ProgramDock* program_ = nullptr;
   PlanTimelineDock* planTimeline_ = nullptr;
   AttemptsDock* attempts_ = nullptr;
+  QMenu* recentMenu_ = nullptr;
+  std::function<bool()> closeGuard_;
   QString sessionPath_;
   QString scenePath_;
 };

@@ -4,9 +4,12 @@
 #include <QImage>
 #include <QLineEdit>
 #include <QLocale>
+#include <QMessageBox>
 #include <QPlainTextEdit>
+#include <QPushButton>
 #include <QTreeWidget>
 #include <QTreeWidgetItem>
+#include <algorithm>
 #include <array>
 #include <utility>
 
@@ -21,9 +24,11 @@
 #include "widgets/docks/program_dock.h"
 #include "widgets/docks/scene_description_dock.h"
 #include "widgets/main_window.h"
+#include "widgets/operator_edits.h"
 #include "widgets/operator_status_bar.h"
 #include "widgets/pipeline_controller.h"
 #include "widgets/views/camera_frame_view.h"
+#include "widgets/views/code_editor.h"
 #include "widgets/views/plan_timeline_view.h"
 
 namespace nesy::widgets {
@@ -84,8 +89,21 @@ OperatorController::OperatorController(MainWindow& window, PipelineController& c
     controller_.setGoal(goal);
     updateActions();
   });
+  connect(window_.goalDock(), &GoalDock::goalSubmitted, this, &OperatorController::commitGoal);
+  connect(registry.action(ActionId::Edit), &QAction::triggered, this, [this] {
+    if (!applyEdits()) window_.operatorStatusBar()->showMessage(tr("No edits to apply."));
+  });
+  registry.action(ActionId::Edit)->setToolTip(registry.action(ActionId::Edit)->statusTip());
+  connect(registry.action(ActionId::Undo), &QAction::triggered, this, [this] {
+    if (!controller_.isBusy()) undo_.undo();
+  });
+  connect(registry.action(ActionId::Redo), &QAction::triggered, this, [this] {
+    if (!controller_.isBusy()) undo_.redo();
+  });
+  connect(&undo_, &QUndoStack::indexChanged, this, &OperatorController::updateActions);
   for (QPlainTextEdit* editor :
-       {window_.sceneDescriptionDock()->editor(), window_.problemPddlDock()->editor(), window_.programDock()->editor()})
+       std::initializer_list<QPlainTextEdit*>{window_.sceneDescriptionDock()->editor(),
+                                              window_.problemPddlDock()->editor(), window_.programDock()->editor()})
     connect(editor, &QPlainTextEdit::textChanged, this, &OperatorController::updateActions);
 
   connect(&controller_, &PipelineController::stageStarted, this, [this](Stage stage, int round) {
@@ -101,15 +119,78 @@ OperatorController::OperatorController(MainWindow& window, PipelineController& c
   connect(&controller_, &PipelineController::stageFinished, this, [this](Stage, const session::Attempt& attempt) {
     if (isCheck(attempt.stage)) showDiagnostics(attempt);
   });
+  connect(window_.diagnosticsDock(), &DiagnosticsDock::diagnosticActivated, this, [this](int line, int column) {
+    QDockWidget* dock = diagnosticsInProblem_ ? static_cast<QDockWidget*>(window_.problemPddlDock())
+                                              : static_cast<QDockWidget*>(window_.programDock());
+    dock->show();
+    dock->raise();
+    (diagnosticsInProblem_ ? window_.problemPddlDock()->codeEditor() : window_.programDock()->codeEditor())
+        ->goTo(line, std::max(1, column));
+  });
   connect(&controller_, &PipelineController::busyChanged, this, &OperatorController::updateActions);
   connect(&controller_, &PipelineController::stageDone, this, &OperatorController::onStageDone);
   connect(&controller_, &PipelineController::failed, this, [this](const QString& message) {
     window_.operatorStatusBar()->showMessage(tr("Internal error: %1").arg(message));
   });
 
+  // A resumed session brings its goal; else the dock's text is the goal.
+  if (!controller_.goal().isEmpty()) window_.goalDock()->lineEdit()->setText(controller_.goal());
   controller_.setGoal(window_.goalDock()->lineEdit()->text());
+  committedGoal_ = controller_.goal();
   refreshFromSession();
   updateActions();
+}
+
+QString OperatorController::dispatchTarget() const {
+  // Until the UR driver (issue 10) the only executor is the simulated cell.
+  return tr("the simulated cell (simulator: no real arm moves)");
+}
+
+bool OperatorController::confirmDispatch() {
+  const QString target = dispatchTarget();
+  if (confirm_) return confirm_(target);
+  QMessageBox box(QMessageBox::Warning, tr("Dispatch"), tr("Dispatch the approved program to %1?").arg(target),
+                  QMessageBox::NoButton, &window_);
+  box.setObjectName(QStringLiteral("dispatchConfirmation"));
+  box.setInformativeText(tr("STOP (Esc) halts both arms at any time."));
+  QPushButton* go = box.addButton(tr("Dispatch"), QMessageBox::AcceptRole);
+  box.addButton(QMessageBox::Cancel);
+  box.setDefaultButton(QMessageBox::Cancel);  // Return alone does not move arms
+  box.exec();
+  return box.clickedButton() == go;
+}
+
+void OperatorController::pushEdit(int artifact, const QString& before, const QString& after) {
+  undo_.push(new ArtifactEditCommand(controller_, static_cast<EditedArtifact>(artifact), before, after,
+                                     [this] { refreshFromSession(); }));
+}
+
+void OperatorController::commitGoal() {
+  const QString goal = window_.goalDock()->lineEdit()->text().trimmed();
+  if (goal == committedGoal_ || goal.isEmpty()) return;
+  undo_.push(new GoalEditCommand(committedGoal_, goal, [this](const QString& value) {
+    committedGoal_ = value;
+    if (window_.goalDock()->lineEdit()->text().trimmed() != value) window_.goalDock()->lineEdit()->setText(value);
+    controller_.setGoal(value);
+    updateActions();
+  }));
+}
+
+bool OperatorController::applyEdits() {
+  if (controller_.isBusy()) return false;
+  bool applied = false;
+  // Copied first: each apply refreshes the editors from the session.
+  const QString description = window_.sceneDescriptionDock()->editor()->toPlainText();
+  const QString problem = window_.problemPddlDock()->editor()->toPlainText();
+  const QString program = window_.programDock()->editor()->toPlainText();
+  const bool d = descriptionEdited(), p = problemEdited(), g = programEdited();
+  const QString shownDescription = shownDescription_, shownProblem = shownProblem_, shownProgram = shownProgram_;
+  if (d) pushEdit(static_cast<int>(EditedArtifact::Description), shownDescription, description);
+  if (p) pushEdit(static_cast<int>(EditedArtifact::Problem), shownProblem, problem);
+  if (g) pushEdit(static_cast<int>(EditedArtifact::Program), shownProgram, program);
+  applied = d || p || g;
+  commitGoal();
+  return applied;
 }
 
 bool OperatorController::descriptionEdited() const {
@@ -142,18 +223,37 @@ void OperatorController::updateActions() {
     registry.action(id)->setEnabled(enabled);
   }
   registry.action(ActionId::Replan)->setEnabled(controller_.replanStage().has_value());
+  registry.action(ActionId::Edit)->setEnabled(!busy && (descriptionEdited() || problemEdited() || programEdited()));
+  registry.action(ActionId::Undo)->setEnabled(!busy && undo_.canUndo());
+  registry.action(ActionId::Redo)->setEnabled(!busy && undo_.canRedo());
+  const QString undoText = undo_.undoText(), redoText = undo_.redoText();
+  registry.action(ActionId::Undo)->setText(undoText.isEmpty() ? tr("&Undo") : tr("&Undo %1").arg(undoText));
+  registry.action(ActionId::Redo)->setText(redoText.isEmpty() ? tr("&Redo") : tr("&Redo %1").arg(redoText));
   registry.action(ActionId::Stop)->setEnabled(true);  // always: it is the operator's way out
 }
 
 void OperatorController::runAction(Stage stage) {
+  if (controller_.isBusy()) return;
+  commitGoal();
   controller_.setGoal(window_.goalDock()->lineEdit()->text());
+  if (stage == Stage::Dispatch && !confirmDispatch()) {
+    window_.operatorStatusBar()->showMessage(tr("Dispatch cancelled: nothing was sent."));
+    return;
+  }
+  // An edited input is applied first (an undoable edit), then the stage runs on it.
   bool started = false;
   if (stage == Stage::Formulate && descriptionEdited()) {
-    started = controller_.formulateFromDescription(window_.sceneDescriptionDock()->editor()->toPlainText());
+    const QString text = window_.sceneDescriptionDock()->editor()->toPlainText();
+    pushEdit(static_cast<int>(EditedArtifact::Description), shownDescription_, text);
+    started = controller_.runStage(Stage::Formulate);
   } else if (stage == Stage::Plan && problemEdited()) {
-    started = controller_.planEditedProblem(window_.problemPddlDock()->editor()->toPlainText());
+    const QString text = window_.problemPddlDock()->editor()->toPlainText();
+    pushEdit(static_cast<int>(EditedArtifact::Problem), shownProblem_, text);
+    started = controller_.checkAndPlan();
   } else if (stage == Stage::DryRun && programEdited()) {
-    started = controller_.dryRunEditedProgram(window_.programDock()->editor()->toPlainText());
+    const QString text = window_.programDock()->editor()->toPlainText();
+    pushEdit(static_cast<int>(EditedArtifact::Program), shownProgram_, text);
+    started = controller_.checkAndDryRun();
   } else {
     started = controller_.runStage(stage);
   }
@@ -190,12 +290,16 @@ void OperatorController::refreshFromSession() {
   setEditorText(window_.programDock()->editor(), shownProgram_, s.program);
   showPlan();
   showFrame();
+  QStringList examples;
+  for (const world::Task& task : s.scene.tasks)
+    if (!task.phrasings.empty()) examples << QString::fromStdString(task.phrasings.front());
+  window_.goalDock()->setExamples(examples);
 
   QTreeWidget* list = window_.attemptsDock()->list();
   list->clear();
   for (const session::Attempt& a : s.attempts) appendAttempt(a);
 
-  window_.diagnosticsDock()->list()->clear();
+  window_.diagnosticsDock()->setDiagnostics({});
   for (auto it = s.attempts.rbegin(); it != s.attempts.rend(); ++it) {
     if (isCheck(it->stage)) {
       showDiagnostics(*it);
@@ -252,18 +356,34 @@ void OperatorController::showPlan() {
 }
 
 void OperatorController::showDiagnostics(const session::Attempt& attempt) {
-  QTreeWidget* list = window_.diagnosticsDock()->list();
-  list->clear();
-  for (const session::Diagnostic& d : attempt.diagnostics) {
-    auto* item = new QTreeWidgetItem(list);
-    item->setText(DiagnosticsDock::SeverityColumn, QString::fromStdString(d.severity));
-    item->setText(DiagnosticsDock::CodeColumn, QString::fromStdString(d.code));
-    item->setText(DiagnosticsDock::LocationColumn,
-                  d.line > 0 ? QStringLiteral("%1:%2").arg(d.line).arg(d.column) : QStringLiteral("—"));
-    item->setText(DiagnosticsDock::MessageColumn, QString::fromStdString(d.message));
-    item->setData(DiagnosticsDock::LocationColumn, Qt::UserRole, d.line);
-    item->setData(DiagnosticsDock::LocationColumn, Qt::UserRole + 1, d.column);
-    if (!d.hint.empty()) item->setToolTip(DiagnosticsDock::MessageColumn, QString::fromStdString(d.hint));
+  window_.diagnosticsDock()->setDiagnostics(attempt.diagnostics);
+  // Underlined where they are: the problem's findings in the PDDL editor, the program's in
+  // the program view (with the line a dry run stopped at).
+  const bool problem = attempt.stage == "check";
+  diagnosticsInProblem_ = problem;
+  CodeEditor* editor = problem ? window_.problemPddlDock()->codeEditor() : window_.programDock()->codeEditor();
+  QList<CodeEditor::Mark> marks;
+  for (const session::Diagnostic& d : attempt.diagnostics)
+    if (d.line > 0) marks.append(CodeEditor::markFromDiagnostic(d, editor->toPlainText()));
+  if (problem) {
+    editor->setMarks(marks);
+    return;
+  }
+  ProgramDock* program = window_.programDock();
+  if (attempt.stage == "check-code") {
+    program->setStaticCheck(marks);
+  } else if (attempt.stage == "dry-run") {
+    // The dry run checks the effect symbolically first; a motion failure means it passed.
+    const bool motion = attempt.failure.starts_with("motion.");
+    QString text = tr("The program does what the plan says; dry-run clean.");
+    if (motion) {
+      text = tr("Effect check passed; motion failed: %1").arg(QString::fromStdString(attempt.failure_message));
+    } else if (!attempt.failure.empty()) {
+      text = QString::fromStdString(attempt.failure_message);
+    }
+    program->setEffectCheck(attempt.failure.empty() || motion, text);
+    program->setFailingLine(attempt.failure.empty() || marks.isEmpty() ? 0 : marks.constFirst().line);
+    editor->setMarks(marks);
   }
 }
 

@@ -3,6 +3,8 @@
 #include <QImage>
 #include <QObject>
 #include <QString>
+#include <QUndoStack>
+#include <functional>
 #include <string>
 
 #include "pipeline/stage.h"
@@ -37,6 +39,15 @@ class OperatorController : public QObject {
 
   // Enables and disables the actions from the controller's state and the docks' texts.
   void updateActions();
+  // The operator's applied edits (description, goal, problem, program, detections).
+  [[nodiscard]] QUndoStack& undoStack() { return undo_; }
+  // Applies every dock text that differs from the session's artifact (the Edit action):
+  // each one an undoable edit. False when there was nothing to apply or a stage runs.
+  bool applyEdits();
+  // Asked before Dispatch; tests replace it. True: go.
+  void setDispatchConfirmation(std::function<bool(const QString& target)> confirm) { confirm_ = std::move(confirm); }
+  // What Dispatch sends to, as the confirmation names it.
+  [[nodiscard]] QString dispatchTarget() const;
 
  private:
   void runAction(pipeline::Stage stage);
@@ -48,6 +59,9 @@ class OperatorController : public QObject {
   void appendAttempt(const session::Attempt& attempt);
   void updateStatusBar();
   void setEditorText(QPlainTextEdit* editor, QString& shown, const std::string& text);
+  void pushEdit(int artifact, const QString& before, const QString& after);
+  void commitGoal();
+  bool confirmDispatch();
 
   MainWindow& window_;
   PipelineController& controller_;
@@ -57,6 +71,11 @@ class OperatorController : public QObject {
   QString shownProgram_;
   std::string shownFramePng_;  // the frame last decoded, and its image
   QImage shownFrame_;
+  QUndoStack undo_;
+  QString committedGoal_;
+  bool diagnosticsInProblem_ =
+      true;  // whose findings the diagnostics dock lists  // the goal as the undo stack last recorded it
+  std::function<bool(const QString&)> confirm_;
 };
 
 }  // namespace nesy::widgets

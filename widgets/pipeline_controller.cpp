@@ -179,31 +179,59 @@ bool PipelineController::runStage(Stage stage) {
   return false;
 }
 
-bool PipelineController::formulateFromDescription(const QString& description) {
-  if (busy_ || description.trimmed().isEmpty() || goal_.empty()) return false;
-  return submit(
-      Stage::Formulate,
-      [text = description.toStdString()](pipeline::Pipeline& p) {
-        p.set_description(text);
-        return p.formulate() && p.check();
-      },
-      true);
+bool PipelineController::checkAndPlan() {
+  if (busy_ || pipeline_->session().problem.empty()) return false;
+  return submit(Stage::Plan, [](pipeline::Pipeline& p) { return p.check() && p.plan(); });
 }
 
-bool PipelineController::planEditedProblem(const QString& problem) {
+bool PipelineController::checkAndDryRun() {
+  if (busy_ || pipeline_->session().program.empty() || !pipeline_->current_plan()) return false;
+  return submit(Stage::DryRun, [](pipeline::Pipeline& p) { return p.check_code() && p.dry_run(); });
+}
+
+bool PipelineController::resume(session::Session saved) {
+  if (busy_) return false;
+  goal_ = saved.goal;
+  return submit(Stage::Perceive, [saved = std::move(saved)](pipeline::Pipeline& p) mutable {
+    p.resume(std::move(saved));
+    return true;
+  });
+}
+
+bool PipelineController::applyDescription(const QString& description) {
+  if (busy_ || description.trimmed().isEmpty()) return false;
+  pipeline_->set_description(description.toStdString());
+  return true;
+}
+
+bool PipelineController::applyProblem(const QString& problem) {
   if (busy_ || problem.trimmed().isEmpty()) return false;
-  return submit(Stage::Plan, [text = problem.toStdString()](pipeline::Pipeline& p) {
-    p.set_problem(text);
-    return p.check() && p.plan();
-  });
+  pipeline_->set_problem(problem.toStdString());
+  return true;
 }
 
-bool PipelineController::dryRunEditedProgram(const QString& program) {
-  if (busy_ || program.trimmed().isEmpty() || !pipeline_->current_plan()) return false;
-  return submit(Stage::DryRun, [text = program.toStdString()](pipeline::Pipeline& p) {
-    p.set_program(text);
-    return p.check_code() && p.dry_run();
-  });
+bool PipelineController::applyProgram(const QString& program) {
+  if (busy_ || program.trimmed().isEmpty()) return false;
+  pipeline_->set_program(program.toStdString());
+  return true;
+}
+
+bool PipelineController::applyDetections(std::vector<perception::Detection> detections) {
+  return !busy_ && pipeline_->set_detections(std::move(detections));
+}
+
+bool PipelineController::revertTo(int attemptNumber) {
+  return !busy_ && pipeline_->revert_to(attemptNumber);
+}
+
+QString PipelineController::pendingFeedback(Stage loop) const {
+  return busy_ ? QString() : QString::fromStdString(pipeline_->pending_feedback(loop));
+}
+
+bool PipelineController::setPendingFeedback(Stage loop, const QString& feedback) {
+  if (busy_) return false;
+  pipeline_->set_pending_feedback(loop, feedback.toStdString());
+  return true;
 }
 
 bool PipelineController::replan() {

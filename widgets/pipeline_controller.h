@@ -43,15 +43,29 @@ class PipelineController : public QObject {
   // Approve approves as "operator"; Perceive, Check, Plan, CheckCode, DryRun and Dispatch
   // run alone. False (nothing started) while busy or when canRun(stage) is false.
   bool runStage(pipeline::Stage stage);
-  // Operator edits, then the stages that consume them, on the worker:
-  // set_description → formulate → check; set_problem → check → plan;
-  // set_program → check-code → dry-run. False while busy or when the input is empty.
-  bool formulateFromDescription(const QString& description);
-  bool planEditedProblem(const QString& problem);
-  bool dryRunEditedProgram(const QString& program);
   // Re-runs the failed loop's LLM stage with its feedback: formulate (then check) after a
   // check or plan failure, translate (then check-code) after check-code or dry-run.
   bool replan();
+  // The edited problem checked then planned; the edited program checked then dry-run
+  // (after applyProblem / applyProgram).
+  bool checkAndPlan();
+  bool checkAndDryRun();
+  // A saved session reopened (Pipeline::resume) on the worker; stageDone(Perceive, ok)
+  // when it is done. The controller must have been built on the session's scene.
+  bool resume(session::Session saved);
+
+  // Operator edits applied at once, on the UI thread, while idle (false while busy or for
+  // an empty text): each is recorded as an attempt of its stage (Pipeline::set_*) and
+  // invalidates what followed. The undo stack's commands are made of these.
+  bool applyDescription(const QString& description);
+  bool applyProblem(const QString& problem);
+  bool applyProgram(const QString& program);
+  bool applyDetections(std::vector<perception::Detection> detections);
+  bool revertTo(int attemptNumber);
+  // The feedback the next Replan of that loop sends (Stage::Formulate or Stage::Translate).
+  [[nodiscard]] QString pendingFeedback(pipeline::Stage loop) const;
+  bool setPendingFeedback(pipeline::Stage loop, const QString& feedback);
+
   // Every stage under the pipeline's replanning policy (Pipeline::run); with `execute`,
   // approved as "operator" and executed on the simulated cell.
   bool runAll(bool execute);

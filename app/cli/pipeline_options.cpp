@@ -1,6 +1,6 @@
 #include "pipeline_options.h"
 
-#include <cstdio>
+#include <string_view>
 
 namespace nesy::cli {
 
@@ -29,54 +29,43 @@ void add_pipeline_options(CLI::App& app, PipelineOptions& o) {
   app.add_option("--planner-time-limit", o.planner_time_limit, "seconds per planner run")->capture_default_str();
 }
 
-PipelineParts make_pipeline_parts(const PipelineOptions& o) {
-  PipelineParts parts;
-  int width = 0, height = 0;
-  char tail = 0;
-  if (std::sscanf(o.camera.c_str(), "%dx%d%c", &width, &height, &tail) != 2 || width < 64 || height < 36 ||
-      width > 8192 || height > 8192) {
-    parts.error = "--camera '" + o.camera + "' is not WxH (e.g. 1280x720)";
-    return parts;
+pipeline::PartsSpec to_parts_spec(const PipelineOptions& o) {
+  pipeline::PartsSpec s;
+  constexpr std::string_view kReplay = "replay:";
+  if (o.llm.rfind(kReplay, 0) == 0) {
+    s.llm = "replay";
+    s.cassette = o.llm.substr(kReplay.size());
+  } else {
+    s.llm = o.llm;
   }
-  parts.spec.backend = o.llm;
-  parts.spec.http = o.http;
-  parts.spec.model_given = o.model_option != nullptr && o.model_option->count() > 0;
-  parts.spec.sim.seed = o.seed;
-  parts.spec.sim.repair_probability = o.repair_probability;
-  if (o.sim_faults == "none") parts.spec.sim.rates = llm::FaultRates();
-  parts.spec.record = o.record;
-  llm::MadeBackend made = llm::make_backend(parts.spec);
-  if (!made.backend) {
-    parts.error = made.error;
-    return parts;
-  }
-  parts.llm = std::move(made.backend);
-  try {
-    parts.robot = std::make_shared<const robot::RobotModel>(robot::load_robot_model(robot::default_robot_model_path()));
-  } catch (const std::exception& e) {
-    parts.error = e.what();
-    return parts;
-  }
-  pipeline::PipelineSettings& s = parts.settings;
+  s.base_url = o.http.base_url;
+  if (o.model_option != nullptr && o.model_option->count() > 0) s.model = o.http.model;
+  s.api_key_env = o.http.api_key_env;
+  s.seed = o.seed;
+  s.sim_faults = o.sim_faults;
+  s.repair_probability = o.repair_probability;
+  s.record = o.record;
   s.max_replans = o.max_replans;
   s.fallback_translator = o.fallback_translator;
   s.closed_loop = !o.open_loop;
-  s.camera.width = width;
-  s.camera.height = height;
-  s.camera.seed = o.seed;
+  s.camera = o.camera;
   s.planner_time_limit = o.planner_time_limit;
-  session::Settings& r = parts.recorded;
-  r.llm_backend = o.llm;
-  r.llm_model = made.model;
-  if (o.llm == "http") {
-    r.llm_base_url = o.http.base_url;
-    r.llm_api_key_env = o.http.api_key_env;  // the variable's name, never its value
+  return s;
+}
+
+PipelineParts make_pipeline_parts(const PipelineOptions& o) {
+  PipelineParts parts;
+  pipeline::BuiltParts built = pipeline::build_pipeline_parts(to_parts_spec(o));
+  if (!built.ok()) {
+    // The flag leads where the message names its value; a backend's message stands alone.
+    parts.error = built.error.field == "camera" ? "--camera " + built.error.message : built.error.message;
+    return parts;
   }
-  r.llm_seed = o.seed;
-  r.max_replans = o.max_replans;
-  r.fallback_translator = o.fallback_translator;
-  r.planner = "astar-lmcut";
-  r.detector = "colour";
+  parts.llm = std::move(built.input.llm);
+  parts.robot = std::move(built.input.robot);
+  parts.recorded = std::move(built.input.recorded);
+  parts.settings = std::move(built.input.settings);
+  parts.spec = std::move(built.backend);
   return parts;
 }
 

@@ -2,7 +2,8 @@
 
 // The options `nesyplan run` and `nesyplan bench replan` share: which LLM backend, the
 // simulator's seed and fault rates, the replanning limit and fallback, the planner's time
-// limit, closed-loop perception and the camera size; and the parts built from them.
+// limit, closed-loop perception and the camera size; and the parts built from them by
+// pipeline::build_pipeline_parts, the builder the operator window uses too.
 
 #include <CLI/CLI.hpp>
 #include <cstdint>
@@ -10,6 +11,7 @@
 #include <string>
 
 #include "llm/backend_factory.h"
+#include "pipeline/pipeline_parts.h"
 #include "pipeline/pipeline_settings.h"
 #include "robot/robot_model.h"
 #include "session/session.h"
@@ -32,6 +34,10 @@ struct PipelineOptions {
 };
 
 void add_pipeline_options(CLI::App& app, PipelineOptions& options);
+
+// The flags as the builder's spec: --llm replay:FILE becomes llm "replay" and its cassette;
+// --model counts only when given.
+[[nodiscard]] pipeline::PartsSpec to_parts_spec(const PipelineOptions& options);
 
 struct PipelineParts {
   std::shared_ptr<llm::Backend> llm;

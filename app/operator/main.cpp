@@ -1,7 +1,10 @@
 // nesyplan-operator: parse the command line, load the translation, show the operator window.
 #include <QApplication>
+#include <QFileInfo>
 #include <QLibraryInfo>
+#include <QMessageBox>
 #include <QSettings>
+#include <QStandardPaths>
 #include <QTranslator>
 #include <cstdio>
 #include <exception>
@@ -15,23 +18,19 @@
 #include "llm/simulated_backend.h"
 #include "pipeline/pipeline.h"
 #include "robot/robot_model.h"
+#include "session/session_file.h"
 #include "widgets/main_window.h"
-#include "widgets/operator_controller.h"
 #include "widgets/pipeline_controller.h"
+#include "widgets/session_document.h"
 #include "widgets/translation.h"
 
 namespace {
 
-// The pipeline for `--scene F`: the simulated LLM (the paper's fault rates, seed 1) and the
-// shipped dual-UR5e model. Null, with `error` set, when the scene or the model cannot be read.
-std::unique_ptr<nesy::widgets::PipelineController> makeController(const QString& scenePath, std::string& error) {
-  nesy::world::SceneLoad load = nesy::world::load_scene(scenePath.toStdString());
-  if (!load.ok()) {
-    error = load.error;
-    return nullptr;
-  }
+// The pipeline for a scene: the simulated LLM (the paper's fault rates, seed 1) and the
+// shipped dual-UR5e model. Null, with `error` set, when the model cannot be read.
+std::unique_ptr<nesy::widgets::PipelineController> makeController(const nesy::world::Scene& scene, QString& error) {
   nesy::pipeline::PipelineInput input;
-  input.scene = std::move(*load.scene);
+  input.scene = scene;
   nesy::llm::SimulatedConfig config;
   config.seed = 1;
   input.llm = std::make_shared<nesy::llm::SimulatedBackend>(config);
@@ -39,13 +38,22 @@ std::unique_ptr<nesy::widgets::PipelineController> makeController(const QString&
   input.recorded.llm_model = nesy::llm::kSimulatedModel;
   input.recorded.llm_seed = config.seed;
   try {
-    input.robot = std::make_shared<const nesy::robot::RobotModel>(
+    static const auto model = std::make_shared<const nesy::robot::RobotModel>(
         nesy::robot::load_robot_model(nesy::robot::default_robot_model_path()));
+    input.robot = model;
   } catch (const std::exception& e) {
-    error = std::string("robot model: ") + e.what();
+    error = QStringLiteral("robot model: %1").arg(QString::fromUtf8(e.what()));
     return nullptr;
   }
   return std::make_unique<nesy::widgets::PipelineController>(std::move(input));
+}
+
+// Until the controller is idle (a reopened session is resumed on the worker).
+void waitUntilIdle(const nesy::widgets::SessionDocument& document) {
+  while (document.controller() != nullptr && document.controller()->isBusy()) {
+    QCoreApplication::processEvents(QEventLoop::AllEvents | QEventLoop::WaitForMoreEvents, 50);
+  }
+  QCoreApplication::processEvents();
 }
 
 }  // namespace
@@ -81,19 +89,30 @@ int main(int argc, char* argv[]) {
 
   nesy::widgets::MainWindow window;
   window.setScenePath(options.scenePath);
-  window.setSessionPath(options.sessionPath);
 
+  QSettings settings;
+  const QString recoveryDir =
+      QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation) + QStringLiteral("/recovery");
   // Declared after the window: destroyed first, so the worker stops before the docks go.
-  std::unique_ptr<nesy::widgets::PipelineController> controller;
-  std::unique_ptr<nesy::widgets::OperatorController> wiring;
+  nesy::widgets::SessionDocument document(window, makeController, settings, recoveryDir);
   if (!options.scenePath.isEmpty()) {
-    std::string error;
-    controller = makeController(options.scenePath, error);
-    if (!controller) {
-      std::fprintf(stderr, "nesyplan-operator: %s\n", error.c_str());
+    nesy::world::SceneLoad load = nesy::world::load_scene(options.scenePath.toStdString());
+    if (!load.ok()) {
+      std::fprintf(stderr, "nesyplan-operator: %s\n", load.error.c_str());
       return 1;
     }
-    wiring = std::make_unique<nesy::widgets::OperatorController>(window, *controller);
+    if (!document.start(*load.scene)) return 1;
+  } else if (!options.sessionPath.isEmpty()) {
+    if (!options.screenshotPath.isEmpty()) {
+      // Headless: a damaged file is said on stderr, not in a dialog nobody can close.
+      const nesy::session::SessionLoad load = nesy::session::load_session(options.sessionPath.toStdString());
+      if (!load.ok()) {
+        std::fprintf(stderr, "nesyplan-operator: %s\n", load.error.c_str());
+        return 1;
+      }
+    }
+    if (!document.open(options.sessionPath, false)) return 1;
+    waitUntilIdle(document);
   }
 
   if (!options.screenshotPath.isEmpty()) {
@@ -106,10 +125,23 @@ int main(int argc, char* argv[]) {
     return 0;
   }
 
-  QSettings settings;
   window.restoreLayout(settings);
   QObject::connect(&app, &QCoreApplication::aboutToQuit, &window,
                    [&window, &settings] { window.saveLayout(settings); });
   window.show();
+  if (const QString recovery = document.pendingRecovery(); !recovery.isEmpty()) {
+    const auto answer = QMessageBox::question(
+        &window, QCoreApplication::translate("nesyplan-operator", "Recover Session"),
+        QCoreApplication::translate("nesyplan-operator",
+                                    "NeSyPlan did not close cleanly last time. Recover the session it autosaved "
+                                    "(%1)?")
+            .arg(QFileInfo(recovery).lastModified().toString(Qt::ISODate)),
+        QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
+    if (answer == QMessageBox::Yes) {
+      document.recover();
+    } else {
+      document.discardRecovery();
+    }
+  }
   return QApplication::exec();
 }

@@ -38,4 +38,9 @@ MadeBackend make_backend(const BackendSpec& spec) {
   return out;
 }
 
+const std::vector<std::string>& backend_names() {
+  static const std::vector<std::string> names = {kSimulatedBackend, "http", "replay"};
+  return names;
+}
+
 }  // namespace nesy::llm

@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "llm/chat.h"
 #include "llm/http_settings.h"
@@ -28,5 +29,9 @@ struct MadeBackend {
 };
 
 [[nodiscard]] MadeBackend make_backend(const BackendSpec& spec);
+
+// The backend kinds make_backend() knows, as the settings dialog lists them: "sim", "http",
+// "replay" (spelt "replay:FILE" in a BackendSpec).
+[[nodiscard]] const std::vector<std::string>& backend_names();
 
 }  // namespace nesy::llm

@@ -106,6 +106,7 @@ void Pipeline::derive_after_load() {
   const std::size_t attempts = session_.attempts.size();
   const std::size_t entries = session_.log.size();
   const std::string frame = session_.frame_png, saved_plan = session_.plan;
+  const std::vector<session::Approval> approvals = session_.approvals;  // plan() would invalidate them
   const auto succeeded = [this, attempts](const char* stage) {
     for (std::size_t i = attempts; i-- > 0;)
       if (session_.attempts[i].stage == stage) return session_.attempts[i].failure.empty();
@@ -128,6 +129,7 @@ void Pipeline::derive_after_load() {
   session_.log.resize(entries);
   session_.frame_png = frame;
   session_.plan = saved_plan;
+  session_.approvals = approvals;
 }
 
 }  // namespace nesy::pipeline

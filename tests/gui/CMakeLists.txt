@@ -13,3 +13,36 @@ add_dependencies(tst_gui_main_window nesyplan-operator)
 nesy_add_qtest(tst_gui_pipeline LABELS gui
   SOURCES tst_gui_pipeline.cpp
   LIBS nesyplan_widgets nesy_http_test_server Qt6::Widgets)
+
+# The Settings… dialog over core's registries and the shared pipeline builder (issue 9).
+nesy_add_qtest(tst_gui_settings LABELS gui SOURCES tst_gui_settings.cpp LIBS nesyplan_widgets Qt6::Widgets)
+
+# The camera dock on a real perception run of the stack scene: box hit-testing through the
+# letterbox, rename/delete requests, masks, atoms lighting up boxes, and the live feed on
+# its own thread (UI event-loop gaps measured; the rate is printed, never asserted).
+nesy_add_qtest(tst_gui_camera_dock LABELS gui
+  SOURCES tst_gui_camera_dock.cpp
+  LIBS nesyplan_widgets Qt6::Widgets)
+
+# The attempt history dock (issue 9): rows, the selected attempt's tabs, diff, revert and the
+# pending feedback, from hand-made attempts and from a replanning round on the simulated LLM.
+nesy_add_qtest(tst_gui_attempts LABELS gui SOURCES tst_gui_attempts.cpp LIBS nesyplan_widgets Qt6::Widgets)
+target_include_directories(tst_gui_attempts PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+
+# The code editors: PDDL/program highlighting, diagnostic underlines and hover text, the live
+# PDDL check while typing, the version diff, the diagnostics list's jump to a line.
+nesy_add_qtest(tst_gui_code_editor LABELS gui
+  SOURCES tst_gui_code_editor.cpp
+  LIBS nesyplan_widgets Qt6::Widgets)
+
+# Issue 9's bar: a whole session through the real window with mouse and keyboard, saved and
+# reopened in a fresh window; unsaved-work prompt, autosave recovery, undo/redo, goal history.
+nesy_add_qtest(tst_gui_operator_session LABELS gui
+  SOURCES tst_gui_operator_session.cpp
+  LIBS nesyplan_widgets Qt6::Widgets)
+target_include_directories(tst_gui_operator_session PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+
+# The central 3D view (issue 9): frame geometry against core's kinematics, the orbit camera,
+# dry-run playback over a simulated trace of the stack scene, and offscreen rendering (the
+# 1280x720 frame time is printed, not asserted).
+nesy_add_qtest(tst_gui_scene_view LABELS gui SOURCES tst_gui_scene_view.cpp LIBS nesyplan_widgets Qt6::Widgets)

@@ -22,6 +22,8 @@
 #include <QXmlStreamReader>
 #include <memory>
 
+#include "about/resource_path.h"
+#include "session/session_file.h"
 #include "widgets/action_bar.h"
 #include "widgets/action_registry.h"
 #include "widgets/docks/attempts_dock.h"
@@ -37,6 +39,7 @@
 #include "widgets/operator_status_bar.h"
 #include "widgets/translation.h"
 #include "widgets/views/scene_view_placeholder.h"
+#include "world/scene_file.h"
 
 using nesy::widgets::ActionId;
 using nesy::widgets::MainWindow;
@@ -204,7 +207,7 @@ class TestMainWindow : public QObject {
     MainWindow window;
     QCOMPARE(barActionNames(window),
              QStringList({"describeAction", "formulateAction", "planAction", "translateAction", "dryRunAction",
-                          "approveAction", "dispatchAction", "replanAction", "stopAction"}));
+                          "approveAction", "dispatchAction", "replanAction", "editAction", "stopAction"}));
     QStringList texts;
     for (QAction* action : window.actionRegistry().stageActions()) texts << action->text();
     QCOMPARE(texts, QStringList({"Describe", "Formulate", "Plan", "Translate", "Dry-run", "Approve", "Dispatch"}));
@@ -467,15 +470,33 @@ class TestMainWindow : public QObject {
     // QGuiApplication itself takes "--session" (X11 session management): ours must survive it.
     QTemporaryDir dir;
     const QString session = dir.filePath(QStringLiteral("stack.nesy"));
-    QFile file(session);
-    QVERIFY(file.open(QIODevice::WriteOnly));
-    file.write("{}");
-    file.close();
+    nesy::session::Session saved;
+    const nesy::world::SceneLoad scene = nesy::world::load_scene(nesy::about::resource_path("scenes/stack.scene.json"));
+    QVERIFY2(scene.ok(), scene.error.c_str());
+    saved.scene = *scene.scene;
+    saved.goal = "stack the blocks";
+    QCOMPARE(nesy::session::save_session(saved, session.toStdString()), std::string());
     const QString png = dir.filePath(QStringLiteral("operator.png"));
     const ProcessResult result =
         runOperator({QStringLiteral("--session"), session, QStringLiteral("--screenshot"), png}, dir.path());
     QVERIFY2(result.exitCode == 0, qPrintable(result.standardError));
     QVERIFY(QFile::exists(png));
+  }
+
+  // A damaged session file: the reason, located, on stderr; no window, no dialog.
+  void operatorRejectsADamagedSession() {
+    QTemporaryDir dir;
+    const QString session = dir.filePath(QStringLiteral("damaged.nesy"));
+    QFile file(session);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write("{\n  \"format\": \"nesyplan-session\",\n  \"version\": 2,\n  \"scene\": 7\n}\n");
+    file.close();
+    const QString png = dir.filePath(QStringLiteral("operator.png"));
+    const ProcessResult result =
+        runOperator({QStringLiteral("--session"), session, QStringLiteral("--screenshot"), png}, dir.path());
+    QCOMPARE(result.exitCode, 1);
+    QVERIFY2(result.standardError.contains(session + QStringLiteral(":")), qPrintable(result.standardError));
+    QVERIFY(!QFile::exists(png));
   }
 
   void operatorReportsAScreenshotItCannotSave() {

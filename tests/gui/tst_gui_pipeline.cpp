@@ -61,7 +61,10 @@ constexpr int kStageTimeoutMs = 300000;  // a hang guard (ASan builds are slow),
 struct Station {
   explicit Station(pipeline::PipelineInput input)
       : controller(std::make_unique<PipelineController>(std::move(input))),
-        wiring(std::make_unique<OperatorController>(window, *controller)) {}
+        wiring(std::make_unique<OperatorController>(window, *controller)) {
+    // Dispatch's confirmation dialog is tested in tst_gui_operator_session.
+    wiring->setDispatchConfirmation([](const QString&) { return true; });
+  }
   ~Station() {
     wiring.reset();
     controller.reset();

@@ -56,6 +56,7 @@ class TestPipelineResume : public QObject {
     QCOMPARE(q->session().plan, p.session().plan);
     QCOMPARE(q->session().program, p.session().program);
     QCOMPARE(q->session().frame_png, p.session().frame_png);
+    QCOMPARE(q->session().approvals, p.session().approvals);
     QCOMPARE(q->session().goal, std::string(test::kStackRedGreenBlue));
     QVERIFY(q->problem_checked());
     QVERIFY(q->current_plan().has_value());

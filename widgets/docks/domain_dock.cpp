@@ -3,12 +3,12 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QLabel>
-#include <QPlainTextEdit>
 #include <QVBoxLayout>
 
 #include "about/resource_path.h"
 #include "pddl/parse.h"
-#include "widgets/views/code_font.h"
+#include "pipeline/problem_check.h"
+#include "widgets/views/pddl_highlighter.h"
 
 namespace nesy::widgets {
 
@@ -26,11 +26,10 @@ DomainDock::DomainDock(QWidget* parent) : QDockWidget(tr("Domain"), parent) {
   summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   layout->addWidget(summary_);
 
-  editor_ = new QPlainTextEdit(body);
+  editor_ = new CodeEditor(body);
   editor_->setObjectName(QStringLiteral("domainEditor"));
-  editor_->setFont(codeFont());
-  editor_->setLineWrapMode(QPlainTextEdit::NoWrap);
   editor_->setReadOnly(true);
+  new PddlHighlighter(editor_->document());
   layout->addWidget(editor_, 1);
 
   setWidget(body);
@@ -47,6 +46,7 @@ bool DomainDock::loadDomain(const QString& path) {
   if (!file.open(QIODevice::ReadOnly | QIODevice::Text)) {
     loaded_ = false;
     editor_->clear();
+    editor_->clearMarks();
     editor_->setPlaceholderText(tr("Could not read the domain file %1: %2").arg(path, file.errorString()));
     summary_->setText(tr("No domain"));
     summary_->setToolTip(path);
@@ -60,6 +60,11 @@ bool DomainDock::loadDomain(const QString& path) {
   nesy::pddl::Diagnostics diagnostics;
   const auto domain =
       nesy::pddl::parse_domain(std::string_view(bytes.constData(), bytes.size()), fileName, diagnostics);
+  // A domain that does not read cleanly shows why, underlined where core found it.
+  QList<CodeEditor::Mark> marks;
+  for (const nesy::pddl::Diagnostic& d : diagnostics.items())
+    marks.append(CodeEditor::markFromDiagnostic(nesy::pipeline::to_session(d), editor_->toPlainText()));
+  editor_->setMarks(marks);
   if (domain && !diagnostics.has_errors()) {
     summary_->setText(tr("domain %1 · actions: %2 · predicates: %3 · %4")
                           .arg(QString::fromStdString(domain->name))

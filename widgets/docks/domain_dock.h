@@ -3,14 +3,15 @@
 #include <QDockWidget>
 #include <QString>
 
+#include "widgets/views/code_editor.h"
+
 class QLabel;
-class QPlainTextEdit;
 
 namespace nesy::widgets {
 
 // The planning domain, read-only: resources/domains/blocksworld.pddl found through core's
 // nesy::about::resource_path, with a one-line summary parsed by core (name, actions,
-// predicates) above the text.
+// predicates) above the text, highlighted like the problem.
 class DomainDock : public QDockWidget {
   Q_OBJECT
 
@@ -25,12 +26,14 @@ class DomainDock : public QDockWidget {
 
   [[nodiscard]] QString domainPath() const { return path_; }
   [[nodiscard]] bool isLoaded() const { return loaded_; }
+  // A QPlainTextEdit like the other docks' editors (callers iterate over them together).
   [[nodiscard]] QPlainTextEdit* editor() const { return editor_; }
+  [[nodiscard]] CodeEditor* codeEditor() const { return editor_; }
   [[nodiscard]] QLabel* summaryLabel() const { return summary_; }
 
  private:
   QLabel* summary_ = nullptr;
-  QPlainTextEdit* editor_ = nullptr;
+  CodeEditor* editor_ = nullptr;
   QString path_;
   bool loaded_ = false;
 };

@@ -1,0 +1,426 @@
+// The operator window through a whole session (issue 9's bar), driven with mouse and
+// keyboard under -platform offscreen: the stacking scene; Describe; Formulate with the
+// simulator injecting a syntax error, underlined on its line and listed; Replan; Plan (8
+// actions in two lanes); Translate; Dry-run; Approve; Dispatch (confirmed in its dialog)
+// to the simulated cell, which ends in the goal; Save; and the file reopened in a fresh
+// window with every artifact and attempt restored. Also: closing with unsaved work asks,
+// the autosave is offered back, undo and redo of the operator's edits, the goal history.
+#include <QAction>
+#include <QApplication>
+#include <QDialogButtonBox>
+#include <QFileDialog>
+#include <QLineEdit>
+#include <QMenu>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QSet>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+#include <QToolButton>
+#include <QTreeWidget>
+#include <functional>
+#include <memory>
+
+#include "llm/fault.h"
+#include "llm/simulated_backend.h"
+#include "session/session_file.h"
+#include "support/pipeline_test_helpers.h"
+#include "widgets/action_bar.h"
+#include "widgets/action_registry.h"
+#include "widgets/docks/diagnostics_dock.h"
+#include "widgets/docks/goal_dock.h"
+#include "widgets/docks/plan_timeline_dock.h"
+#include "widgets/docks/problem_pddl_dock.h"
+#include "widgets/docks/program_dock.h"
+#include "widgets/docks/scene_description_dock.h"
+#include "widgets/main_window.h"
+#include "widgets/operator_controller.h"
+#include "widgets/pipeline_controller.h"
+#include "widgets/session_document.h"
+#include "widgets/views/code_editor.h"
+#include "widgets/views/plan_timeline_view.h"
+
+using nesy::widgets::ActionId;
+using nesy::widgets::MainWindow;
+using nesy::widgets::PipelineController;
+using nesy::widgets::SessionDocument;
+namespace llm = nesy::llm;
+namespace pipeline = nesy::pipeline;
+namespace session = nesy::session;
+
+namespace {
+
+const char* const kGoal = "stack red at the bottom, green in the middle, blue on top, on the right side";
+constexpr int kStageTimeoutMs = 300000;  // a hang guard (ASan builds are slow), not an expectation
+
+// The simulated LLM always drops a ')' from its first problem and always repairs it.
+SessionDocument::ControllerFactory syntaxFaultFactory() {
+  return [](const nesy::world::Scene& scene, QString&) {
+    llm::SimulatedConfig config;
+    config.seed = 1;
+    config.rates = llm::FaultRates();
+    config.rates.set(llm::FaultKind::UnbalancedParens, 1.0);
+    config.repair_probability = 1.0;
+    pipeline::PipelineInput input;
+    input.scene = scene;
+    input.llm = std::make_shared<llm::SimulatedBackend>(config);
+    input.robot = nesy::test::shared_robot_model();
+    return std::make_unique<PipelineController>(std::move(input));
+  };
+}
+
+// One operator station: a window and its session document, with settings and the recovery
+// folder in `dir`.
+struct Station {
+  Station(const QString& dir, SessionDocument::ControllerFactory factory = syntaxFaultFactory())
+      : settings(dir + QStringLiteral("/settings.ini"), QSettings::IniFormat),
+        document(window, std::move(factory), settings, dir + QStringLiteral("/recovery")) {}
+
+  [[nodiscard]] QAction* action(ActionId id) const { return window.actionRegistry().action(id); }
+  [[nodiscard]] QToolButton* button(ActionId id) const {
+    return qobject_cast<QToolButton*>(window.actionBar()->widgetForAction(action(id)));
+  }
+  [[nodiscard]] PipelineController& controller() const { return *document.controller(); }
+  [[nodiscard]] const session::Session& session() const { return controller().pipeline().session(); }
+  void click(ActionId id) {
+    QVERIFY2(button(id)->isEnabled(), qPrintable(action(id)->objectName()));
+    QTest::mouseClick(button(id), Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(!controller().isBusy(), kStageTimeoutMs);
+  }
+
+  MainWindow window;
+  QSettings settings;
+  SessionDocument document;
+};
+
+void showAndSettle(MainWindow& window) {
+  window.resize(1600, 1000);
+  window.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&window));
+  for (int i = 0; i < 4; ++i) {
+    QCoreApplication::sendPostedEvents();
+    QCoreApplication::processEvents();
+  }
+}
+
+// Keyboard shortcuts go to the active window.
+void activate(MainWindow& window) {
+  window.activateWindow();
+  QVERIFY(QTest::qWaitForWindowActive(&window));
+}
+
+// Runs `handle` on the modal dialog named `objectName` once it is up (the caller then
+// opens it with exec()); `seen` tells whether it ever came.
+void whenModal(const QString& objectName, std::function<void(QWidget*)> handle, bool* seen = nullptr) {
+  auto* timer = new QTimer(qApp);
+  timer->setInterval(20);
+  QObject::connect(timer, &QTimer::timeout, timer, [timer, objectName, handle = std::move(handle), seen] {
+    QWidget* modal = QApplication::activeModalWidget();
+    if (modal == nullptr || modal->objectName() != objectName) return;
+    timer->stop();
+    timer->deleteLater();
+    if (seen != nullptr) *seen = true;
+    handle(modal);
+  });
+  timer->start();
+}
+
+// Types `path` into a (Qt, not native) file dialog and accepts it.
+void answerFileDialog(QWidget* widget, const QString& path) {
+  auto* dialog = qobject_cast<QFileDialog*>(widget);
+  QVERIFY(dialog != nullptr);
+  auto* name = dialog->findChild<QLineEdit*>(QStringLiteral("fileNameEdit"));
+  QVERIFY(name != nullptr);
+  name->clear();
+  QTest::keyClicks(name, path);
+  QTest::keyClick(name, Qt::Key_Return);
+}
+
+void clickMessageBoxButton(QWidget* widget, QMessageBox::StandardButton which) {
+  auto* box = qobject_cast<QMessageBox*>(widget);
+  QVERIFY(box != nullptr);
+  QTest::mouseClick(box->button(which), Qt::LeftButton);
+}
+
+int lineOf(const QTextEdit::ExtraSelection& selection) {
+  QTextCursor start = selection.cursor;
+  start.setPosition(selection.cursor.selectionStart());
+  return start.blockNumber() + 1;
+}
+
+QtMessageHandler previousHandler = nullptr;
+void quietOffscreenHandler(QtMsgType type, const QMessageLogContext& context, const QString& message) {
+  if (type == QtWarningMsg && message.contains(QLatin1String("does not support propagateSizeHints"))) return;
+  previousHandler(type, context, message);
+}
+
+}  // namespace
+
+class TestGuiOperatorSession : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void initTestCase() {
+    previousHandler = qInstallMessageHandler(quietOffscreenHandler);
+    QStandardPaths::setTestModeEnabled(true);
+    QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates));
+    nesy::test::shared_robot_model();
+    QVERIFY(dir_.isValid());
+  }
+
+  void wholeSessionSavedAndReopened() {
+    const QString file = dir_.filePath(QStringLiteral("stack-session.nesy"));
+    session::Session saved;
+    {
+      Station s(dir_.path());
+      QVERIFY(s.document.start(nesy::test::shipped_scene("stack")));
+      showAndSettle(s.window);
+      QCOMPARE(s.window.windowTitle(), QStringLiteral("NeSyPlan — untitled[*]"));
+
+      // The goal, typed and submitted.
+      QLineEdit* goal = s.window.goalDock()->lineEdit();
+      QTest::mouseClick(goal, Qt::LeftButton);
+      QTest::keyClicks(goal, QString::fromLatin1(kGoal));
+      QTest::keyClick(goal, Qt::Key_Return);
+
+      s.click(ActionId::Describe);
+      QVERIFY(!s.session().description.empty());
+      QVERIFY(s.window.isWindowModified());
+
+      // Formulate: the simulator's problem lacks a ')'; the check says where.
+      s.click(ActionId::Formulate);
+      const session::Attempt& check = s.session().attempts.back();
+      QCOMPARE(check.stage, std::string("check"));
+      QCOMPARE(check.failure, std::string("problem.syntax"));
+      QVERIFY(!check.diagnostics.empty());
+      const session::Diagnostic& d = check.diagnostics.front();
+      QVERIFY(d.line > 0);
+      // The diagnostics list shows it at its line...
+      QTreeWidget* list = s.window.diagnosticsDock()->list();
+      QVERIFY(list->topLevelItemCount() >= 1);
+      QTreeWidgetItem* row = list->topLevelItem(0);
+      QCOMPARE(row->text(nesy::widgets::DiagnosticsDock::SeverityColumn), QStringLiteral("error"));
+      QCOMPARE(row->text(nesy::widgets::DiagnosticsDock::CodeColumn), QString::fromStdString(d.code));
+      QVERIFY2(row->text(nesy::widgets::DiagnosticsDock::LocationColumn).startsWith(QString::number(d.line) + ":"),
+               qPrintable(row->text(nesy::widgets::DiagnosticsDock::LocationColumn)));
+      // ...and the PDDL editor underlines that line of the problem it shows.
+      nesy::widgets::CodeEditor* editor = s.window.problemPddlDock()->codeEditor();
+      QCOMPARE(editor->toPlainText(), QString::fromStdString(s.session().problem));
+      QVERIFY(!editor->markSelections().isEmpty());
+      QCOMPARE(lineOf(editor->markSelections().constFirst()), d.line);
+      QCOMPARE(editor->markSelections().constFirst().format.underlineStyle(), QTextCharFormat::WaveUnderline);
+      // Clicking the diagnostic puts the cursor on its line.
+      editor->moveCursor(QTextCursor::Start);
+      QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, list->visualItemRect(row).center());
+      QCOMPARE(editor->textCursor().blockNumber() + 1, d.line);
+
+      // Replan: the fix prompt carries the diagnostics; the repaired problem checks.
+      QVERIFY(s.action(ActionId::Replan)->isEnabled());
+      s.click(ActionId::Replan);
+      QCOMPARE(s.session().attempts.back().stage, std::string("check"));
+      QVERIFY(s.session().attempts.back().failure.empty());
+      QVERIFY(editor->markSelections().isEmpty());
+
+      s.click(ActionId::Plan);
+      const auto& timeline = s.window.planTimelineDock()->view()->actions();
+      QCOMPARE(timeline.size(), 8);
+      QSet<int> lanes;
+      for (const auto& a : timeline) lanes.insert(a.lane);
+      QCOMPARE(lanes, (QSet<int>{0, 1}));
+
+      s.click(ActionId::Translate);
+      s.click(ActionId::DryRun);
+      QVERIFY(s.session().attempts.back().failure.empty());
+      s.click(ActionId::Approve);
+
+      // Dispatch asks first, naming the target.
+      bool asked = false;
+      whenModal(
+          QStringLiteral("dispatchConfirmation"),
+          [](QWidget* w) {
+            auto* box = qobject_cast<QMessageBox*>(w);
+            QVERIFY(box != nullptr);
+            QVERIFY2(box->text().contains(QStringLiteral("simulated cell")), qPrintable(box->text()));
+            for (QAbstractButton* b : box->buttons())
+              if (box->buttonRole(b) == QMessageBox::AcceptRole) QTest::mouseClick(b, Qt::LeftButton);
+          },
+          &asked);
+      s.click(ActionId::Dispatch);
+      QVERIFY(asked);
+      QCOMPARE(s.session().attempts.back().stage, std::string("dispatch"));
+      QVERIFY(s.session().attempts.back().failure.empty());
+      QVERIFY(s.session().goal_reached);
+      QVERIFY(s.session().final_world.has_value());
+
+      // Save: Ctrl+S on an untitled session asks where.
+      QVERIFY(s.window.isWindowModified());
+      bool askedWhere = false;
+      whenModal(
+          QStringLiteral("saveSessionDialog"), [file](QWidget* w) { answerFileDialog(w, file); }, &askedWhere);
+      activate(s.window);  // the confirmation dialog had the focus
+      QTest::keyClick(&s.window, Qt::Key_S, Qt::ControlModifier);
+      QTRY_VERIFY(askedWhere);
+      QTRY_VERIFY(!s.window.isWindowModified());
+      QCOMPARE(s.document.path(), file);
+      QCOMPARE(s.window.windowTitle(), QStringLiteral("NeSyPlan — stack-session.nesy[*]"));
+      QVERIFY(QFileInfo::exists(file));
+      saved = s.session();
+      QVERIFY(s.document.recentFiles().contains(QFileInfo(file).absoluteFilePath()));
+    }
+
+    // A fresh window opens it (Ctrl+O, the file dialog) and finds everything.
+    Station r(dir_.path());
+    QVERIFY(r.document.start(nesy::test::shipped_scene("stack")));
+    showAndSettle(r.window);
+    activate(r.window);
+    whenModal(QStringLiteral("openSessionDialog"), [file](QWidget* w) { answerFileDialog(w, file); });
+    QTest::keyClick(&r.window, Qt::Key_O, Qt::ControlModifier);
+    QTRY_COMPARE(r.document.path(), file);
+    QTRY_VERIFY_WITH_TIMEOUT(!r.controller().isBusy(), kStageTimeoutMs);
+    QCOMPARE(r.session().attempts, saved.attempts);
+    QCOMPARE(r.session().description, saved.description);
+    QCOMPARE(r.session().problem, saved.problem);
+    QCOMPARE(r.session().plan, saved.plan);
+    QCOMPARE(r.session().program, saved.program);
+    QCOMPARE(r.session().approvals, saved.approvals);
+    QCOMPARE(r.session().log, saved.log);
+    QCOMPARE(r.session().final_world, saved.final_world);
+    QVERIFY(r.session().goal_reached);
+    QCOMPARE(r.window.goalDock()->lineEdit()->text(), QString::fromLatin1(kGoal));
+    QCOMPARE(r.window.sceneDescriptionDock()->editor()->toPlainText(), QString::fromStdString(saved.description));
+    QCOMPARE(r.window.problemPddlDock()->editor()->toPlainText(), QString::fromStdString(saved.problem));
+    QCOMPARE(r.window.programDock()->editor()->toPlainText(), QString::fromStdString(saved.program));
+    QCOMPARE(r.window.planTimelineDock()->view()->actions().size(), 8);
+    QCOMPARE(r.window.windowTitle(), QStringLiteral("NeSyPlan — stack-session.nesy[*]"));
+    QVERIFY(!r.window.isWindowModified());
+    // The derived state is back: it can plan, translate and dry-run again; the approval
+    // needs a new dry-run (trajectories are not saved).
+    QVERIFY(r.action(ActionId::Translate)->isEnabled());
+    QVERIFY(r.action(ActionId::DryRun)->isEnabled());
+    QVERIFY(!r.action(ActionId::Dispatch)->isEnabled());
+  }
+
+  // Closing with unsaved work asks; Cancel keeps the window, Discard closes it.
+  void closingWithUnsavedWorkAsks() {
+    Station s(dir_.path());
+    QVERIFY(s.document.start(nesy::test::shipped_scene("stack")));
+    showAndSettle(s.window);
+    s.click(ActionId::Describe);
+    QVERIFY(s.window.isWindowModified());
+    bool asked = false;
+    whenModal(
+        QStringLiteral("unsavedChangesBox"), [](QWidget* w) { clickMessageBoxButton(w, QMessageBox::Cancel); }, &asked);
+    QVERIFY(!s.window.close());
+    QVERIFY(asked);
+    QVERIFY(s.window.isVisible());
+    asked = false;
+    whenModal(
+        QStringLiteral("unsavedChangesBox"), [](QWidget* w) { clickMessageBoxButton(w, QMessageBox::Discard); },
+        &asked);
+    QVERIFY(s.window.close());
+    QVERIFY(asked);
+    QVERIFY(s.document.pendingRecovery().isEmpty());  // discarded work leaves no recovery file
+  }
+
+  // The autosave is offered after a run that did not end cleanly, and restores the session.
+  void autosaveIsRecoveredAfterACrash() {
+    QTemporaryDir crashDir;
+    std::vector<session::Attempt> attempts;
+    {
+      Station s(crashDir.path());
+      QVERIFY(s.document.start(nesy::test::shipped_scene("stack")));
+      showAndSettle(s.window);
+      s.click(ActionId::Describe);
+      QTRY_VERIFY(!s.document.pendingRecovery().isEmpty());  // autosaved when the stage ended
+      attempts = s.session().attempts;
+      // No close, no save: the station is torn down as a crash would leave it.
+    }
+    Station r(crashDir.path());
+    QVERIFY(r.document.start(nesy::test::shipped_scene("stack")));
+    QVERIFY(!r.document.pendingRecovery().isEmpty());
+    QVERIFY(r.document.recover());
+    QTRY_VERIFY_WITH_TIMEOUT(!r.controller().isBusy(), kStageTimeoutMs);
+    QCOMPARE(r.session().attempts, attempts);
+    QVERIFY(r.document.isModified());
+    QVERIFY(r.document.path().isEmpty());  // it was never saved: still untitled
+    QVERIFY(!r.document.recentFiles().contains(r.document.recoveryPath()));
+  }
+
+  // An edit applied with Edit is an attempt; Undo applies the text it replaced, Redo again.
+  void undoAndRedoOperatorEdits() {
+    Station s(dir_.path());
+    QVERIFY(s.document.start(nesy::test::shipped_scene("stack")));
+    showAndSettle(s.window);
+    s.click(ActionId::Describe);
+    const std::string original = s.session().description;
+    QVERIFY(!s.action(ActionId::Undo)->isEnabled());
+    QPlainTextEdit* editor = s.window.sceneDescriptionDock()->editor();
+    editor->moveCursor(QTextCursor::End);
+    QTest::keyClicks(editor, QStringLiteral(" The basket is empty."));
+    QVERIFY(s.action(ActionId::Edit)->isEnabled());
+    QTest::keyClick(&s.window, Qt::Key_E, Qt::ControlModifier);
+    QCOMPARE(s.session().description, original + " The basket is empty.");
+    QVERIFY(s.session().attempts.back().edited_by_operator);
+    QVERIFY(s.action(ActionId::Undo)->isEnabled());
+    QVERIFY(s.action(ActionId::Undo)->text().contains(QStringLiteral("description")));
+    const std::size_t attempts = s.session().attempts.size();
+    s.action(ActionId::Undo)->trigger();
+    QCOMPARE(s.session().description, original);
+    QCOMPARE(editor->toPlainText(), QString::fromStdString(original));
+    QCOMPARE(s.session().attempts.size(), attempts + 1);  // history only grows
+    QVERIFY(s.action(ActionId::Redo)->isEnabled());
+    s.action(ActionId::Redo)->trigger();
+    QCOMPARE(s.session().description, original + " The basket is empty.");
+
+    // The goal: each submitted goal is an edit of its own.
+    QLineEdit* goal = s.window.goalDock()->lineEdit();
+    goal->setText(QStringLiteral("first goal"));
+    QTest::keyClick(goal, Qt::Key_Return);
+    goal->setText(QStringLiteral("second goal"));
+    QTest::keyClick(goal, Qt::Key_Return);
+    s.action(ActionId::Undo)->trigger();
+    QCOMPARE(goal->text(), QStringLiteral("first goal"));
+    QCOMPARE(s.controller().goal(), QStringLiteral("first goal"));
+  }
+
+  // Up and Down walk the goals given before; the examples are the scene's catalogue.
+  void goalHistoryAndExamples() {
+    Station s(dir_.path());
+    QVERIFY(s.document.start(nesy::test::shipped_scene("stack")));
+    showAndSettle(s.window);
+    QLineEdit* goal = s.window.goalDock()->lineEdit();
+    for (const char* g : {"one", "two", "three"}) {
+      goal->setText(QString::fromLatin1(g));
+      QTest::keyClick(goal, Qt::Key_Return);
+    }
+    goal->setText(QStringLiteral("draft"));
+    QTest::keyClick(goal, Qt::Key_Up);
+    QCOMPARE(goal->text(), QStringLiteral("three"));
+    QTest::keyClick(goal, Qt::Key_Up);
+    QTest::keyClick(goal, Qt::Key_Up);
+    QCOMPARE(goal->text(), QStringLiteral("one"));
+    QTest::keyClick(goal, Qt::Key_Up);  // stays at the oldest
+    QCOMPARE(goal->text(), QStringLiteral("one"));
+    QTest::keyClick(goal, Qt::Key_Down);
+    QTest::keyClick(goal, Qt::Key_Down);
+    QTest::keyClick(goal, Qt::Key_Down);
+    QCOMPARE(goal->text(), QStringLiteral("draft"));
+    QToolButton* examples = s.window.goalDock()->examplesButton();
+    QVERIFY(examples->isEnabled());
+    const QList<QAction*> entries = examples->menu()->actions();
+    QVERIFY(!entries.isEmpty());
+    const auto& tasks = s.session().scene.tasks;
+    QCOMPARE(entries.size(), static_cast<int>(tasks.size()));
+    entries.constFirst()->trigger();
+    QCOMPARE(goal->text(), QString::fromStdString(tasks.front().phrasings.front()));
+  }
+
+ private:
+  QTemporaryDir dir_;
+};
+
+QTEST_MAIN(TestGuiOperatorSession)
+#include "tst_gui_operator_session.moc"

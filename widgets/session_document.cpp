@@ -1,0 +1,284 @@
+#include "widgets/session_document.h"
+
+#include <QAction>
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMenu>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QSettings>
+#include <utility>
+
+#include "session/session_file.h"
+#include "widgets/action_registry.h"
+#include "widgets/main_window.h"
+#include "widgets/operator_controller.h"
+#include "widgets/operator_status_bar.h"
+#include "widgets/pipeline_controller.h"
+
+namespace nesy::widgets {
+
+namespace {
+
+constexpr const char* kRecentKey = "sessions/recent";
+constexpr const char* kRecoveredFromKey = "sessions/recoveredFrom";
+const QString kSuffix = QStringLiteral("nesy");
+
+}  // namespace
+
+SessionDocument::SessionDocument(MainWindow& window, ControllerFactory factory, QSettings& settings,
+                                 QString recoveryDir, QObject* parent)
+    : QObject(parent),
+      window_(window),
+      factory_(std::move(factory)),
+      settings_(settings),
+      recoveryDir_(std::move(recoveryDir)) {
+  ActionRegistry& registry = window_.actionRegistry();
+  connect(registry.action(ActionId::New), &QAction::triggered, this, [this] {
+    if (startScene_ && maybeSave()) start(*startScene_);
+  });
+  connect(registry.action(ActionId::Open), &QAction::triggered, this, [this] {
+    if (!maybeSave()) return;
+    QFileDialog dialog(&window_, tr("Open Session"), QFileInfo(path_).absolutePath(),
+                       tr("NeSyPlan sessions (*.nesy);;All files (*)"));
+    dialog.setObjectName(QStringLiteral("openSessionDialog"));
+    dialog.setOption(QFileDialog::DontUseNativeDialog);  // the same dialog everywhere, tests included
+    dialog.setFileMode(QFileDialog::ExistingFile);
+    if (dialog.exec() == QDialog::Accepted && !dialog.selectedFiles().isEmpty())
+      open(dialog.selectedFiles().constFirst(), false);
+  });
+  connect(registry.action(ActionId::Save), &QAction::triggered, this, &SessionDocument::save);
+  connect(registry.action(ActionId::SaveAs), &QAction::triggered, this, [this] {
+    const QString target = askSavePath();
+    if (!target.isEmpty()) saveAs(target);
+  });
+  window_.setCloseGuard([this] {
+    if (!maybeSave()) return false;
+    discardRecovery();
+    return true;
+  });
+  autosaveTimer_.setInterval(kAutosaveMs);
+  connect(&autosaveTimer_, &QTimer::timeout, this, &SessionDocument::autosave);
+  autosaveTimer_.start();
+  fillRecentMenu();
+  updateActions();
+}
+
+SessionDocument::~SessionDocument() = default;
+
+bool SessionDocument::install(std::unique_ptr<PipelineController> controller) {
+  if (!controller) return false;
+  wiring_.reset();
+  controller_ = std::move(controller);
+  wiring_ = std::make_unique<OperatorController>(window_, *controller_);
+  // Anything the pipeline records is new work; the operator's typing becomes work when applied.
+  connect(controller_.get(), &PipelineController::attemptRecorded, this, [this] { setModified(true); });
+  connect(controller_.get(), &PipelineController::logEntry, this, [this] { setModified(true); });
+  connect(controller_.get(), &PipelineController::busyChanged, this, &SessionDocument::updateActions);
+  connect(controller_.get(), &PipelineController::stageDone, this, [this] {
+    if (modified_) autosave();
+  });
+  emit controllerChanged();
+  updateActions();
+  return true;
+}
+
+bool SessionDocument::start(const world::Scene& scene, const QString& goal) {
+  startScene_ = scene;
+  QString error;
+  std::unique_ptr<PipelineController> controller = factory_(scene, error);
+  if (!controller) {
+    QMessageBox::warning(&window_, tr("New Session"), tr("Cannot start a session: %1").arg(error));
+    return false;
+  }
+  if (!goal.isEmpty()) controller->setGoal(goal);
+  install(std::move(controller));
+  setPath({});
+  setModified(false);
+  return true;
+}
+
+bool SessionDocument::open(const QString& path, bool askFirst) {
+  if (askFirst && !maybeSave()) return false;
+  session::SessionLoad load = session::load_session(path.toStdString());
+  if (!load.ok()) {
+    QMessageBox box(QMessageBox::Warning, tr("Open Session"),
+                    tr("The session could not be opened:\n%1").arg(QString::fromStdString(load.error)), QMessageBox::Ok,
+                    &window_);
+    box.setObjectName(QStringLiteral("openFailedBox"));
+    box.exec();
+    return false;
+  }
+  QString error;
+  std::unique_ptr<PipelineController> controller = factory_(load.session->scene, error);
+  if (!controller) {
+    QMessageBox::warning(&window_, tr("Open Session"), tr("Cannot resume %1: %2").arg(path, error));
+    return false;
+  }
+  if (!startScene_) startScene_ = load.session->scene;
+  controller->resume(std::move(*load.session));
+  install(std::move(controller));
+  setPath(path);
+  // A file of an older version is saved in the new one only when the operator saves.
+  setModified(load.migrated);
+  if (QFileInfo(path) != QFileInfo(recoveryPath())) addRecent(path);
+  window_.operatorStatusBar()->showMessage(tr("Opened %1").arg(QFileInfo(path).fileName()));
+  emit opened(path);
+  return true;
+}
+
+bool SessionDocument::save() {
+  if (path_.isEmpty()) {
+    const QString target = askSavePath();
+    return !target.isEmpty() && saveAs(target);
+  }
+  return saveAs(path_);
+}
+
+bool SessionDocument::saveAs(const QString& target) {
+  QString path = target;
+  if (QFileInfo(path).suffix().isEmpty()) path += QLatin1Char('.') + kSuffix;
+  QString error;
+  if (!write(path, error)) {
+    QMessageBox box(QMessageBox::Warning, tr("Save Session"), error, QMessageBox::Ok, &window_);
+    box.setObjectName(QStringLiteral("saveFailedBox"));
+    box.exec();
+    return false;
+  }
+  setPath(path);
+  setModified(false);
+  discardRecovery();
+  addRecent(path);
+  window_.operatorStatusBar()->showMessage(tr("Saved %1").arg(QFileInfo(path).fileName()));
+  return true;
+}
+
+bool SessionDocument::write(const QString& path, QString& error) {
+  if (!controller_) {
+    error = tr("There is no session to save.");
+    return false;
+  }
+  if (controller_->isBusy()) {
+    error = tr("A stage is running: save when it is done, or press STOP first.");
+    return false;
+  }
+  const std::string failure = session::save_session(controller_->pipeline().session(), path.toStdString());
+  error = QString::fromStdString(failure);
+  return failure.empty();
+}
+
+bool SessionDocument::maybeSave() {
+  if (!modified_) return true;
+  QMessageBox box(QMessageBox::Question, tr("Unsaved Session"),
+                  tr("The session has changes that are not saved. Save them first?"), QMessageBox::NoButton, &window_);
+  box.setObjectName(QStringLiteral("unsavedChangesBox"));
+  box.setStandardButtons(QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+  box.setDefaultButton(QMessageBox::Save);
+  switch (box.exec()) {
+    case QMessageBox::Save:
+      return save();
+    case QMessageBox::Discard:
+      discardRecovery();
+      return true;
+    default:
+      return false;
+  }
+}
+
+QString SessionDocument::askSavePath() {
+  QFileDialog dialog(&window_, tr("Save Session As"), path_.isEmpty() ? QDir::homePath() : path_,
+                     tr("NeSyPlan sessions (*.nesy)"));
+  dialog.setObjectName(QStringLiteral("saveSessionDialog"));
+  dialog.setOption(QFileDialog::DontUseNativeDialog);
+  dialog.setAcceptMode(QFileDialog::AcceptSave);
+  dialog.setDefaultSuffix(kSuffix);
+  if (dialog.exec() != QDialog::Accepted || dialog.selectedFiles().isEmpty()) return {};
+  return dialog.selectedFiles().constFirst();
+}
+
+void SessionDocument::setModified(bool modified) {
+  modified_ = modified;
+  window_.setWindowModified(modified);
+}
+
+void SessionDocument::setPath(const QString& path) {
+  path_ = path;
+  window_.setSessionPath(path);
+}
+
+QStringList SessionDocument::recentFiles() const {
+  return settings_.value(QLatin1String(kRecentKey)).toStringList();
+}
+
+void SessionDocument::addRecent(const QString& path) {
+  QStringList recent = recentFiles();
+  const QString absolute = QFileInfo(path).absoluteFilePath();
+  recent.removeAll(absolute);
+  recent.prepend(absolute);
+  while (recent.size() > kRecentLimit) recent.removeLast();
+  settings_.setValue(QLatin1String(kRecentKey), recent);
+  fillRecentMenu();
+}
+
+void SessionDocument::fillRecentMenu() {
+  QMenu* menu = window_.recentMenu();
+  if (menu == nullptr) return;
+  menu->clear();
+  const QStringList recent = recentFiles();
+  for (int i = 0; i < recent.size(); ++i) {
+    const QString path = recent.at(i);
+    // &1 … &8: each entry has its own key.
+    QAction* action = menu->addAction(QStringLiteral("&%1 %2").arg(i + 1).arg(QFileInfo(path).fileName()));
+    action->setToolTip(path);
+    action->setData(path);
+    connect(action, &QAction::triggered, this, [this, path] { open(path); });
+  }
+  menu->setEnabled(!recent.isEmpty());
+}
+
+void SessionDocument::updateActions() {
+  ActionRegistry& registry = window_.actionRegistry();
+  const bool idle = controller_ && !controller_->isBusy();
+  registry.action(ActionId::New)->setEnabled(idle && startScene_.has_value());
+  registry.action(ActionId::Open)->setEnabled(!controller_ || idle);
+  registry.action(ActionId::Save)->setEnabled(idle);
+  registry.action(ActionId::SaveAs)->setEnabled(idle);
+}
+
+QString SessionDocument::recoveryPath() const {
+  return QDir(recoveryDir_).filePath(QStringLiteral("autosave.nesy"));
+}
+
+QString SessionDocument::pendingRecovery() const {
+  return QFileInfo::exists(recoveryPath()) ? recoveryPath() : QString();
+}
+
+void SessionDocument::autosave() {
+  if (!modified_ || !controller_ || controller_->isBusy()) return;
+  QDir().mkpath(recoveryDir_);
+  QString error;
+  if (write(recoveryPath(), error)) {
+    settings_.setValue(QLatin1String(kRecoveredFromKey), path_);
+  } else {
+    window_.operatorStatusBar()->showMessage(tr("Autosave failed: %1").arg(error));
+  }
+}
+
+void SessionDocument::discardRecovery() {
+  QFile::remove(recoveryPath());
+  settings_.remove(QLatin1String(kRecoveredFromKey));
+}
+
+bool SessionDocument::recover() {
+  const QString file = pendingRecovery();
+  if (file.isEmpty()) return false;
+  const QString original = settings_.value(QLatin1String(kRecoveredFromKey)).toString();
+  if (!open(file, false)) return false;
+  // Unsaved again: the operator decides where it goes (its own file, if it had one).
+  setPath(original);
+  setModified(true);
+  return true;
+}
+
+}  // namespace nesy::widgets
