@@ -14,6 +14,7 @@ option(NESY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(NesyWarnings)
 include(NesyDependencies)
+include(NesyPackaging)  # install rules and the .deb (docs/packaging.md); sets the prefix core compiles in
 
 if(NESY_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

@@ -16,6 +16,8 @@ packages=(
   nlohmann-json3-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev libpng-dev
   libcli11-dev libfmt-dev libcpp-httplib-dev libabsl-dev libdtl-dev
+  # the .deb (cpack; dpkg-shlibdeps computes Depends) and its test (tests/packaging)
+  dpkg-dev file desktop-file-utils shared-mime-info
   # headless GUI runs and screenshots
   xvfb xauth
   # Korean UI text (the operator window ships a Korean translation)

@@ -89,6 +89,7 @@ nesy_add_qtest(tst_pipeline_resume LABELS integration SOURCES pipeline/tst_pipel
 
 if(NESY_BUILD_GUI)
   add_subdirectory(gui)
+  add_subdirectory(packaging)  # the .deb's contents, and the installed programs run
 endif()
 if(NESY_FUZZ)
   add_subdirectory(fuzz)

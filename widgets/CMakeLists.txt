@@ -31,7 +31,6 @@ add_library(nesyplan_widgets STATIC
   views/perceived_atoms_view.cpp views/perceived_atoms_view.h
   views/placeholder_view.cpp views/placeholder_view.h
   views/plan_timeline_view.cpp views/plan_timeline_view.h
-  views/scene_view_placeholder.cpp views/scene_view_placeholder.h
   views/playback_bar.cpp views/playback_bar.h
   views/scene_camera.cpp views/scene_camera.h
   views/scene_geometry.cpp views/scene_geometry.h

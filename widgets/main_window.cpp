@@ -20,7 +20,7 @@
 #include "widgets/docks/program_dock.h"
 #include "widgets/docks/scene_description_dock.h"
 #include "widgets/operator_status_bar.h"
-#include "widgets/views/scene_view_placeholder.h"
+#include "widgets/views/scene_view_3d.h"
 
 namespace nesy::widgets {
 
@@ -45,7 +45,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   actionBar_ = new ActionBar(*registry_, this);
   addToolBar(Qt::TopToolBarArea, actionBar_);
 
-  sceneView_ = new SceneViewPlaceholder(this);
+  sceneView_ = new SceneView3d(this);
   setCentralWidget(sceneView_);
 
   camera_ = new CameraDock(this);

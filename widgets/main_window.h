@@ -22,7 +22,7 @@ class PlanTimelineDock;
 class ProblemPddlDock;
 class ProgramDock;
 class SceneDescriptionDock;
-class SceneViewPlaceholder;
+class SceneView3d;
 
 // The operator window (DESIGN.md §6): a composition of docks around the central 3D view, the
 // action bar, menus and the status bar. It owns no pipeline logic: controllers (later issues)
@@ -41,7 +41,7 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] ActionRegistry& actionRegistry() const { return *registry_; }
   [[nodiscard]] ActionBar* actionBar() const { return actionBar_; }
   [[nodiscard]] OperatorStatusBar* operatorStatusBar() const { return statusBar_; }
-  [[nodiscard]] SceneViewPlaceholder* sceneView() const { return sceneView_; }
+  [[nodiscard]] SceneView3d* sceneView() const { return sceneView_; }
 
   [[nodiscard]] CameraDock* cameraDock() const { return camera_; }
   [[nodiscard]] SceneDescriptionDock* sceneDescriptionDock() const { return sceneDescription_; }
@@ -86,7 +86,7 @@ class MainWindow : public QMainWindow {
   ActionRegistry* registry_ = nullptr;
   ActionBar* actionBar_ = nullptr;
   OperatorStatusBar* statusBar_ = nullptr;
-  SceneViewPlaceholder* sceneView_ = nullptr;
+  SceneView3d* sceneView_ = nullptr;
   CameraDock* camera_ = nullptr;
   SceneDescriptionDock* sceneDescription_ = nullptr;
   GoalDock* goal_ = nullptr;

@@ -23,6 +23,7 @@
 #include "widgets/docks/problem_pddl_dock.h"
 #include "widgets/docks/program_dock.h"
 #include "widgets/docks/scene_description_dock.h"
+#include "widgets/live_camera_feed.h"
 #include "widgets/main_window.h"
 #include "widgets/operator_edits.h"
 #include "widgets/operator_status_bar.h"
@@ -30,6 +31,7 @@
 #include "widgets/views/camera_frame_view.h"
 #include "widgets/views/code_editor.h"
 #include "widgets/views/plan_timeline_view.h"
+#include "widgets/views/scene_view_3d.h"
 
 namespace nesy::widgets {
 
@@ -114,6 +116,12 @@ OperatorController::OperatorController(MainWindow& window, PipelineController& c
     const QString what = fraction >= 0 ? tr("%1: %2 (%3 %)").arg(stageName(stage), text).arg(qRound(fraction * 100))
                                        : tr("%1: %2").arg(stageName(stage), text);
     window_.operatorStatusBar()->showMessage(what);
+    // The running action, while the program runs in the dry run or on the cell: the
+    // fraction counts plan steps done.
+    if ((stage == Stage::DryRun || stage == Stage::Dispatch) && fraction >= 0) {
+      const int steps = static_cast<int>(window_.planTimelineDock()->view()->actions().size());
+      window_.planTimelineDock()->view()->setHighlightedStep(std::min(steps - 1, static_cast<int>(fraction * steps)));
+    }
   });
   connect(&controller_, &PipelineController::attemptRecorded, this, &OperatorController::appendAttempt);
   connect(&controller_, &PipelineController::stageFinished, this, [this](Stage, const session::Attempt& attempt) {
@@ -127,6 +135,18 @@ OperatorController::OperatorController(MainWindow& window, PipelineController& c
     (diagnosticsInProblem_ ? window_.problemPddlDock()->codeEditor() : window_.programDock()->codeEditor())
         ->goTo(line, std::max(1, column));
   });
+  connect(window_.attemptsDock(), &AttemptsDock::revertRequested, this, &OperatorController::revertTo);
+  connect(window_.attemptsDock(), &AttemptsDock::pendingFeedbackEdited, this, [this](const QString& text) {
+    if (const std::optional<Stage> loop = controller_.replanStage()) controller_.setPendingFeedback(*loop, text);
+  });
+  connect(window_.cameraDock(), &CameraDock::detectionRenamed, this,
+          [this](int index, const QString& label) { editDetections(index, label, false); });
+  connect(window_.cameraDock(), &CameraDock::detectionDeleted, this,
+          [this](int index) { editDetections(index, {}, true); });
+  window_.sceneView()->setRobotModel(controller_.robotModel());
+  connect(window_.planTimelineDock()->view(), &PlanTimelineView::stepClicked, this,
+          &OperatorController::previewPlanStep);
+  connect(window_.sceneView(), &SceneView3d::stepChanged, this, &OperatorController::onPlaybackStep);
   connect(&controller_, &PipelineController::busyChanged, this, &OperatorController::updateActions);
   connect(&controller_, &PipelineController::stageDone, this, &OperatorController::onStageDone);
   connect(&controller_, &PipelineController::failed, this, [this](const QString& message) {
@@ -289,15 +309,29 @@ void OperatorController::refreshFromSession() {
   setEditorText(window_.problemPddlDock()->editor(), shownProblem_, s.problem);
   setEditorText(window_.programDock()->editor(), shownProgram_, s.program);
   showPlan();
-  showFrame();
   QStringList examples;
   for (const world::Task& task : s.scene.tasks)
     if (!task.phrasings.empty()) examples << QString::fromStdString(task.phrasings.front());
   window_.goalDock()->setExamples(examples);
 
-  QTreeWidget* list = window_.attemptsDock()->list();
-  list->clear();
-  for (const session::Attempt& a : s.attempts) appendAttempt(a);
+  AttemptsDock* attempts = window_.attemptsDock();
+  attempts->setAttempts(s.attempts);
+  // What the next Replan will send, editable before it goes.
+  if (const std::optional<Stage> loop = controller_.replanStage()) {
+    attempts->setPendingFeedback(stageName(*loop), controller_.pendingFeedback(*loop));
+  } else {
+    attempts->clearPendingFeedback();
+  }
+  // The problem's diff: against the version before the current one.
+  QString previous;
+  for (auto it = s.attempts.rbegin(); it != s.attempts.rend(); ++it) {
+    if (it->stage != "formulate" || it->artifact.empty() || it->artifact == s.problem) continue;
+    previous = QString::fromStdString(it->artifact);
+    break;
+  }
+  window_.problemPddlDock()->setPreviousVersion(previous);
+  showPerception();
+  showScene();
 
   window_.diagnosticsDock()->setDiagnostics({});
   for (auto it = s.attempts.rbegin(); it != s.attempts.rend(); ++it) {
@@ -308,28 +342,6 @@ void OperatorController::refreshFromSession() {
   }
   updateStatusBar();
   updateActions();
-}
-
-void OperatorController::showFrame() {
-  // What the camera saw at the last perceive, with what the detector found in it.
-  const pipeline::Pipeline& p = controller_.pipeline();
-  CameraDock* dock = window_.cameraDock();
-  const std::string& png = p.session().frame_png;
-  // Decoded once per new frame, not on every refresh (a 1280×720 PNG costs the UI thread ms).
-  if (png != shownFramePng_) {
-    shownFramePng_ = png;
-    shownFrame_ = QImage();
-    if (!png.empty())
-      shownFrame_.loadFromData(reinterpret_cast<const uchar*>(png.data()), static_cast<int>(png.size()), "PNG");
-  }
-  const QImage& frame = shownFrame_;
-  QList<CameraFrameView::Box> boxes;
-  if (const auto& seen = p.perception())
-    for (const perception::Detection& d : seen->detections)
-      boxes.push_back({QRectF(d.box.x_min, d.box.y_min, d.box.x_max - d.box.x_min, d.box.y_max - d.box.y_min),
-                       QString::fromStdString(d.label), d.score});
-  dock->frameView()->setFrame(frame, std::move(boxes));
-  dock->showFrame(!frame.isNull());
 }
 
 void OperatorController::showPlan() {
@@ -345,11 +357,11 @@ void OperatorController::showPlan() {
     if (const auto& schedule = p.schedule()) {
       for (int lane = 0; lane < 2; ++lane)
         for (const planner::ScheduledStep& step : schedule->lanes[static_cast<std::size_t>(lane)])
-          actions.push_back({lane, step.start, step.end, text(step.step)});
+          actions.push_back({lane, step.start, step.end, text(step.step), static_cast<int>(step.step)});
       makespan = schedule->makespan;
     } else {
       for (std::size_t i = 0; i < plan->steps.size(); ++i)
-        actions.push_back({0, static_cast<int>(i), static_cast<int>(i) + 1, text(i)});
+        actions.push_back({0, static_cast<int>(i), static_cast<int>(i) + 1, text(i), static_cast<int>(i)});
     }
   }
   window_.planTimelineDock()->view()->setActions(std::move(actions), makespan);
@@ -388,27 +400,120 @@ void OperatorController::showDiagnostics(const session::Attempt& attempt) {
 }
 
 void OperatorController::appendAttempt(const session::Attempt& a) {
-  QTreeWidget* list = window_.attemptsDock()->list();
-  // Live rows arrive while the stage runs; stageDone rebuilds the list from the session.
-  for (int i = list->topLevelItemCount() - 1; i >= 0; --i)
-    if (list->topLevelItem(i)->data(AttemptsDock::NumberColumn, Qt::UserRole).toInt() == a.number) return;
-  auto* item = new QTreeWidgetItem(list);
-  item->setText(AttemptsDock::NumberColumn, QString::number(a.number));
-  item->setData(AttemptsDock::NumberColumn, Qt::UserRole, a.number);
-  item->setText(AttemptsDock::StageColumn, QString::fromStdString(a.stage));
-  item->setText(AttemptsDock::OutcomeColumn, a.failure.empty() ? tr("ok") : QString::fromStdString(a.failure));
-  QStringList detail;
-  detail << tr("round %1").arg(a.round);
-  const int tokens = a.prompt_tokens + a.completion_tokens;
-  if (tokens > 0) detail << tr("%1 tokens").arg(QLocale().toString(tokens));
-  detail << tr("%1 s").arg(QLocale().toString(a.seconds, 'f', 2));
-  if (a.simulated) detail << tr("simulated");
-  if (a.edited_by_operator) detail << tr("edited by the operator");
-  if (!a.failure_message.empty()) detail << QString::fromStdString(a.failure_message);
-  item->setText(AttemptsDock::DetailColumn, detail.join(QStringLiteral(" · ")));
-  item->setToolTip(AttemptsDock::DetailColumn, item->text(AttemptsDock::DetailColumn));
-  list->scrollToItem(item);
+  // Live rows arrive while the stage runs; stageDone sets the list from the session.
+  window_.attemptsDock()->appendAttempt(a);
   updateStatusBar();
+}
+
+void OperatorController::revertTo(int attemptNumber) {
+  if (controller_.isBusy()) return;
+  const auto& attempts = controller_.pipeline().session().attempts;
+  if (attemptNumber < 1 || attemptNumber > static_cast<int>(attempts.size())) return;
+  const std::string& stage = attempts[static_cast<std::size_t>(attemptNumber - 1)].stage;
+  EditedArtifact artifact = EditedArtifact::Description;
+  QString before = shownDescription_;
+  if (stage == "formulate") {
+    artifact = EditedArtifact::Problem;
+    before = shownProblem_;
+  } else if (stage == "translate") {
+    artifact = EditedArtifact::Program;
+    before = shownProgram_;
+  } else if (stage != "describe") {
+    return;
+  }
+  undo_.push(new RevertCommand(controller_, attemptNumber, artifact, before, [this] { refreshFromSession(); }));
+}
+
+void OperatorController::editDetections(int index, const QString& label, bool remove) {
+  if (controller_.isBusy()) return;
+  const auto& seen = controller_.pipeline().perception();
+  if (!seen || index < 0 || index >= static_cast<int>(seen->detections.size())) return;
+  std::vector<perception::Detection> before = seen->detections, after = before;
+  const QString old = QString::fromStdString(after[static_cast<std::size_t>(index)].label);
+  QString text;
+  if (remove) {
+    after.erase(after.begin() + index);
+    text = tr("Delete detection '%1'").arg(old);
+  } else {
+    after[static_cast<std::size_t>(index)].label = label.trimmed().toStdString();
+    text = tr("Rename detection '%1' to '%2'").arg(old, label.trimmed());
+  }
+  undo_.push(new DetectionsEditCommand(controller_, std::move(before), std::move(after), text,
+                                       [this] { refreshFromSession(); }));
+}
+
+void OperatorController::showPerception() {
+  const pipeline::Pipeline& p = controller_.pipeline();
+  CameraDock* dock = window_.cameraDock();
+  dock->liveFeed()->setWorld(p.world());
+  int latest = 0;
+  for (const session::Attempt& a : p.session().attempts)
+    if (a.stage == "perceive") latest = a.number;
+  const auto& seen = p.perception();
+  if (!seen || latest == shownPerception_) return;
+  shownPerception_ = latest;
+  dock->setPerception(*seen);
+  dock->showFrame(true);
+}
+
+void OperatorController::showScene() {
+  // The 3D view: the cell at rest, or the dry run to play back until the program ran.
+  const pipeline::Pipeline& p = controller_.pipeline();
+  SceneView3d* view = window_.sceneView();
+  int latest = 0;
+  for (const session::Attempt& a : p.session().attempts)
+    if (a.stage == "dry-run") latest = a.number;
+  const bool executed = p.session().final_world.has_value();
+  const auto& trace = p.dry_run_trace();
+  if (latest == shownTrace_ && executed == shownExecuted_ && (trace.has_value() == view->hasTrace())) {
+    if (!trace) view->setWorld(p.world());
+    return;
+  }
+  shownTrace_ = latest;
+  shownExecuted_ = executed;
+  motionSteps_.clear();
+  if (trace && !executed) {
+    for (std::size_t i = 0; i < trace->steps.size(); ++i)
+      if (trace->steps[i].primitive == "pick_up_object" || trace->steps[i].primitive == "place_object")
+        motionSteps_.push_back(static_cast<int>(i));
+    view->setTrace(*trace, p.world());
+  } else {
+    view->clearTrace();
+    view->setWorld(p.world());
+  }
+}
+
+int OperatorController::traceStepOfPlanStep(int planStep) const {
+  return planStep >= 0 && planStep < static_cast<int>(motionSteps_.size())
+             ? motionSteps_[static_cast<std::size_t>(planStep)]
+             : -1;
+}
+
+int OperatorController::planStepOfTraceStep(int traceStep) const {
+  // The plan step whose pick or place is running, or the last one done before it.
+  int step = -1;
+  for (std::size_t k = 0; k < motionSteps_.size() && motionSteps_[k] <= traceStep; ++k) step = static_cast<int>(k);
+  return step;
+}
+
+void OperatorController::previewPlanStep(int planStep) {
+  if (controller_.isBusy()) return;
+  const int traceStep = traceStepOfPlanStep(planStep);
+  if (traceStep < 0) {
+    window_.operatorStatusBar()->showMessage(tr("Dry-run first: the 3D view previews the states the dry run reached."));
+    return;
+  }
+  window_.sceneView()->showStep(traceStep);
+}
+
+void OperatorController::onPlaybackStep(int traceStep) {
+  window_.planTimelineDock()->view()->setHighlightedStep(planStepOfTraceStep(traceStep));
+  if (controller_.isBusy()) return;
+  const auto& trace = controller_.pipeline().dry_run_trace();
+  const int line = trace && traceStep >= 0 && traceStep < static_cast<int>(trace->steps.size())
+                       ? trace->steps[static_cast<std::size_t>(traceStep)].line
+                       : 0;
+  window_.programDock()->setRunningLine(line);
 }
 
 void OperatorController::updateStatusBar() {

@@ -1,11 +1,11 @@
 #pragma once
 
-#include <QImage>
 #include <QObject>
 #include <QString>
 #include <QUndoStack>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "pipeline/stage.h"
 #include "session/session.h"
@@ -55,11 +55,19 @@ class OperatorController : public QObject {
   void refreshFromSession();
   void showDiagnostics(const session::Attempt& attempt);
   void showPlan();
-  void showFrame();
   void appendAttempt(const session::Attempt& attempt);
   void updateStatusBar();
   void setEditorText(QPlainTextEdit* editor, QString& shown, const std::string& text);
   void pushEdit(int artifact, const QString& before, const QString& after);
+  void revertTo(int attemptNumber);
+  void editDetections(int index, const QString& label, bool remove);
+  void showPerception();
+  void showScene();
+  void previewPlanStep(int planStep);
+  void onPlaybackStep(int traceStep);
+  // The trace step of plan step k: the k-th pick or place of the dry run (-1: none).
+  [[nodiscard]] int traceStepOfPlanStep(int planStep) const;
+  [[nodiscard]] int planStepOfTraceStep(int traceStep) const;
   void commitGoal();
   bool confirmDispatch();
 
@@ -69,12 +77,15 @@ class OperatorController : public QObject {
   QString shownDescription_;
   QString shownProblem_;
   QString shownProgram_;
-  std::string shownFramePng_;  // the frame last decoded, and its image
-  QImage shownFrame_;
   QUndoStack undo_;
-  QString committedGoal_;
-  bool diagnosticsInProblem_ =
-      true;  // whose findings the diagnostics dock lists  // the goal as the undo stack last recorded it
+  QString committedGoal_;             // the goal as the undo stack last recorded it
+  bool diagnosticsInProblem_ = true;  // whose findings the diagnostics dock lists
+  // What the camera dock and the 3D view show, by the attempt that made it: a new
+  // perceive (or a detection edit) or dry-run redraws them, nothing else does.
+  int shownPerception_ = -1;
+  int shownTrace_ = -1;
+  bool shownExecuted_ = false;
+  std::vector<int> motionSteps_;  // trace step index of each pick/place, in order
   std::function<bool(const QString&)> confirm_;
 };
 

@@ -47,6 +47,26 @@ void ArtifactEditCommand::apply(const QString& text) {
   if (changed_) changed_();
 }
 
+RevertCommand::RevertCommand(PipelineController& controller, int attemptNumber, EditedArtifact artifact, QString before,
+                             std::function<void()> changed)
+    : QUndoCommand(
+          QCoreApplication::translate("nesy::widgets::OperatorEdits", "Revert to attempt #%1").arg(attemptNumber)),
+      controller_(controller),
+      number_(attemptNumber),
+      artifact_(artifact),
+      before_(std::move(before)),
+      changed_(std::move(changed)) {}
+
+void RevertCommand::redo() {
+  controller_.revertTo(number_);
+  if (changed_) changed_();
+}
+
+void RevertCommand::undo() {
+  // The same edit an ArtifactEditCommand's undo makes.
+  ArtifactEditCommand(controller_, artifact_, before_, before_, changed_).undo();
+}
+
 GoalEditCommand::GoalEditCommand(QString before, QString after, std::function<void(const QString&)> setGoal)
     : QUndoCommand(QCoreApplication::translate("nesy::widgets::OperatorEdits", "Edit goal")),
       before_(std::move(before)),

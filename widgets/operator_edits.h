@@ -34,6 +34,23 @@ class ArtifactEditCommand : public QUndoCommand {
   std::function<void()> changed_;
 };
 
+// Revert to an attempt (the attempt history): its artifact becomes the current one
+// (Pipeline::revert_to); undo applies the text it replaced.
+class RevertCommand : public QUndoCommand {
+ public:
+  RevertCommand(PipelineController& controller, int attemptNumber, EditedArtifact artifact, QString before,
+                std::function<void()> changed);
+  void undo() override;
+  void redo() override;
+
+ private:
+  PipelineController& controller_;
+  int number_;
+  EditedArtifact artifact_;
+  QString before_;
+  std::function<void()> changed_;
+};
+
 // The goal: a line of text the controller reads when the next job starts.
 class GoalEditCommand : public QUndoCommand {
  public:

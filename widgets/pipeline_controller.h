@@ -85,6 +85,8 @@ class PipelineController : public QObject {
   [[nodiscard]] bool isBusy() const { return busy_; }
   // UI thread, while !isBusy() only.
   [[nodiscard]] const pipeline::Pipeline& pipeline() const { return *pipeline_; }
+  // The robot model the pipeline plans motions with (the 3D view draws it).
+  [[nodiscard]] std::shared_ptr<const robot::RobotModel> robotModel() const { return input_.robot; }
   // The LLM backend's name ("sim", "http", "replay").
   [[nodiscard]] QString backendName() const;
 

@@ -128,6 +128,22 @@ bool SessionDocument::open(const QString& path, bool askFirst) {
   return true;
 }
 
+bool SessionDocument::reconfigure() {
+  if (!controller_ || controller_->isBusy()) return false;
+  session::Session current = controller_->pipeline().session();
+  QString error;
+  std::unique_ptr<PipelineController> controller = factory_(current.scene, error);
+  if (!controller) {
+    QMessageBox::warning(&window_, tr("Settings"), tr("The new settings cannot be used: %1").arg(error));
+    return false;
+  }
+  controller->resume(std::move(current));
+  const bool modified = modified_;
+  install(std::move(controller));
+  setModified(modified);
+  return true;
+}
+
 bool SessionDocument::save() {
   if (path_.isEmpty()) {
     const QString target = askSavePath();

@@ -49,6 +49,9 @@ class SessionDocument : public QObject {
   // or the operator cancelled.
   bool save();
   bool saveAs(const QString& path);
+  // The factory's configuration changed (the Settings dialog): the session goes on in a
+  // controller built anew, resumed from what it has; the file and unsaved mark stay.
+  bool reconfigure();
   // Unsaved work: asks Save / Discard / Cancel. True when the caller may go on.
   bool maybeSave();
 

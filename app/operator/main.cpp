@@ -1,6 +1,8 @@
 // nesyplan-operator: parse the command line, load the translation, show the operator window.
+#include <QAction>
 #include <QApplication>
 #include <QFileInfo>
+#include <QIcon>
 #include <QLibraryInfo>
 #include <QMessageBox>
 #include <QSettings>
@@ -15,37 +17,36 @@
 #include "about/build_info.h"
 #include "app/operator/operator_options.h"
 #include "app/operator/screenshot.h"
-#include "llm/simulated_backend.h"
 #include "pipeline/pipeline.h"
-#include "robot/robot_model.h"
+#include "pipeline/pipeline_parts.h"
 #include "session/session_file.h"
+#include "widgets/action_registry.h"
 #include "widgets/main_window.h"
+#include "widgets/operator_settings.h"
 #include "widgets/pipeline_controller.h"
 #include "widgets/session_document.h"
+#include "widgets/settings_dialog.h"
 #include "widgets/translation.h"
 
 namespace {
 
-// The pipeline for a scene: the simulated LLM (the paper's fault rates, seed 1) and the
-// shipped dual-UR5e model. Null, with `error` set, when the model cannot be read.
-std::unique_ptr<nesy::widgets::PipelineController> makeController(const nesy::world::Scene& scene, QString& error) {
-  nesy::pipeline::PipelineInput input;
-  input.scene = scene;
-  nesy::llm::SimulatedConfig config;
-  config.seed = 1;
-  input.llm = std::make_shared<nesy::llm::SimulatedBackend>(config);
-  input.recorded.llm_backend = nesy::llm::kSimulatedBackend;
-  input.recorded.llm_model = nesy::llm::kSimulatedModel;
-  input.recorded.llm_seed = config.seed;
-  try {
-    static const auto model = std::make_shared<const nesy::robot::RobotModel>(
-        nesy::robot::load_robot_model(nesy::robot::default_robot_model_path()));
-    input.robot = model;
-  } catch (const std::exception& e) {
-    error = QStringLiteral("robot model: %1").arg(QString::fromUtf8(e.what()));
-    return nullptr;
-  }
-  return std::make_unique<nesy::widgets::PipelineController>(std::move(input));
+// The pipeline for a scene, as the Settings dialog configured it (the simulated LLM with the
+// paper's fault rates by default): the same builder as `nesyplan run`. Null, with `error`
+// set, when the settings cannot be built (a cassette that is missing, an executor that is
+// not there yet).
+nesy::widgets::SessionDocument::ControllerFactory controllerFactory(QSettings& settings) {
+  return [&settings](const nesy::world::Scene& scene,
+                     QString& error) -> std::unique_ptr<nesy::widgets::PipelineController> {
+    nesy::widgets::OperatorSettings configured;
+    configured.load(settings);
+    nesy::pipeline::BuiltParts built = nesy::pipeline::build_pipeline_parts(configured.parts);
+    if (!built.ok()) {
+      error = QString::fromStdString(built.error.located());
+      return nullptr;
+    }
+    built.input.scene = scene;
+    return std::make_unique<nesy::widgets::PipelineController>(std::move(built.input));
+  };
 }
 
 // Until the controller is idle (a reopened session is resumed on the worker).
@@ -65,6 +66,7 @@ int main(int argc, char* argv[]) {
   qtArgv.push_back(nullptr);
   int qtArgc = argc;
   QApplication app(qtArgc, qtArgv.data());
+  QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/nesyplan.svg")));
   // QSettings' default scope: ~/.config/NeSyPlan/nesyplan-operator.conf on Linux.
   QCoreApplication::setOrganizationName(QStringLiteral("NeSyPlan"));
   QCoreApplication::setApplicationName(QStringLiteral("nesyplan-operator"));
@@ -78,11 +80,15 @@ int main(int argc, char* argv[]) {
   }
   const nesy::app::OperatorOptions& options = *parsed.options;
 
-  QLocale::setDefault(options.locale);
+  QSettings settings;
+  nesy::widgets::OperatorSettings configured;
+  configured.load(settings);
+  const QLocale locale = options.localeForced || configured.language.isEmpty() ? options.locale : configured.locale();
+  QLocale::setDefault(locale);
   QTranslator translator;
-  if (nesy::widgets::loadTranslation(translator, options.locale)) QCoreApplication::installTranslator(&translator);
+  if (nesy::widgets::loadTranslation(translator, locale)) QCoreApplication::installTranslator(&translator);
   QTranslator qtTranslator;  // Qt's own strings (context menus, standard buttons), when installed
-  if (qtTranslator.load(options.locale, QStringLiteral("qtbase"), QStringLiteral("_"),
+  if (qtTranslator.load(locale, QStringLiteral("qtbase"), QStringLiteral("_"),
                         QLibraryInfo::path(QLibraryInfo::TranslationsPath))) {
     QCoreApplication::installTranslator(&qtTranslator);
   }
@@ -90,11 +96,15 @@ int main(int argc, char* argv[]) {
   nesy::widgets::MainWindow window;
   window.setScenePath(options.scenePath);
 
-  QSettings settings;
   const QString recoveryDir =
       QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation) + QStringLiteral("/recovery");
   // Declared after the window: destroyed first, so the worker stops before the docks go.
-  nesy::widgets::SessionDocument document(window, makeController, settings, recoveryDir);
+  nesy::widgets::SessionDocument document(window, controllerFactory(settings), settings, recoveryDir);
+  QObject::connect(window.actionRegistry().action(nesy::widgets::ActionId::Settings), &QAction::triggered, &window,
+                   [&window, &settings, &document] {
+                     nesy::widgets::SettingsDialog dialog(settings, &window);
+                     if (dialog.exec() == QDialog::Accepted) document.reconfigure();
+                   });
   if (!options.scenePath.isEmpty()) {
     nesy::world::SceneLoad load = nesy::world::load_scene(options.scenePath.toStdString());
     if (!load.ok()) {

@@ -70,6 +70,7 @@ ParsedOptions parseOperatorOptions(const QStringList& arguments) {
 
   OperatorOptions options;
   options.locale = QLocale::system();
+  options.localeForced = parser.isSet(lang);
   if (parser.isSet(lang)) {
     const QString value = parser.value(lang).toLower();
     if (value == QLatin1String("ko")) {

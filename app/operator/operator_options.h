@@ -15,7 +15,8 @@ struct OperatorOptions {
   QString scenePath;
   QString sessionPath;
   QString screenshotPath;
-  QLocale locale;  // the system locale unless --lang forced one
+  QLocale locale;             // the system locale unless --lang forced one
+  bool localeForced = false;  // --lang given: it wins over the Settings dialog's language
 };
 
 // Either options to run with, or text to print and an exit code: 0 for --help/--version

@@ -33,6 +33,7 @@ struct GripperEvent {
 // One call of a primitive by the program.
 struct PrimitiveStep {
   std::string primitive;         // "pick_up_object"
+  int line = 0;                  // the program line that called it (0 when not told)
   std::vector<std::string> log;  // what happened, in order ("left arm took 'red' from 't1'", "hand-over …")
   std::optional<std::string> failure_code;  // motion.* or code.primitive when it failed
   std::string failure;

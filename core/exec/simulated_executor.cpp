@@ -63,6 +63,7 @@ void SimulatedExecutor::begin_step(const char* primitive) {
   verify_ms_ = 0;
   PrimitiveStep step;
   step.primitive = primitive;
+  step.line = line_;
   step.first_segment = trace_.segments.size();
   trace_.steps.push_back(std::move(step));
 }

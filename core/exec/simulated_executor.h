@@ -52,6 +52,7 @@ class SimulatedExecutor : public script::RobotBackend {
   world::Pose get_grasp_pose(const std::string& label, const script::Detection& bbox) override;
   void pick_up_object(const world::Pose& pose, const std::string& arm) override;
   void place_object(const world::Pose& pose, const std::string& arm) override;
+  void at_line(int line) override { line_ = line; }
 
   [[nodiscard]] const world::World& world() const { return tracker_.world(); }
   // The cell changed outside the robot's control (someone moved a block; a block slipped):
@@ -67,6 +68,7 @@ class SimulatedExecutor : public script::RobotBackend {
   [[nodiscard]] robot::CollisionWorld& collision_world() { return *collision_; }
 
  private:
+  int line_ = 0;  // the calling line of the next primitive
   int arm_named(const std::string& name, const char* primitive) const;
   void begin_step(const char* primitive);
   void end_step(const std::optional<script::PrimitiveError>& failure);

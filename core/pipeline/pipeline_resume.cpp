@@ -29,6 +29,7 @@ bool counts_in_loop(const session::Attempt& a) {
 void Pipeline::resume(session::Session saved) {
   Observer* const observer = std::exchange(in_.observer, nullptr);  // nothing new happens here
   session_ = std::move(saved);
+  session_.settings = in_.recorded;  // how it runs from now on (each attempt names its own model)
   in_.scene = session_.scene;
   in_.goal = session_.goal;
   world_ = in_.scene.world;

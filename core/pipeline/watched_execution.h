@@ -48,6 +48,7 @@ class WatchedExecution final : public script::RobotBackend {
   world::Pose get_grasp_pose(const std::string& label, const script::Detection& bbox) override;
   void pick_up_object(const world::Pose& pose, const std::string& arm) override;
   void place_object(const world::Pose& pose, const std::string& arm) override;
+  void at_line(int line) override { executor_.at_line(line); }
 
   [[nodiscard]] int steps_done() const { return steps_; }
   [[nodiscard]] const std::optional<Deviation>& deviation() const { return deviation_; }

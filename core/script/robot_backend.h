@@ -42,6 +42,9 @@ class RobotBackend {
   virtual world::Pose get_grasp_pose(const std::string& label, const Detection& bbox) = 0;
   virtual void pick_up_object(const world::Pose& pose, const std::string& arm) = 0;
   virtual void place_object(const world::Pose& pose, const std::string& arm) = 0;
+  // The program line the next primitive is called from (1-based), told before each call:
+  // what the 3D view's playback shows as the running line. Backends may ignore it.
+  virtual void at_line(int /*line*/) {}
 };
 
 }  // namespace nesy::script

@@ -121,6 +121,7 @@ void bind_rw(Interpreter& interp, RobotBackend& backend, const world::Cell& cell
     if (name == "detect_object") {
       fn = [b](Interpreter& in, CallArgs& args) -> Value {
         const std::string label = label_arg(in, args.positional[0], "detect_object");
+        b->at_line(in.line());
         Detection d = primitive(in, [&] { return b->detect_object(label); });
         HandleObject* h = in.make_handle("BBox", fmt::format("BBox({})", repr(args.positional[0], 80)));
         h->payload = std::move(d);
@@ -136,6 +137,7 @@ void bind_rw(Interpreter& interp, RobotBackend& backend, const world::Cell& cell
                                             type_name(args.positional[1])));
         }
         const auto& d = std::any_cast<const Detection&>((*h)->payload);
+        b->at_line(in.line());
         const world::Pose pose = primitive(in, [&] { return b->get_grasp_pose(label, d); });
         return pose_value(in, pose);
       };
@@ -145,6 +147,7 @@ void bind_rw(Interpreter& interp, RobotBackend& backend, const world::Cell& cell
         const char* fname = pick ? "pick_up_object" : "place_object";
         const world::Pose pose = to_pose(in, args.positional[0], fname);
         const std::string arm = arm_arg(in, args, *c, fname);
+        b->at_line(in.line());
         primitive(in, [&] {
           if (pick) {
             b->pick_up_object(pose, arm);

@@ -110,6 +110,13 @@ class TestExecSimulated : public QObject {
     }
     QVERIFY(closes >= picks);  // hand-overs add a close each
     for (const exec::PrimitiveStep& s : ex.trace().steps) QVERIFY(!s.failure_code);
+    // Each step knows the program line that called it: that line calls that primitive.
+    const QStringList lines = QString::fromStdString(t.program).split(QLatin1Char('\n'));
+    for (const exec::PrimitiveStep& s : ex.trace().steps) {
+      QVERIFY(s.line >= 1 && s.line <= lines.size());
+      QVERIFY2(lines.at(s.line - 1).contains(QString::fromStdString("rw." + s.primitive)),
+               qPrintable(lines.at(s.line - 1)));
+    }
   }
 
   void blockCarriedAcrossIsHandedOver() {

@@ -38,7 +38,7 @@
 #include "widgets/main_window.h"
 #include "widgets/operator_status_bar.h"
 #include "widgets/translation.h"
-#include "widgets/views/scene_view_placeholder.h"
+#include "widgets/views/scene_view_3d.h"
 #include "world/scene_file.h"
 
 using nesy::widgets::ActionId;
@@ -424,12 +424,6 @@ class TestMainWindow : public QObject {
     QVERIFY(!image.isNull());
     QCOMPARE(image.size(), view->size() * view->devicePixelRatioF());
     QVERIFY(distinctColours(image, 4) > 32);  // a drawing, not a flat fill
-
-    nesy::widgets::SceneViewPlaceholder alone;
-    alone.resize(640, 480);
-    const QImage small = alone.grab().toImage();
-    QCOMPARE(small.size(), QSize(640, 480));
-    QVERIFY(distinctColours(small, 4) > 32);
   }
 
   void statusBarShowsBackendPlannerTokensAndLatency() {

@@ -128,15 +128,14 @@ void whenModal(const QString& objectName, std::function<void(QWidget*)> handle, 
   timer->start();
 }
 
-// Types `path` into a (Qt, not native) file dialog and accepts it.
+// Chooses `path` in a (Qt, not native) file dialog and accepts it. Not typed: the dialog's
+// file-system model fills in on a thread, and under load a typed Return can arrive first.
 void answerFileDialog(QWidget* widget, const QString& path) {
   auto* dialog = qobject_cast<QFileDialog*>(widget);
   QVERIFY(dialog != nullptr);
-  auto* name = dialog->findChild<QLineEdit*>(QStringLiteral("fileNameEdit"));
-  QVERIFY(name != nullptr);
-  name->clear();
-  QTest::keyClicks(name, path);
-  QTest::keyClick(name, Qt::Key_Return);
+  dialog->setDirectory(QFileInfo(path).absolutePath());
+  dialog->selectFile(QFileInfo(path).fileName());
+  QMetaObject::invokeMethod(dialog, "accept");  // protected in QFileDialog; a slot of QDialog
 }
 
 void clickMessageBoxButton(QWidget* widget, QMessageBox::StandardButton which) {

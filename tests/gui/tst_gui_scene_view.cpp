@@ -340,7 +340,7 @@ class TestGuiSceneView : public QObject {
     const auto open = std::find_if(close, run.trace.gripper.end(),
                                    [](const exec::GripperEvent& e) { return !e.closed && e.block == "blue"; });
     QVERIFY(open != run.trace.gripper.end());
-    const int arm = view.geometry().armIndex(close->arm);
+    const int arm = view.sceneGeometry().armIndex(close->arm);
     QVERIFY(arm >= 0);
 
     // Before the grasp: on the stack.
@@ -385,7 +385,7 @@ class TestGuiSceneView : public QObject {
     const robot::Joints raised{0.1, -1.0, 1.0, -1.5, -1.6, 0.2};
     view.showState(run.before, SceneView3d::ArmJoints{{"left", raised}});
     QCOMPARE(view.currentJoints()[0], raised);
-    QCOMPARE(view.currentJoints()[1], view.geometry().restJoints(1));
+    QCOMPARE(view.currentJoints()[1], view.sceneGeometry().restJoints(1));
     // A playback call goes back to the trace.
     view.setTime(1.0);
     QVERIFY(!view.showingState());
@@ -500,7 +500,7 @@ class TestGuiSceneView : public QObject {
     view.setPalette(dark);
     view.resetView();
     QVERIFY(view.render(size).save(dir + "/scene_view_dark.png"));
-    const Eigen::Vector3d shoulder = view.geometry().mount(0) * Eigen::Vector3d(0, 0, 0.2);
+    const Eigen::Vector3d shoulder = view.sceneGeometry().mount(0) * Eigen::Vector3d(0, 0, 0.2);
     view.camera().setView(shoulder, view.camera().yaw(), 0.5, 0.7);
     QVERIFY(view.render(size).save(dir + "/scene_view_joint.png"));
   }

@@ -118,7 +118,7 @@ class SceneView3d : public QWidget {
   [[nodiscard]] const SceneFrame& frame() const;
   [[nodiscard]] std::vector<robot::Joints> currentJoints() const;  // per model arm
   [[nodiscard]] std::optional<Eigen::Isometry3d> blockPose(const std::string& id) const;
-  [[nodiscard]] const SceneGeometry& geometry() const { return geometry_; }
+  [[nodiscard]] const SceneGeometry& sceneGeometry() const { return geometry_; }
 
   [[nodiscard]] SceneCanvas3d* canvas() const { return canvas_; }
   [[nodiscard]] PlaybackBar* playbackBar() const { return bar_; }
