@@ -60,15 +60,15 @@
     </message>
     <message>
         <source>Approve the plan, the program and the dry-run result for dispatch.</source>
-        <translation>계획, 프로그램, 모의 실행 결과를 실행하도록 승인합니다.</translation>
+        <translation>계획, 프로그램, 모의 실행 결과를 전송할 수 있도록 승인합니다.</translation>
     </message>
     <message>
         <source>Dispatch</source>
-        <translation>실행</translation>
+        <translation>전송</translation>
     </message>
     <message>
         <source>Dispatch the approved program to the arms.</source>
-        <translation>승인된 프로그램을 로봇 팔로 보내 실행합니다.</translation>
+        <translation>승인된 프로그램을 로봇 팔로 전송해 실행합니다.</translation>
     </message>
     <message>
         <source>Replan</source>
@@ -85,10 +85,6 @@
     <message>
         <source>Stop both arms now (Esc). Always available.</source>
         <translation>두 팔을 즉시 정지합니다 (Esc). 항상 사용할 수 있습니다.</translation>
-    </message>
-    <message>
-        <source>Not available yet: arrives with the session file format.</source>
-        <translation>아직 사용할 수 없습니다: 세션 파일 형식과 함께 제공됩니다.</translation>
     </message>
     <message>
         <source>&amp;Open Session…</source>
@@ -118,6 +114,185 @@
         <source>Put every dock back where it starts</source>
         <translation>모든 도킹 창을 처음 위치로 되돌립니다</translation>
     </message>
+    <message>
+        <source>Edit</source>
+        <translation>편집</translation>
+    </message>
+    <message>
+        <source>Apply your edits of the scene description, the problem or the program as the current artifacts, without running anything (Ctrl+E).</source>
+        <translation>장면 설명, 문제, 프로그램에서 편집한 내용을 아무것도 실행하지 않고 현재 산출물로 적용합니다 (Ctrl+E).</translation>
+    </message>
+    <message>
+        <source>&amp;New Session</source>
+        <translation>새 세션(&amp;N)</translation>
+    </message>
+    <message>
+        <source>Start a new session on the same scene</source>
+        <translation>같은 장면에서 새 세션을 시작합니다</translation>
+    </message>
+    <message>
+        <source>Open a saved session file (.nesy)</source>
+        <translation>저장된 세션 파일(.nesy)을 엽니다</translation>
+    </message>
+    <message>
+        <source>Save the session: every artifact and attempt</source>
+        <translation>세션을 저장합니다: 모든 산출물과 시도</translation>
+    </message>
+    <message>
+        <source>Save the session under a new name</source>
+        <translation>세션을 새 이름으로 저장합니다</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>실행 취소(&amp;U)</translation>
+    </message>
+    <message>
+        <source>Undo your last edit</source>
+        <translation>마지막 편집을 취소합니다</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>다시 실행(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Redo the edit you undid</source>
+        <translation>취소한 편집을 다시 적용합니다</translation>
+    </message>
+    <message>
+        <source>&amp;Settings…</source>
+        <translation>설정(&amp;S)…</translation>
+    </message>
+    <message>
+        <source>LLM backend, planner, replanning, detector, executor and the arm controllers</source>
+        <translation>LLM 백엔드, 계획기, 재계획, 검출기, 실행기, 로봇 팔 컨트롤러</translation>
+    </message>
+</context>
+<context>
+    <name>nesy::widgets::AttemptDetailView</name>
+    <message>
+        <source>Scene description</source>
+        <translation>장면 설명</translation>
+    </message>
+    <message>
+        <source>Problem</source>
+        <translation>문제</translation>
+    </message>
+    <message>
+        <source>Program</source>
+        <translation>프로그램</translation>
+    </message>
+    <message>
+        <source>The user message sent to the LLM (images not repeated).</source>
+        <translation>LLM에 보낸 사용자 메시지입니다 (이미지는 다시 표시하지 않음).</translation>
+    </message>
+    <message>
+        <source>What failed before, as this attempt told the LLM; empty on a first try.</source>
+        <translation>이 시도가 LLM에 알린 이전 실패 내용입니다. 첫 시도에서는 비어 있습니다.</translation>
+    </message>
+    <message>
+        <source>The LLM&apos;s whole answer.</source>
+        <translation>LLM의 응답 전체입니다.</translation>
+    </message>
+    <message>
+        <source>What the stage produced: description, problem PDDL, plan, program or a summary.</source>
+        <translation>단계가 만든 결과: 장면 설명, 문제 PDDL, 계획, 프로그램 또는 요약.</translation>
+    </message>
+    <message>
+        <source>Severity</source>
+        <translation>심각도</translation>
+    </message>
+    <message>
+        <source>Code</source>
+        <translation>코드</translation>
+    </message>
+    <message>
+        <source>Location</source>
+        <translation>위치</translation>
+    </message>
+    <message>
+        <source>Message</source>
+        <translation>메시지</translation>
+    </message>
+    <message>
+        <source>The checker&apos;s findings on this attempt; hover a message for its hint.</source>
+        <translation>이 시도에 대한 검사기의 발견 사항입니다. 메시지 위에 마우스를 올리면 힌트가 보입니다.</translation>
+    </message>
+    <message>
+        <source>This attempt&apos;s artifact against its previous version.</source>
+        <translation>이 시도의 산출물과 이전 버전의 비교입니다.</translation>
+    </message>
+    <message>
+        <source>Select an attempt to see what was sent and what came back.</source>
+        <translation>시도를 선택하면 보낸 내용과 받은 내용을 볼 수 있습니다.</translation>
+    </message>
+    <message>
+        <source>No prompt: this attempt did not ask the LLM.</source>
+        <translation>프롬프트 없음: 이 시도는 LLM에 요청하지 않았습니다.</translation>
+    </message>
+    <message>
+        <source>No feedback was recorded for this replan.</source>
+        <translation>이 재계획에는 기록된 피드백이 없습니다.</translation>
+    </message>
+    <message>
+        <source>No feedback: a first try of its stage.</source>
+        <translation>피드백 없음: 해당 단계의 첫 시도입니다.</translation>
+    </message>
+    <message>
+        <source>No reply: this attempt did not ask the LLM, or no answer came.</source>
+        <translation>응답 없음: 이 시도는 LLM에 요청하지 않았거나 응답을 받지 못했습니다.</translation>
+    </message>
+    <message>
+        <source>No artifact.</source>
+        <translation>산출물이 없습니다.</translation>
+    </message>
+    <message>
+        <source>%1 of attempt #%2 against attempt #%3</source>
+        <translation>%1 비교: 시도 #%2 ↔ 시도 #%3</translation>
+    </message>
+    <message>
+        <source>%1 of attempt #%2 is its first version.</source>
+        <translation>시도 #%2의 %1: 첫 버전입니다.</translation>
+    </message>
+    <message>
+        <source>Nothing to compare: this attempt wrote no description, problem or program.</source>
+        <translation>비교할 내용 없음: 이 시도는 장면 설명, 문제, 프로그램을 작성하지 않았습니다.</translation>
+    </message>
+    <message>
+        <source>Prompt</source>
+        <translation>프롬프트</translation>
+    </message>
+    <message>
+        <source>Feedback</source>
+        <translation>피드백</translation>
+    </message>
+    <message>
+        <source>Feedback •</source>
+        <translation>피드백 •</translation>
+    </message>
+    <message>
+        <source>Reply</source>
+        <translation>응답</translation>
+    </message>
+    <message>
+        <source>Artifact</source>
+        <translation>산출물</translation>
+    </message>
+    <message>
+        <source>Diff (+%1 −%2)</source>
+        <translation>차이 (+%1 −%2)</translation>
+    </message>
+    <message>
+        <source>Diff</source>
+        <translation>차이</translation>
+    </message>
+    <message>
+        <source>Diagnostics (%1)</source>
+        <translation>진단 (%1)</translation>
+    </message>
+    <message>
+        <source>Diagnostics</source>
+        <translation>진단</translation>
+    </message>
 </context>
 <context>
     <name>nesy::widgets::AttemptsDock</name>
@@ -141,13 +316,113 @@
         <source>Detail</source>
         <translation>세부 내용</translation>
     </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1초</translation>
+    </message>
+    <message>
+        <source>Round</source>
+        <translation>회차</translation>
+    </message>
+    <message>
+        <source>Tokens</source>
+        <translation>토큰</translation>
+    </message>
+    <message>
+        <source>Latency</source>
+        <translation>지연 시간</translation>
+    </message>
+    <message>
+        <source>Model</source>
+        <translation>모델</translation>
+    </message>
+    <message>
+        <source>Every run of every stage; select one to see what was sent and what came back.</source>
+        <translation>모든 단계의 모든 실행 기록입니다. 하나를 선택하면 보낸 내용과 받은 내용을 볼 수 있습니다.</translation>
+    </message>
+    <message>
+        <source>Revert to &amp;this attempt</source>
+        <translation>이 시도로 되돌리기(&amp;T)</translation>
+    </message>
+    <message>
+        <source>Make the selected attempt&apos;s description, problem or program the current one again (as an operator edit).</source>
+        <translation>선택한 시도의 장면 설명, 문제 또는 프로그램을 다시 현재 것으로 만듭니다 (운영자 편집으로 기록).</translation>
+    </message>
+    <message>
+        <source>Revert</source>
+        <translation>되돌리기</translation>
+    </message>
+    <message>
+        <source>What the next replan tells the LLM about the failure. Edit it, then press &quot;Use this feedback&quot; (Ctrl+Return).</source>
+        <translation>다음 재계획이 실패에 대해 LLM에 알릴 내용입니다. 편집한 뒤 &quot;이 피드백 사용&quot;을 누르십시오 (Ctrl+Return).</translation>
+    </message>
+    <message>
+        <source>&amp;Use this feedback</source>
+        <translation>이 피드백 사용(&amp;U)</translation>
+    </message>
+    <message>
+        <source>The next replan sends the text as edited (Ctrl+Return in the editor).</source>
+        <translation>다음 재계획이 편집한 텍스트를 그대로 보냅니다 (편집기에서 Ctrl+Return).</translation>
+    </message>
+    <message>
+        <source>Discard &amp;changes</source>
+        <translation>변경 취소(&amp;C)</translation>
+    </message>
+    <message>
+        <source>Put back the feedback the next replan would send now.</source>
+        <translation>다음 재계획이 지금 보낼 원래 피드백으로 되돌립니다.</translation>
+    </message>
+    <message>
+        <source>Replan %1 of its loop</source>
+        <translation>루프의 %1번째 재계획</translation>
+    </message>
+    <message>
+        <source>The first try of its loop</source>
+        <translation>루프의 첫 시도</translation>
+    </message>
+    <message>
+        <source>ok</source>
+        <translation>성공</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>취소됨</translation>
+    </message>
+    <message>
+        <source>edited by operator</source>
+        <translation>운영자가 편집함</translation>
+    </message>
+    <message>
+        <source>%1 prompt + %2 completion tokens</source>
+        <translation>프롬프트 토큰 %1개 + 응답 토큰 %2개</translation>
+    </message>
+    <message>
+        <source>LLM call %1 of the stage&apos;s %2</source>
+        <translation>LLM 호출 %1 (단계 전체 %2)</translation>
+    </message>
+    <message>
+        <source>The stage&apos;s wall time</source>
+        <translation>단계의 실제 경과 시간</translation>
+    </message>
+    <message>
+        <source>%1 (simulated)</source>
+        <translation>%1 (시뮬레이션)</translation>
+    </message>
+    <message>
+        <source>The simulated LLM answered; it injected no fault.</source>
+        <translation>시뮬레이션 LLM이 응답했습니다. 주입된 결함은 없습니다.</translation>
+    </message>
+    <message>
+        <source>The simulated LLM answered with an injected fault: %1</source>
+        <translation>시뮬레이션 LLM이 결함을 주입해 응답했습니다: %1</translation>
+    </message>
+    <message>
+        <source>The next replan of %1 sends this feedback:</source>
+        <translation>다음 %1 재계획이 보낼 피드백:</translation>
+    </message>
 </context>
 <context>
     <name>nesy::widgets::CameraDock</name>
-    <message>
-        <source>Not available yet: arrives with perception.</source>
-        <translation>아직 사용할 수 없습니다: 인식 기능과 함께 제공됩니다.</translation>
-    </message>
     <message>
         <source>Camera</source>
         <translation>카메라</translation>
@@ -161,12 +436,114 @@
         <translation>검출 상자와 레이블이 표시된 카메라 영상이 여기에 나타납니다.</translation>
     </message>
     <message>
-        <source>Masks</source>
-        <translation>마스크</translation>
+        <source>The camera now. Detection boxes are on the captured frame.</source>
+        <translation>현재 카메라 영상입니다. 검출 상자는 캡처된 프레임에 표시됩니다.</translation>
     </message>
     <message>
-        <source>Depth</source>
-        <translation>깊이</translation>
+        <source>Ca&amp;ptured</source>
+        <translation>캡처(&amp;P)</translation>
+    </message>
+    <message>
+        <source>The frame the pipeline perceived, with its detection boxes.</source>
+        <translation>파이프라인이 인식한 프레임과 그 검출 상자입니다.</translation>
+    </message>
+    <message>
+        <source>&amp;Live</source>
+        <translation>실시간(&amp;L)</translation>
+    </message>
+    <message>
+        <source>&amp;Masks</source>
+        <translation>마스크(&amp;M)</translation>
+    </message>
+    <message>
+        <source>Dept&amp;h</source>
+        <translation>깊이(&amp;H)</translation>
+    </message>
+    <message>
+        <source>Frames per second the live picture arrives at.</source>
+        <translation>실시간 영상이 들어오는 초당 프레임 수입니다.</translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation>중지됨</translation>
+    </message>
+    <message>
+        <source>%1 fps</source>
+        <translation>%1 fps</translation>
+    </message>
+    <message>
+        <source>The camera now: %1.</source>
+        <translation>현재 카메라 영상: %1.</translation>
+    </message>
+    <message>
+        <source>No live picture: there is no scene to render and no camera opened.</source>
+        <translation>실시간 영상 없음: 렌더링할 장면도, 열린 카메라도 없습니다.</translation>
+    </message>
+    <message>
+        <source>Tint each detection&apos;s mask over the frame.</source>
+        <translation>각 검출의 마스크를 프레임 위에 색으로 겹쳐 표시합니다.</translation>
+    </message>
+    <message>
+        <source>Masks belong to the captured frame&apos;s detections.</source>
+        <translation>마스크는 캡처된 프레임의 검출에만 있습니다.</translation>
+    </message>
+    <message>
+        <source>The captured frame&apos;s detections have no masks (or there is no frame).</source>
+        <translation>캡처된 프레임의 검출에 마스크가 없습니다 (또는 프레임이 없습니다).</translation>
+    </message>
+    <message>
+        <source>Show the depth image (near bright, far dark, black = no reading).</source>
+        <translation>깊이 영상을 표시합니다 (가까우면 밝게, 멀면 어둡게, 검정 = 측정값 없음).</translation>
+    </message>
+    <message>
+        <source>This camera source has no depth stream.</source>
+        <translation>이 카메라 소스에는 깊이 스트림이 없습니다.</translation>
+    </message>
+    <message>
+        <source>The captured frame has no depth image (a reopened session keeps only its colour image).</source>
+        <translation>캡처된 프레임에 깊이 영상이 없습니다 (다시 연 세션에는 컬러 영상만 남습니다).</translation>
+    </message>
+</context>
+<context>
+    <name>nesy::widgets::CameraFrameView</name>
+    <message>
+        <source>Click a box to select it; right-click, F2 or Delete to rename or delete it.</source>
+        <translation>상자를 클릭하면 선택됩니다. 마우스 오른쪽 버튼, F2 또는 Delete로 이름을 바꾸거나 삭제합니다.</translation>
+    </message>
+    <message>
+        <source>The detection&apos;s new label: Enter applies it, Escape cancels.</source>
+        <translation>검출의 새 레이블: Enter로 적용하고 Escape로 취소합니다.</translation>
+    </message>
+    <message>
+        <source>&amp;Rename…</source>
+        <translation>이름 바꾸기(&amp;R)…</translation>
+    </message>
+    <message>
+        <source>Give this detection another label (the atoms are derived again).</source>
+        <translation>이 검출에 다른 레이블을 붙입니다 (원자식을 다시 도출합니다).</translation>
+    </message>
+    <message>
+        <source>&amp;Delete</source>
+        <translation>삭제(&amp;D)</translation>
+    </message>
+    <message>
+        <source>Drop this detection: perception did not see it (the atoms are derived again).</source>
+        <translation>이 검출을 버립니다: 인식 결과에서 제외합니다 (원자식을 다시 도출합니다).</translation>
+    </message>
+</context>
+<context>
+    <name>nesy::widgets::CodeEditor</name>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>%1: %2 [%3]</source>
+        <translation>%1: %2 [%3]</translation>
+    </message>
+    <message>
+        <source>Hint: %1</source>
+        <translation>힌트: %1</translation>
     </message>
 </context>
 <context>
@@ -190,6 +567,10 @@
     <message>
         <source>Message</source>
         <translation>메시지</translation>
+    </message>
+    <message>
+        <source>Click a diagnostic (or press Enter on it) to go to its place in the text</source>
+        <translation>진단을 클릭하거나 선택 후 Enter를 누르면 텍스트의 해당 위치로 이동합니다</translation>
     </message>
 </context>
 <context>
@@ -226,8 +607,23 @@
         <translation>예: 빨간 블록을 초록 블록 위에 쌓기</translation>
     </message>
     <message>
-        <source>What the arms should achieve, in plain words. Press Return to submit.</source>
-        <translation>로봇 팔이 이루어야 할 목표를 평범한 말로 적으십시오. Enter 키로 제출합니다.</translation>
+        <source>What the arms should achieve, in plain words. Return submits it; Up and Down walk the goals given before.</source>
+        <translation>로봇 팔이 이루어야 할 목표를 평범한 말로 적으십시오. Enter 키로 제출하고, Up/Down 키로 이전에 입력한 목표를 오갑니다.</translation>
+    </message>
+    <message>
+        <source>E&amp;xamples</source>
+        <translation>예시(&amp;X)</translation>
+    </message>
+    <message>
+        <source>Goals this scene&apos;s task catalogue knows (the paper&apos;s demonstrations)</source>
+        <translation>이 장면의 작업 목록에 있는 목표 (논문의 시연 예)</translation>
+    </message>
+</context>
+<context>
+    <name>nesy::widgets::LiveCameraFeed</name>
+    <message>
+        <source>The camera source has no more frames (%1).</source>
+        <translation>카메라 소스에 더 이상 프레임이 없습니다 (%1).</translation>
     </message>
 </context>
 <context>
@@ -251,6 +647,160 @@
     <message>
         <source>&amp;View</source>
         <translation>보기(&amp;V)</translation>
+    </message>
+    <message>
+        <source>Open &amp;Recent</source>
+        <translation>최근 세션 열기(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>편집(&amp;E)</translation>
+    </message>
+</context>
+<context>
+    <name>nesy::widgets::OperatorController</name>
+    <message>
+        <source>Nothing to replan.</source>
+        <translation>재계획할 것이 없습니다.</translation>
+    </message>
+    <message>
+        <source>Stopping: the running stage stops at its next check.</source>
+        <translation>정지 중: 실행 중인 단계가 다음 확인 시점에 멈춥니다.</translation>
+    </message>
+    <message>
+        <source>Stop: nothing is running.</source>
+        <translation>정지: 실행 중인 것이 없습니다.</translation>
+    </message>
+    <message>
+        <source>No edits to apply.</source>
+        <translation>적용할 편집 내용이 없습니다.</translation>
+    </message>
+    <message>
+        <source>Running %1 (replan %2)…</source>
+        <translation>%1 단계 실행 중 (재계획 %2)…</translation>
+    </message>
+    <message>
+        <source>Running %1…</source>
+        <translation>%1 단계 실행 중…</translation>
+    </message>
+    <message>
+        <source>%1: %2 (%3 %)</source>
+        <translation>%1: %2 (%3 %)</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>Internal error: %1</source>
+        <translation>내부 오류: %1</translation>
+    </message>
+    <message>
+        <source>the simulated cell (simulator: no real arm moves)</source>
+        <translation>시뮬레이션 셀 (시뮬레이터: 실제 로봇 팔은 움직이지 않음)</translation>
+    </message>
+    <message>
+        <source>Dispatch</source>
+        <translation>전송</translation>
+    </message>
+    <message>
+        <source>Dispatch the approved program to %1?</source>
+        <translation>승인된 프로그램을 전송하시겠습니까? 대상: %1</translation>
+    </message>
+    <message>
+        <source>STOP (Esc) halts both arms at any time.</source>
+        <translation>정지(Esc)를 누르면 언제든지 두 팔이 멈춥니다.</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>실행 취소(&amp;U)</translation>
+    </message>
+    <message>
+        <source>&amp;Undo %1</source>
+        <translation>%1 실행 취소(&amp;U)</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>다시 실행(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Redo %1</source>
+        <translation>%1 다시 실행(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Dispatch cancelled: nothing was sent.</source>
+        <translation>전송 취소됨: 아무것도 보내지 않았습니다.</translation>
+    </message>
+    <message>
+        <source>Cannot run %1 now.</source>
+        <translation>지금은 %1 단계를 실행할 수 없습니다.</translation>
+    </message>
+    <message>
+        <source>%1 done.</source>
+        <translation>%1 단계 완료.</translation>
+    </message>
+    <message>
+        <source>%1 failed: %2 %3</source>
+        <translation>%1 단계 실패: %2 %3</translation>
+    </message>
+    <message>
+        <source>The program does what the plan says; dry-run clean.</source>
+        <translation>프로그램이 계획대로 동작합니다. 모의 실행에 문제가 없습니다.</translation>
+    </message>
+    <message>
+        <source>Effect check passed; motion failed: %1</source>
+        <translation>효과 검사는 통과했지만 동작이 실패했습니다: %1</translation>
+    </message>
+    <message>
+        <source>Delete detection &apos;%1&apos;</source>
+        <translation>검출 &apos;%1&apos; 삭제</translation>
+    </message>
+    <message>
+        <source>Rename detection &apos;%1&apos; to &apos;%2&apos;</source>
+        <translation>검출 &apos;%1&apos;의 이름을 &apos;%2&apos;(으)로 변경</translation>
+    </message>
+    <message>
+        <source>Dry-run first: the 3D view previews the states the dry run reached.</source>
+        <translation>먼저 모의 실행하십시오: 3D 보기는 모의 실행이 도달한 상태를 미리 보여 줍니다.</translation>
+    </message>
+    <message>
+        <source>%1 (simulated)</source>
+        <translation>%1 (시뮬레이션)</translation>
+    </message>
+    <message>
+        <source>Approve</source>
+        <translation>승인</translation>
+    </message>
+    <message>
+        <source>Approve this plan, program and dry-run for dispatch? Any later edit withdraws the approval.</source>
+        <translation>이 계획, 프로그램, 모의 실행 결과를 전송할 수 있도록 승인하시겠습니까? 이후에 편집하면 승인이 취소됩니다.</translation>
+    </message>
+    <message>
+        <source>Not approved.</source>
+        <translation>승인하지 않았습니다.</translation>
+    </message>
+</context>
+<context>
+    <name>nesy::widgets::OperatorEdits</name>
+    <message>
+        <source>Edit scene description</source>
+        <translation>장면 설명 편집</translation>
+    </message>
+    <message>
+        <source>Edit problem PDDL</source>
+        <translation>문제 PDDL 편집</translation>
+    </message>
+    <message>
+        <source>Edit robot program</source>
+        <translation>로봇 프로그램 편집</translation>
+    </message>
+    <message>
+        <source>Revert to attempt #%1</source>
+        <translation>시도 #%1(으)로 되돌리기</translation>
+    </message>
+    <message>
+        <source>Edit goal</source>
+        <translation>목표 편집</translation>
     </message>
 </context>
 <context>
@@ -289,6 +839,41 @@
     </message>
 </context>
 <context>
+    <name>nesy::widgets::PerceivedAtomsView</name>
+    <message>
+        <source>Atom</source>
+        <translation>원자식</translation>
+    </message>
+    <message>
+        <source>Confidence</source>
+        <translation>신뢰도</translation>
+    </message>
+    <message>
+        <source>Evidence</source>
+        <translation>근거</translation>
+    </message>
+    <message>
+        <source>What the camera supports, derived from the detections. Select an atom to light up its boxes.</source>
+        <translation>검출로부터 도출한, 카메라가 뒷받침하는 사실입니다. 원자식을 선택하면 해당 상자가 강조됩니다.</translation>
+    </message>
+    <message>
+        <source>nothing detected there</source>
+        <translation>그 자리에 검출된 것 없음</translation>
+    </message>
+    <message>
+        <source>Derived from no detection lying there.</source>
+        <translation>그 자리에 놓인 검출이 없다는 사실에서 도출했습니다.</translation>
+    </message>
+    <message>
+        <source>Derived from the detections: %1</source>
+        <translation>다음 검출에서 도출했습니다: %1</translation>
+    </message>
+    <message>
+        <source>No perceived atoms yet: they appear after Describe, each with the detections it rests on.</source>
+        <translation>아직 인식된 원자식이 없습니다: 설명 단계 후 각 원자식이 근거가 되는 검출과 함께 나타납니다.</translation>
+    </message>
+</context>
+<context>
     <name>nesy::widgets::PlanTimelineDock</name>
     <message>
         <source>Plan timeline</source>
@@ -309,6 +894,69 @@
         <source>No plan yet: each planned action appears here as a block on its arm&apos;s lane.</source>
         <translation>아직 계획이 없습니다: 계획된 각 동작이 해당 팔의 레인에 블록으로 나타납니다.</translation>
     </message>
+    <message>
+        <source>The plan on the arms&apos; lanes. Click an action to see the state after it in the 3D view.</source>
+        <translation>로봇 팔별 레인에 표시된 계획입니다. 동작을 클릭하면 그 동작 후의 상태를 3D 보기에서 볼 수 있습니다.</translation>
+    </message>
+</context>
+<context>
+    <name>nesy::widgets::PlaybackBar</name>
+    <message>
+        <source>Back to the end of the previous step (Left)</source>
+        <translation>이전 스텝의 끝으로 돌아가기 (Left)</translation>
+    </message>
+    <message>
+        <source>Play the dry run (Space)</source>
+        <translation>모의 실행 재생 (Space)</translation>
+    </message>
+    <message>
+        <source>On to the end of the next step (Right)</source>
+        <translation>다음 스텝의 끝으로 넘어가기 (Right)</translation>
+    </message>
+    <message>
+        <source>Drag to scrub through the dry run</source>
+        <translation>드래그하여 모의 실행을 탐색합니다</translation>
+    </message>
+    <message>
+        <source>Dry-run time: now / total</source>
+        <translation>모의 실행 시간: 현재 / 전체</translation>
+    </message>
+    <message>
+        <source>The robot-program step running at this time</source>
+        <translation>이 시점에 실행 중인 로봇 프로그램 스텝</translation>
+    </message>
+    <message>
+        <source>Playback speed</source>
+        <translation>재생 속도</translation>
+    </message>
+    <message>
+        <source>%1×</source>
+        <translation>%1×</translation>
+    </message>
+    <message>
+        <source>Reset the camera to the home view (Home)</source>
+        <translation>카메라를 기본 보기로 되돌리기 (Home)</translation>
+    </message>
+    <message>
+        <source>Pause the dry run (Space)</source>
+        <translation>모의 실행 일시 정지 (Space)</translation>
+    </message>
+    <message>
+        <source>no dry run</source>
+        <translation>모의 실행 없음</translation>
+    </message>
+    <message>
+        <source>step –/%1</source>
+        <translation>스텝 –/%1</translation>
+    </message>
+    <message>
+        <source>step %1/%2 %3</source>
+        <translation>스텝 %1/%2 %3</translation>
+    </message>
+    <message>
+        <source>%1 s / %2 s</source>
+        <translation>%1초 / %2초</translation>
+    </message>
 </context>
 <context>
     <name>nesy::widgets::ProblemPddlDock</name>
@@ -320,6 +968,50 @@
         <source>The problem PDDL appears here after Formulate. You can also type or paste one.</source>
         <translation>정식화 후 문제 PDDL이 여기에 나타납니다. 직접 입력하거나 붙여 넣을 수도 있습니다.</translation>
     </message>
+    <message>
+        <source>Problem</source>
+        <translation>문제</translation>
+    </message>
+    <message>
+        <source>The problem PDDL, checked against the domain while you type</source>
+        <translation>입력하는 동안 도메인에 맞춰 검사되는 문제 PDDL</translation>
+    </message>
+    <message>
+        <source>Diff</source>
+        <translation>차이</translation>
+    </message>
+    <message>
+        <source>Changes from the previous version of the problem</source>
+        <translation>이전 버전의 문제와 달라진 부분</translation>
+    </message>
+    <message>
+        <source>The live check of the problem against the domain</source>
+        <translation>도메인에 대한 문제의 실시간 검사</translation>
+    </message>
+    <message>
+        <source>Checking…</source>
+        <translation>검사 중…</translation>
+    </message>
+    <message>
+        <source>Diff (+%1 −%2)</source>
+        <translation>차이 (+%1 −%2)</translation>
+    </message>
+    <message>
+        <source>No problems found</source>
+        <translation>발견된 문제 없음</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n error(s)</source>
+        <translation>
+            <numerusform>오류 %n개</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n warning(s)</source>
+        <translation>
+            <numerusform>경고 %n개</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>nesy::widgets::ProgramDock</name>
@@ -330,6 +1022,43 @@
     <message>
         <source>The robot program appears here after Translate.</source>
         <translation>변환 후 로봇 프로그램이 여기에 나타납니다.</translation>
+    </message>
+    <message>
+        <source>The check of the program before it runs: syntax, names, primitives, arguments</source>
+        <translation>실행 전 프로그램 검사: 구문, 이름, 기본 동작, 인수</translation>
+    </message>
+    <message>
+        <source>Click a finding to go to its line</source>
+        <translation>발견 사항을 클릭하면 해당 줄로 이동합니다</translation>
+    </message>
+    <message>
+        <source>The effect check: does the program move the blocks as the plan says</source>
+        <translation>효과 검사: 프로그램이 계획대로 블록을 옮기는지 확인합니다</translation>
+    </message>
+    <message>
+        <source>Static check: no findings</source>
+        <translation>정적 검사: 발견 사항 없음</translation>
+    </message>
+    <message numerus="yes">
+        <source>Static check: %n finding(s)</source>
+        <translation>
+            <numerusform>정적 검사: 발견 사항 %n건</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Effect check passed.</source>
+        <translation>효과 검사를 통과했습니다.</translation>
+    </message>
+    <message>
+        <source>Effect check failed.</source>
+        <translation>효과 검사에 실패했습니다.</translation>
+    </message>
+</context>
+<context>
+    <name>nesy::widgets::SceneCanvas3d</name>
+    <message>
+        <source>Drag to orbit, Shift+drag or middle-drag to pan, wheel to zoom, double-click for the home view</source>
+        <translation>드래그: 회전, Shift+드래그 또는 가운데 버튼 드래그: 이동, 휠: 확대/축소, 더블클릭: 기본 보기</translation>
     </message>
 </context>
 <context>
@@ -344,7 +1073,15 @@
     </message>
 </context>
 <context>
-    <name>nesy::widgets::SceneViewPlaceholder</name>
+    <name>nesy::widgets::SceneGeometry</name>
+    <message>
+        <source>basket</source>
+        <translation>바구니</translation>
+    </message>
+    <message>
+        <source>camera</source>
+        <translation>카메라</translation>
+    </message>
     <message>
         <source>left arm</source>
         <translation>왼팔</translation>
@@ -354,16 +1091,529 @@
         <translation>오른팔</translation>
     </message>
     <message>
-        <source>3D view</source>
-        <translation>3D 보기</translation>
+        <source>%1 arm</source>
+        <translation>%1 팔</translation>
+    </message>
+</context>
+<context>
+    <name>nesy::widgets::SceneView3d</name>
+    <message>
+        <source>Cell at rest</source>
+        <translation>정지 상태의 셀</translation>
     </message>
     <message>
-        <source>Arms, table, blocks and planned trajectories appear here (issues 6 and 9).</source>
-        <translation>로봇 팔, 테이블, 블록과 계획된 궤적이 여기에 나타납니다 (이슈 6, 9).</translation>
+        <source>Planned state</source>
+        <translation>계획된 상태</translation>
     </message>
     <message>
-        <source>Preview only: not connected to a scene</source>
-        <translation>미리 보기 전용: 장면에 연결되지 않음</translation>
+        <source>Dry run: ready</source>
+        <translation>모의 실행: 준비됨</translation>
+    </message>
+    <message>
+        <source>%1 failed: %2</source>
+        <translation>%1 실패: %2</translation>
+    </message>
+    <message>
+        <source>Dry run, step %1 of %2 — %3</source>
+        <translation>모의 실행, 스텝 %1/%2 — %3</translation>
+    </message>
+    <message>
+        <source>Drag: orbit · Shift+drag: pan · Wheel: zoom · Double-click: home view</source>
+        <translation>드래그: 회전 · Shift+드래그: 이동 · 휠: 확대/축소 · 더블클릭: 기본 보기</translation>
+    </message>
+    <message>
+        <source>No robot model loaded</source>
+        <translation>로봇 모델이 로드되지 않음</translation>
+    </message>
+</context>
+<context>
+    <name>nesy::widgets::SessionDocument</name>
+    <message>
+        <source>Open Session</source>
+        <translation>세션 열기</translation>
+    </message>
+    <message>
+        <source>NeSyPlan sessions (*.nesy);;All files (*)</source>
+        <translation>NeSyPlan 세션 (*.nesy);;모든 파일 (*)</translation>
+    </message>
+    <message>
+        <source>New Session</source>
+        <translation>새 세션</translation>
+    </message>
+    <message>
+        <source>Cannot start a session: %1</source>
+        <translation>세션을 시작할 수 없습니다: %1</translation>
+    </message>
+    <message>
+        <source>The session could not be opened:
+%1</source>
+        <translation>세션을 열 수 없습니다:
+%1</translation>
+    </message>
+    <message>
+        <source>Cannot resume %1: %2</source>
+        <translation>세션을 이어서 열 수 없습니다: %1: %2</translation>
+    </message>
+    <message>
+        <source>Opened %1</source>
+        <translation>열었습니다: %1</translation>
+    </message>
+    <message>
+        <source>Settings</source>
+        <translation>설정</translation>
+    </message>
+    <message>
+        <source>The new settings cannot be used: %1</source>
+        <translation>새 설정을 사용할 수 없습니다: %1</translation>
+    </message>
+    <message>
+        <source>Save Session</source>
+        <translation>세션 저장</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>저장했습니다: %1</translation>
+    </message>
+    <message>
+        <source>There is no session to save.</source>
+        <translation>저장할 세션이 없습니다.</translation>
+    </message>
+    <message>
+        <source>A stage is running: save when it is done, or press STOP first.</source>
+        <translation>단계가 실행 중입니다: 끝난 뒤 저장하거나 먼저 정지를 누르십시오.</translation>
+    </message>
+    <message>
+        <source>Unsaved Session</source>
+        <translation>저장되지 않은 세션</translation>
+    </message>
+    <message>
+        <source>The session has changes that are not saved. Save them first?</source>
+        <translation>세션에 저장되지 않은 변경 사항이 있습니다. 먼저 저장하시겠습니까?</translation>
+    </message>
+    <message>
+        <source>Save Session As</source>
+        <translation>다른 이름으로 세션 저장</translation>
+    </message>
+    <message>
+        <source>NeSyPlan sessions (*.nesy)</source>
+        <translation>NeSyPlan 세션 (*.nesy)</translation>
+    </message>
+    <message>
+        <source>Autosave failed: %1</source>
+        <translation>자동 저장 실패: %1</translation>
+    </message>
+</context>
+<context>
+    <name>nesy::widgets::SettingsDialog</name>
+    <message>
+        <source>Settings</source>
+        <translation>설정</translation>
+    </message>
+    <message>
+        <source>&amp;LLM</source>
+        <translation>LLM(&amp;L)</translation>
+    </message>
+    <message>
+        <source>Pla&amp;nner</source>
+        <translation>계획기(&amp;N)</translation>
+    </message>
+    <message>
+        <source>&amp;Pipeline</source>
+        <translation>파이프라인(&amp;P)</translation>
+    </message>
+    <message>
+        <source>Pe&amp;rception</source>
+        <translation>인식(&amp;R)</translation>
+    </message>
+    <message>
+        <source>E&amp;xecution</source>
+        <translation>실행(&amp;X)</translation>
+    </message>
+    <message>
+        <source>&amp;Interface</source>
+        <translation>인터페이스(&amp;I)</translation>
+    </message>
+    <message>
+        <source>Which LLM answers the pipeline&apos;s prompts</source>
+        <translation>파이프라인의 프롬프트에 응답할 LLM</translation>
+    </message>
+    <message>
+        <source>Simulated (no model; answers are labelled simulated)</source>
+        <translation>시뮬레이션 (모델 없음, 응답에 시뮬레이션 표시)</translation>
+    </message>
+    <message>
+        <source>HTTP (an OpenAI-compatible endpoint)</source>
+        <translation>HTTP (OpenAI 호환 엔드포인트)</translation>
+    </message>
+    <message>
+        <source>Replay a recorded cassette</source>
+        <translation>녹화된 카세트 재생</translation>
+    </message>
+    <message>
+        <source>&amp;Backend:</source>
+        <translation>백엔드(&amp;B):</translation>
+    </message>
+    <message>
+        <source>The endpoint&apos;s prefix; /chat/completions is appended (e.g. https://api.openai.com/v1)</source>
+        <translation>엔드포인트의 접두 주소입니다. 뒤에 /chat/completions가 붙습니다 (예: https://api.openai.com/v1)</translation>
+    </message>
+    <message>
+        <source>Base &amp;URL:</source>
+        <translation>기본 URL(&amp;U):</translation>
+    </message>
+    <message>
+        <source>The model requests are addressed to; empty for the default</source>
+        <translation>요청을 보낼 모델입니다. 비워 두면 기본값을 사용합니다</translation>
+    </message>
+    <message>
+        <source>&amp;Model:</source>
+        <translation>모델(&amp;M):</translation>
+    </message>
+    <message>
+        <source>The NAME of the environment variable holding the API key. The key itself is never typed here or saved; empty sends no key (local servers).</source>
+        <translation>API 키가 들어 있는 환경 변수의 이름입니다. 키 자체는 여기에 입력하거나 저장하지 않습니다. 비워 두면 키를 보내지 않습니다 (로컬 서버).</translation>
+    </message>
+    <message>
+        <source>e.g. OPENAI_API_KEY</source>
+        <translation>예: OPENAI_API_KEY</translation>
+    </message>
+    <message>
+        <source>Whether the variable is set in this program&apos;s environment (its value is not shown)</source>
+        <translation>이 프로그램의 환경에 변수가 설정되어 있는지 여부 (값은 표시하지 않음)</translation>
+    </message>
+    <message>
+        <source>API &amp;key variable:</source>
+        <translation>API 키 변수(&amp;K):</translation>
+    </message>
+    <message>
+        <source>The cassette (*.cassette.json) whose recorded answers are replayed</source>
+        <translation>녹화된 응답을 재생할 카세트 (*.cassette.json)</translation>
+    </message>
+    <message>
+        <source>Bro&amp;wse…</source>
+        <translation>찾아보기(&amp;W)…</translation>
+    </message>
+    <message>
+        <source>Choose a cassette file</source>
+        <translation>카세트 파일을 선택합니다</translation>
+    </message>
+    <message>
+        <source>Replay cassette</source>
+        <translation>재생할 카세트</translation>
+    </message>
+    <message>
+        <source>Cassettes (*.cassette.json);;All files (*)</source>
+        <translation>카세트 (*.cassette.json);;모든 파일 (*)</translation>
+    </message>
+    <message>
+        <source>&amp;Cassette:</source>
+        <translation>카세트(&amp;C):</translation>
+    </message>
+    <message>
+        <source>The simulator&apos;s seed: the same seed gives the same answers and faults</source>
+        <translation>시뮬레이터의 시드: 같은 시드는 같은 응답과 결함을 만듭니다</translation>
+    </message>
+    <message>
+        <source>&amp;Seed:</source>
+        <translation>시드(&amp;S):</translation>
+    </message>
+    <message>
+        <source>Append every exchange to this cassette, to replay it later; empty: none</source>
+        <translation>나중에 재생할 수 있도록 모든 주고받은 내용을 이 카세트에 덧붙입니다. 비워 두면 기록하지 않습니다</translation>
+    </message>
+    <message>
+        <source>&amp;Record to:</source>
+        <translation>기록할 파일(&amp;R):</translation>
+    </message>
+    <message>
+        <source>The planner that solves the checked problem</source>
+        <translation>검사를 통과한 문제를 풀 계획기</translation>
+    </message>
+    <message>
+        <source>&amp;Planner:</source>
+        <translation>계획기(&amp;P):</translation>
+    </message>
+    <message>
+        <source>Seconds per planner run; past it the run fails as planner.limit</source>
+        <translation>계획기 실행당 제한 시간(초)입니다. 넘으면 planner.limit 오류로 실패합니다</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation>초</translation>
+    </message>
+    <message>
+        <source>&amp;Time limit:</source>
+        <translation>시간 제한(&amp;T):</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>없음</translation>
+    </message>
+    <message>
+        <source>default: %1</source>
+        <translation>기본값: %1</translation>
+    </message>
+    <message>
+        <source>Re-prompts per loop after the first answer (the paper: 4)</source>
+        <translation>첫 응답 이후 루프당 다시 요청하는 횟수 (논문: 4)</translation>
+    </message>
+    <message>
+        <source>&amp;Max replans:</source>
+        <translation>최대 재계획 횟수(&amp;M):</translation>
+    </message>
+    <message>
+        <source>&amp;Fallback to the built-in translator</source>
+        <translation>내장 변환기로 대체(&amp;F)</translation>
+    </message>
+    <message>
+        <source>After the LLM&apos;s program attempts, try the deterministic plan-to-program translator</source>
+        <translation>LLM의 프로그램 시도가 끝나면 결정론적 계획-프로그램 변환기를 시도합니다</translation>
+    </message>
+    <message>
+        <source>&amp;Closed loop: look at the cell after every primitive</source>
+        <translation>폐루프(&amp;C): 기본 동작마다 셀을 확인</translation>
+    </message>
+    <message>
+        <source>While executing, compare the camera&apos;s view with the plan after each primitive</source>
+        <translation>실행 중 각 기본 동작 후 카메라 영상을 계획과 비교합니다</translation>
+    </message>
+    <message>
+        <source>Simulator: which faults it injects into its answers</source>
+        <translation>시뮬레이터: 응답에 주입할 결함</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s rates (Table 1)</source>
+        <translation>논문의 비율 (표 1)</translation>
+    </message>
+    <message>
+        <source>None</source>
+        <translation>없음</translation>
+    </message>
+    <message>
+        <source>Fault &amp;profile:</source>
+        <translation>결함 프로필(&amp;P):</translation>
+    </message>
+    <message>
+        <source>Simulator: the chance that an answer to a fix request removes the fault</source>
+        <translation>시뮬레이터: 수정 요청에 대한 응답이 결함을 없앨 확률</translation>
+    </message>
+    <message>
+        <source>&amp;Repair probability:</source>
+        <translation>복구 확률(&amp;R):</translation>
+    </message>
+    <message>
+        <source>What finds the blocks in the camera&apos;s frame</source>
+        <translation>카메라 프레임에서 블록을 찾는 검출기</translation>
+    </message>
+    <message>
+        <source>Built-in colour detector</source>
+        <translation>내장 색상 검출기</translation>
+    </message>
+    <message>
+        <source>HTTP detector (a Grounded-SAM-style server)</source>
+        <translation>HTTP 검출기 (Grounded-SAM 방식 서버)</translation>
+    </message>
+    <message>
+        <source>&amp;Detector:</source>
+        <translation>검출기(&amp;D):</translation>
+    </message>
+    <message>
+        <source>The detector server&apos;s endpoint, e.g. http://127.0.0.1:8000/detect</source>
+        <translation>검출기 서버의 엔드포인트, 예: http://127.0.0.1:8000/detect</translation>
+    </message>
+    <message>
+        <source>Detector &amp;URL:</source>
+        <translation>검출기 URL(&amp;U):</translation>
+    </message>
+    <message>
+        <source>The simulated camera&apos;s size, WIDTHxHEIGHT (64x36 to 8192x8192)</source>
+        <translation>시뮬레이션 카메라의 크기, 너비x높이 (64x36 ~ 8192x8192)</translation>
+    </message>
+    <message>
+        <source>&amp;Camera resolution:</source>
+        <translation>카메라 해상도(&amp;C):</translation>
+    </message>
+    <message>
+        <source>What carries out an approved program</source>
+        <translation>승인된 프로그램을 실행하는 실행기</translation>
+    </message>
+    <message>
+        <source>Simulated cell</source>
+        <translation>시뮬레이션 셀</translation>
+    </message>
+    <message>
+        <source>UR controllers (two real arms)</source>
+        <translation>UR 컨트롤러 (실제 로봇 팔 2대)</translation>
+    </message>
+    <message>
+        <source>&amp;Executor:</source>
+        <translation>실행기(&amp;E):</translation>
+    </message>
+    <message>
+        <source>host:port of this arm&apos;s UR controller, e.g. 192.168.1.10:30002</source>
+        <translation>이 팔의 UR 컨트롤러 주소 host:port, 예: 192.168.1.10:30002</translation>
+    </message>
+    <message>
+        <source>host:port</source>
+        <translation>호스트:포트</translation>
+    </message>
+    <message>
+        <source>&amp;Left arm controller:</source>
+        <translation>왼팔 컨트롤러(&amp;L):</translation>
+    </message>
+    <message>
+        <source>&amp;Right arm controller:</source>
+        <translation>오른팔 컨트롤러(&amp;R):</translation>
+    </message>
+    <message>
+        <source>The interface&apos;s language; applies the next time NeSyPlan starts</source>
+        <translation>인터페이스 언어입니다. NeSyPlan을 다음에 시작할 때 적용됩니다</translation>
+    </message>
+    <message>
+        <source>System default</source>
+        <translation>시스템 기본값</translation>
+    </message>
+    <message>
+        <source>English</source>
+        <translation>English</translation>
+    </message>
+    <message>
+        <source>Korean</source>
+        <translation>한국어</translation>
+    </message>
+    <message>
+        <source>&amp;Language:</source>
+        <translation>언어(&amp;L):</translation>
+    </message>
+    <message>
+        <source>the cassette&apos;s model</source>
+        <translation>카세트의 모델</translation>
+    </message>
+    <message>
+        <source>no key is sent</source>
+        <translation>키를 보내지 않음</translation>
+    </message>
+    <message>
+        <source>set in this environment</source>
+        <translation>이 환경에 설정됨</translation>
+    </message>
+    <message>
+        <source>not set in this environment</source>
+        <translation>이 환경에 설정되지 않음</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>not a whole number from 0 to %1</source>
+        <translation>0부터 %1 사이의 정수가 아닙니다</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not an environment variable&apos;s name</source>
+        <translation>&apos;%1&apos;은(는) 환경 변수 이름이 아닙니다</translation>
+    </message>
+    <message>
+        <source>LLM backend</source>
+        <translation>LLM 백엔드</translation>
+    </message>
+    <message>
+        <source>Base URL</source>
+        <translation>기본 URL</translation>
+    </message>
+    <message>
+        <source>Model</source>
+        <translation>모델</translation>
+    </message>
+    <message>
+        <source>API key variable</source>
+        <translation>API 키 변수</translation>
+    </message>
+    <message>
+        <source>Cassette</source>
+        <translation>카세트</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>시드</translation>
+    </message>
+    <message>
+        <source>Record to</source>
+        <translation>기록할 파일</translation>
+    </message>
+    <message>
+        <source>Planner</source>
+        <translation>계획기</translation>
+    </message>
+    <message>
+        <source>Planner options</source>
+        <translation>계획기 옵션</translation>
+    </message>
+    <message>
+        <source>Time limit</source>
+        <translation>시간 제한</translation>
+    </message>
+    <message>
+        <source>Max replans</source>
+        <translation>최대 재계획 횟수</translation>
+    </message>
+    <message>
+        <source>Fault profile</source>
+        <translation>결함 프로필</translation>
+    </message>
+    <message>
+        <source>Repair probability</source>
+        <translation>복구 확률</translation>
+    </message>
+    <message>
+        <source>Detector</source>
+        <translation>검출기</translation>
+    </message>
+    <message>
+        <source>Detector URL</source>
+        <translation>검출기 URL</translation>
+    </message>
+    <message>
+        <source>Camera resolution</source>
+        <translation>카메라 해상도</translation>
+    </message>
+    <message>
+        <source>Executor</source>
+        <translation>실행기</translation>
+    </message>
+    <message>
+        <source>Left arm controller</source>
+        <translation>왼팔 컨트롤러</translation>
+    </message>
+    <message>
+        <source>Right arm controller</source>
+        <translation>오른팔 컨트롤러</translation>
+    </message>
+</context>
+<context>
+    <name>nesy::widgets::TextDiffView</name>
+    <message>
+        <source>Changes from the previous version: removed lines start with &quot;-&quot;, added lines with &quot;+&quot;.</source>
+        <translation>이전 버전과 달라진 부분: 삭제된 줄은 &quot;-&quot;로, 추가된 줄은 &quot;+&quot;로 시작합니다.</translation>
+    </message>
+    <message>
+        <source>Nothing to compare yet.</source>
+        <translation>아직 비교할 내용이 없습니다.</translation>
+    </message>
+    <message>
+        <source>No changes from the previous version.</source>
+        <translation>이전 버전과 달라진 부분이 없습니다.</translation>
+    </message>
+</context>
+<context>
+    <name>nesyplan-operator</name>
+    <message>
+        <source>Recover Session</source>
+        <translation>세션 복구</translation>
+    </message>
+    <message>
+        <source>NeSyPlan did not close cleanly last time. Recover the session it autosaved (%1)?</source>
+        <translation>NeSyPlan이 지난번에 정상적으로 종료되지 않았습니다. 자동 저장된 세션(%1)을 복구하시겠습니까?</translation>
     </message>
 </context>
 </TS>

@@ -52,8 +52,14 @@ target_link_libraries(nesyplan_widgets PRIVATE Qt6::Concurrent)
 
 # English source strings, Korean translation. The .qm is compiled into the library's
 # resources under :/i18n, so the app and the GUI tests load the same translation.
-# `cmake --build <dir> --target update_translations` refreshes the .ts from the sources.
+# `cmake --build <dir> --target update_translations` refreshes the .ts from the sources: this
+# library's and app/operator's (its QCoreApplication::translate("nesyplan-operator", ...) calls
+# load the same .qm). tests/gui/tst_gui_translations checks that every one is translated.
+get_target_property(nesy_translated_sources nesyplan_widgets SOURCES)
+file(GLOB nesy_operator_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/app/operator/*.cpp
+     ${PROJECT_SOURCE_DIR}/app/operator/*.h)
 qt_add_translations(nesyplan_widgets
   TS_FILES ${PROJECT_SOURCE_DIR}/translations/nesyplan_ko.ts
+  SOURCES ${nesy_translated_sources} ${nesy_operator_sources}
   RESOURCE_PREFIX /i18n
   LUPDATE_OPTIONS -locations none -no-obsolete -source-language en)

@@ -14,6 +14,7 @@
 #include <utility>
 
 #include "pddl/writer.h"
+#include "pipeline/run_summary.h"
 #include "widgets/action_registry.h"
 #include "widgets/docks/attempts_dock.h"
 #include "widgets/docks/camera_dock.h"
@@ -166,9 +167,29 @@ QString OperatorController::dispatchTarget() const {
   return tr("the simulated cell (simulator: no real arm moves)");
 }
 
+bool OperatorController::confirmApproval() {
+  // DESIGN.md §6: one summary — plan, program, dry-run result, which arm does what,
+  // duration, warnings — before the operator's go locks them.
+  const pipeline::Pipeline& p = controller_.pipeline();
+  if (!p.current_plan() || !p.dry_run_trace()) return false;
+  const QString summary =
+      QString::fromStdString(pipeline::approval_summary(*p.current_plan(), p.session().program, *p.dry_run_trace()));
+  if (confirm_) return confirm_(Stage::Approve, summary);
+  QMessageBox box(QMessageBox::Question, tr("Approve"),
+                  tr("Approve this plan, program and dry-run for dispatch? Any later edit withdraws the approval."),
+                  QMessageBox::NoButton, &window_);
+  box.setObjectName(QStringLiteral("approvalSummary"));
+  box.setInformativeText(summary);
+  QPushButton* go = box.addButton(tr("Approve"), QMessageBox::AcceptRole);
+  box.addButton(QMessageBox::Cancel);
+  box.setDefaultButton(go);
+  box.exec();
+  return box.clickedButton() == go;
+}
+
 bool OperatorController::confirmDispatch() {
   const QString target = dispatchTarget();
-  if (confirm_) return confirm_(target);
+  if (confirm_) return confirm_(Stage::Dispatch, target);
   QMessageBox box(QMessageBox::Warning, tr("Dispatch"), tr("Dispatch the approved program to %1?").arg(target),
                   QMessageBox::NoButton, &window_);
   box.setObjectName(QStringLiteral("dispatchConfirmation"));
@@ -236,9 +257,12 @@ void OperatorController::updateActions() {
     bool enabled = controller_.canRun(stage);
     if (!busy && !controller_.pipeline().cancelled()) {
       if (stage == Stage::Formulate) enabled = haveGoal && (enabled || descriptionEdited());
-      if (stage == Stage::Plan) enabled = enabled || problemEdited();
+      // An edited artifact, or one applied but not checked yet (an Edit, an undo, a
+      // revert), is checked first; one that failed its check waits for a fix.
+      const pipeline::Pipeline& p = controller_.pipeline();
+      if (stage == Stage::Plan) enabled = enabled || problemEdited() || notCheckedYet(Stage::Check);
       if (stage == Stage::DryRun)
-        enabled = enabled || (programEdited() && controller_.pipeline().current_plan().has_value());
+        enabled = enabled || ((programEdited() || notCheckedYet(Stage::CheckCode)) && p.current_plan().has_value());
     }
     registry.action(id)->setEnabled(enabled);
   }
@@ -252,10 +276,27 @@ void OperatorController::updateActions() {
   registry.action(ActionId::Stop)->setEnabled(true);  // always: it is the operator's way out
 }
 
+bool OperatorController::notCheckedYet(Stage checker) const {
+  // Something the check reads changed after the last check: the artifact (its stage's
+  // attempt), or, for the problem, the perception it is cross-checked against.
+  const session::Session& s = controller_.pipeline().session();
+  const bool problem = checker == Stage::Check;
+  if ((problem ? s.problem : s.program).empty()) return false;
+  for (auto it = s.attempts.rbegin(); it != s.attempts.rend(); ++it) {
+    if (it->stage == (problem ? "check" : "check-code")) return false;
+    if (it->stage == (problem ? "formulate" : "translate") || (problem && it->stage == "perceive")) return true;
+  }
+  return false;
+}
+
 void OperatorController::runAction(Stage stage) {
   if (controller_.isBusy()) return;
   commitGoal();
   controller_.setGoal(window_.goalDock()->lineEdit()->text());
+  if (stage == Stage::Approve && !confirmApproval()) {
+    window_.operatorStatusBar()->showMessage(tr("Not approved."));
+    return;
+  }
   if (stage == Stage::Dispatch && !confirmDispatch()) {
     window_.operatorStatusBar()->showMessage(tr("Dispatch cancelled: nothing was sent."));
     return;
@@ -273,6 +314,10 @@ void OperatorController::runAction(Stage stage) {
   } else if (stage == Stage::DryRun && programEdited()) {
     const QString text = window_.programDock()->editor()->toPlainText();
     pushEdit(static_cast<int>(EditedArtifact::Program), shownProgram_, text);
+    started = controller_.checkAndDryRun();
+  } else if (stage == Stage::Plan && notCheckedYet(Stage::Check)) {
+    started = controller_.checkAndPlan();
+  } else if (stage == Stage::DryRun && notCheckedYet(Stage::CheckCode)) {
     started = controller_.checkAndDryRun();
   } else {
     started = controller_.runStage(stage);
@@ -378,7 +423,7 @@ void OperatorController::showDiagnostics(const session::Attempt& attempt) {
   for (const session::Diagnostic& d : attempt.diagnostics)
     if (d.line > 0) marks.append(CodeEditor::markFromDiagnostic(d, editor->toPlainText()));
   if (problem) {
-    editor->setMarks(marks);
+    window_.problemPddlDock()->setCheckMarks(marks);
     return;
   }
   ProgramDock* program = window_.programDock();

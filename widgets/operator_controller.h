@@ -44,8 +44,10 @@ class OperatorController : public QObject {
   // Applies every dock text that differs from the session's artifact (the Edit action):
   // each one an undoable edit. False when there was nothing to apply or a stage runs.
   bool applyEdits();
-  // Asked before Dispatch; tests replace it. True: go.
-  void setDispatchConfirmation(std::function<bool(const QString& target)> confirm) { confirm_ = std::move(confirm); }
+  // Asked before Approve (with the approval summary) and before Dispatch (naming the
+  // target); tests replace it. True: go.
+  using Confirmation = std::function<bool(pipeline::Stage stage, const QString& text)>;
+  void setConfirmation(Confirmation confirm) { confirm_ = std::move(confirm); }
   // What Dispatch sends to, as the confirmation names it.
   [[nodiscard]] QString dispatchTarget() const;
 
@@ -59,6 +61,7 @@ class OperatorController : public QObject {
   void updateStatusBar();
   void setEditorText(QPlainTextEdit* editor, QString& shown, const std::string& text);
   void pushEdit(int artifact, const QString& before, const QString& after);
+  [[nodiscard]] bool notCheckedYet(pipeline::Stage checker) const;
   void revertTo(int attemptNumber);
   void editDetections(int index, const QString& label, bool remove);
   void showPerception();
@@ -70,6 +73,7 @@ class OperatorController : public QObject {
   [[nodiscard]] int planStepOfTraceStep(int traceStep) const;
   void commitGoal();
   bool confirmDispatch();
+  bool confirmApproval();
 
   MainWindow& window_;
   PipelineController& controller_;
@@ -86,7 +90,7 @@ class OperatorController : public QObject {
   int shownTrace_ = -1;
   bool shownExecuted_ = false;
   std::vector<int> motionSteps_;  // trace step index of each pick/place, in order
-  std::function<bool(const QString&)> confirm_;
+  Confirmation confirm_;
 };
 
 }  // namespace nesy::widgets

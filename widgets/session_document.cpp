@@ -40,13 +40,7 @@ SessionDocument::SessionDocument(MainWindow& window, ControllerFactory factory, 
   });
   connect(registry.action(ActionId::Open), &QAction::triggered, this, [this] {
     if (!maybeSave()) return;
-    QFileDialog dialog(&window_, tr("Open Session"), QFileInfo(path_).absolutePath(),
-                       tr("NeSyPlan sessions (*.nesy);;All files (*)"));
-    dialog.setObjectName(QStringLiteral("openSessionDialog"));
-    dialog.setOption(QFileDialog::DontUseNativeDialog);  // the same dialog everywhere, tests included
-    dialog.setFileMode(QFileDialog::ExistingFile);
-    if (dialog.exec() == QDialog::Accepted && !dialog.selectedFiles().isEmpty())
-      open(dialog.selectedFiles().constFirst(), false);
+    if (const QString path = askOpenPath(); !path.isEmpty()) open(path, false);
   });
   connect(registry.action(ActionId::Save), &QAction::triggered, this, &SessionDocument::save);
   connect(registry.action(ActionId::SaveAs), &QAction::triggered, this, [this] {
@@ -202,7 +196,19 @@ bool SessionDocument::maybeSave() {
   }
 }
 
+QString SessionDocument::askOpenPath() {
+  if (chooser_) return chooser_(false);
+  QFileDialog dialog(&window_, tr("Open Session"), QFileInfo(path_).absolutePath(),
+                     tr("NeSyPlan sessions (*.nesy);;All files (*)"));
+  dialog.setObjectName(QStringLiteral("openSessionDialog"));
+  dialog.setOption(QFileDialog::DontUseNativeDialog);  // the same dialog everywhere
+  dialog.setFileMode(QFileDialog::ExistingFile);
+  if (dialog.exec() != QDialog::Accepted || dialog.selectedFiles().isEmpty()) return {};
+  return dialog.selectedFiles().constFirst();
+}
+
 QString SessionDocument::askSavePath() {
+  if (chooser_) return chooser_(true);
   QFileDialog dialog(&window_, tr("Save Session As"), path_.isEmpty() ? QDir::homePath() : path_,
                      tr("NeSyPlan sessions (*.nesy)"));
   dialog.setObjectName(QStringLiteral("saveSessionDialog"));

@@ -71,6 +71,11 @@ class SessionDocument : public QObject {
   [[nodiscard]] PipelineController* controller() const { return controller_.get(); }
   [[nodiscard]] OperatorController* wiring() const { return wiring_.get(); }
 
+  // Replaces the Open and Save As file dialogs (tests; a kiosk setup with fixed paths):
+  // returns the chosen path, "" for cancel. `saving` tells which dialog it stands for.
+  using FileChooser = std::function<QString(bool saving)>;
+  void setFileChooser(FileChooser chooser) { chooser_ = std::move(chooser); }
+
   static constexpr int kRecentLimit = 8;
   static constexpr int kAutosaveMs = 30'000;
 
@@ -88,6 +93,7 @@ class SessionDocument : public QObject {
   void fillRecentMenu();
   void updateActions();
   QString askSavePath();
+  QString askOpenPath();
 
   MainWindow& window_;
   ControllerFactory factory_;
@@ -100,6 +106,7 @@ class SessionDocument : public QObject {
   QString path_;
   bool modified_ = false;
   QTimer autosaveTimer_;
+  FileChooser chooser_;
 };
 
 }  // namespace nesy::widgets

@@ -46,6 +46,9 @@ ParsedOptions parseOperatorOptions(const QStringList& arguments) {
   QCommandLineOption shieldedSession(kShieldedSession, QString(), QStringLiteral("file"));
   shieldedSession.setFlags(QCommandLineOption::HiddenFromHelp);
   parser.addOptions({scene, session, screenshot, lang, shieldedSession});
+  parser.addPositionalArgument(QStringLiteral("file"),
+                               QStringLiteral("A session (*.nesy) or a scene (*.scene.json) to open."),
+                               QStringLiteral("[file]"));
 
   if (!parser.parse(arguments)) {
     return usageError(parser.errorText().replace(QLatin1String("--") + kShieldedSession, QLatin1String("--session")));
@@ -60,11 +63,33 @@ ParsedOptions parseOperatorOptions(const QStringList& arguments) {
     result.output = QStringLiteral("nesyplan-operator %1\n").arg(QCoreApplication::applicationVersion());
     return result;
   }
-  if (!parser.positionalArguments().isEmpty()) {
-    return usageError(QStringLiteral("unexpected argument: %1").arg(parser.positionalArguments().constFirst()));
+  // One file without an option (the desktop entry's %f, a file manager's "open with"): a
+  // session (*.nesy) or a scene (*.scene.json), told by its name.
+  const QStringList positional = parser.positionalArguments();
+  if (positional.size() > 1) {
+    return usageError(QStringLiteral("unexpected argument: %1").arg(positional.at(1)));
   }
-  const bool sessionSet = parser.isSet(session) || parser.isSet(shieldedSession);
-  if (parser.isSet(scene) && sessionSet) {
+  QString positionalSession, positionalScene;
+  if (!positional.isEmpty()) {
+    const QString& file = positional.constFirst();
+    if (file.endsWith(QLatin1String(".nesy"), Qt::CaseInsensitive)) {
+      positionalSession = file;
+    } else if (file.endsWith(QLatin1String(".scene.json"), Qt::CaseInsensitive)) {
+      positionalScene = file;
+    } else {
+      return usageError(
+          QStringLiteral("cannot tell what %1 is: name a session (*.nesy) or a scene (*.scene.json)").arg(file));
+    }
+  }
+  const bool sessionSet = parser.isSet(session) || parser.isSet(shieldedSession) || !positionalSession.isEmpty();
+  const bool sceneSet = parser.isSet(scene) || !positionalScene.isEmpty();
+  if ((parser.isSet(session) || parser.isSet(shieldedSession)) && !positionalSession.isEmpty()) {
+    return usageError(QStringLiteral("two sessions given: %1 and --session").arg(positionalSession));
+  }
+  if (parser.isSet(scene) && !positionalScene.isEmpty()) {
+    return usageError(QStringLiteral("two scenes given: %1 and --scene").arg(positionalScene));
+  }
+  if (sceneSet && sessionSet) {
     return usageError(QStringLiteral("use either --scene or --session, not both"));
   }
 
@@ -81,14 +106,16 @@ ParsedOptions parseOperatorOptions(const QStringList& arguments) {
       return usageError(QStringLiteral("unknown language '%1' for --lang (use ko or en)").arg(parser.value(lang)));
     }
   }
-  if (parser.isSet(scene)) {
-    options.scenePath = parser.value(scene);
+  if (sceneSet) {
+    options.scenePath = parser.isSet(scene) ? parser.value(scene) : positionalScene;
     if (const QString problem = checkInputFile(QStringLiteral("scene"), options.scenePath); !problem.isEmpty()) {
       return usageError(problem);
     }
   }
   if (sessionSet) {
-    options.sessionPath = parser.isSet(shieldedSession) ? parser.value(shieldedSession) : parser.value(session);
+    options.sessionPath = !positionalSession.isEmpty()    ? positionalSession
+                          : parser.isSet(shieldedSession) ? parser.value(shieldedSession)
+                                                          : parser.value(session);
     if (const QString problem = checkInputFile(QStringLiteral("session"), options.sessionPath); !problem.isEmpty()) {
       return usageError(problem);
     }

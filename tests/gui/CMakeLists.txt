@@ -46,3 +46,11 @@ target_include_directories(tst_gui_operator_session PRIVATE ${PROJECT_SOURCE_DIR
 # dry-run playback over a simulated trace of the stack scene, and offscreen rendering (the
 # 1280x720 frame time is printed, not asserted).
 nesy_add_qtest(tst_gui_scene_view LABELS gui SOURCES tst_gui_scene_view.cpp LIBS nesyplan_widgets Qt6::Widgets)
+
+# The Korean translation against the sources: lupdate over widgets/ and app/operator/ into a
+# copy of translations/nesyplan_ko.ts (every tr() string has Korean), then the operator window
+# and the Settings… dialog walked in Korean for visible text left in English.
+nesy_add_qtest(tst_gui_translations LABELS gui
+  SOURCES tst_gui_translations.cpp
+  LIBS nesyplan_widgets Qt6::Widgets)
+target_compile_definitions(tst_gui_translations PRIVATE NESY_LUPDATE_PATH="$<TARGET_FILE:Qt6::lupdate>")

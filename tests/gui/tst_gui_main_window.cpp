@@ -373,7 +373,7 @@ class TestMainWindow : public QObject {
       } else if (xml.name() == QLatin1String("translation")) {
         ++messages;
         QVERIFY2(xml.attributes().value(QLatin1String("type")).isEmpty(), qPrintable(source));  // not unfinished
-        QVERIFY2(!xml.readElementText().trimmed().isEmpty(), qPrintable(source));
+        QVERIFY2(!xml.readElementText(QXmlStreamReader::IncludeChildElements).trimmed().isEmpty(), qPrintable(source));
       }
     }
     QVERIFY2(!xml.hasError(), qPrintable(xml.errorString()));
@@ -477,6 +477,16 @@ class TestMainWindow : public QObject {
     QVERIFY(QFile::exists(png));
   }
 
+  // The desktop entry's `nesyplan-operator %f`: a file without an option opens by its kind.
+  void operatorOpensAPositionalFile() {
+    QTemporaryDir dir;
+    const QString png = dir.filePath(QStringLiteral("operator.png"));
+    const QString scene = QString::fromStdString(nesy::about::resource_path("scenes/stack.scene.json"));
+    const ProcessResult result = runOperator({scene, QStringLiteral("--screenshot"), png}, dir.path());
+    QVERIFY2(result.exitCode == 0, qPrintable(result.standardError));
+    QVERIFY(QFile::exists(png));
+  }
+
   // A damaged session file: the reason, located, on stderr; no window, no dialog.
   void operatorRejectsADamagedSession() {
     QTemporaryDir dir;
@@ -518,6 +528,12 @@ class TestMainWindow : public QObject {
     QTest::newRow("session is a folder") << QStringList({"--session", NESY_TEST_DATA_DIR}) << "is not a file";
     QTest::newRow("unknown language") << QStringList({"--lang", "fr"}) << "unknown language 'fr'";
     QTest::newRow("unknown option") << QStringList({"--frobnicate"}) << "frobnicate";
+    QTest::newRow("positional of no known kind") << QStringList({"notes.txt"}) << "cannot tell what notes.txt is";
+    QTest::newRow("missing positional session")
+        << QStringList({"/no/such/file.nesy"}) << "session file not found: /no/such/file.nesy";
+    QTest::newRow("two positionals") << QStringList({"a.nesy", "b.nesy"}) << "unexpected argument: b.nesy";
+    QTest::newRow("positional scene and --session")
+        << QStringList({"/no/cell.scene.json", "--session", "x.nesy"}) << "either --scene or --session";
   }
 
   void operatorRejectsBadArguments() {

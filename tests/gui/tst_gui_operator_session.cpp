@@ -30,6 +30,8 @@
 #include "support/pipeline_test_helpers.h"
 #include "widgets/action_bar.h"
 #include "widgets/action_registry.h"
+#include "widgets/docks/attempts_dock.h"
+#include "widgets/docks/camera_dock.h"
 #include "widgets/docks/diagnostics_dock.h"
 #include "widgets/docks/goal_dock.h"
 #include "widgets/docks/plan_timeline_dock.h"
@@ -42,6 +44,7 @@
 #include "widgets/session_document.h"
 #include "widgets/views/code_editor.h"
 #include "widgets/views/plan_timeline_view.h"
+#include "widgets/views/scene_view_3d.h"
 
 using nesy::widgets::ActionId;
 using nesy::widgets::MainWindow;
@@ -128,14 +131,15 @@ void whenModal(const QString& objectName, std::function<void(QWidget*)> handle, 
   timer->start();
 }
 
-// Chooses `path` in a (Qt, not native) file dialog and accepts it. Not typed: the dialog's
-// file-system model fills in on a thread, and under load a typed Return can arrive first.
-void answerFileDialog(QWidget* widget, const QString& path) {
+// The real file dialog comes up named, in Qt's own (not the platform's) form; the test
+// closes it and answers through the document's file chooser instead: whether a typed
+// Return accepts depends on how far the dialog's threaded file-system model has got.
+void cancelFileDialog(QWidget* widget, QFileDialog::AcceptMode mode) {
   auto* dialog = qobject_cast<QFileDialog*>(widget);
   QVERIFY(dialog != nullptr);
-  dialog->setDirectory(QFileInfo(path).absolutePath());
-  dialog->selectFile(QFileInfo(path).fileName());
-  QMetaObject::invokeMethod(dialog, "accept");  // protected in QFileDialog; a slot of QDialog
+  QVERIFY(dialog->testOption(QFileDialog::DontUseNativeDialog));
+  QCOMPARE(dialog->acceptMode(), mode);
+  dialog->reject();
 }
 
 void clickMessageBoxButton(QWidget* widget, QMessageBox::StandardButton which) {
@@ -148,6 +152,12 @@ int lineOf(const QTextEdit::ExtraSelection& selection) {
   QTextCursor start = selection.cursor;
   start.setPosition(selection.cursor.selectionStart());
   return start.blockNumber() + 1;
+}
+
+template <typename S>
+std::string pddl_step_text(const S& s, std::size_t step) {
+  const auto& plan = s.controller().pipeline().current_plan();
+  return plan && step < plan->steps.size() ? plan->steps[step].action : std::string();
 }
 
 QtMessageHandler previousHandler = nullptr;
@@ -210,6 +220,10 @@ class TestGuiOperatorSession : public QObject {
       QCOMPARE(editor->toPlainText(), QString::fromStdString(s.session().problem));
       QVERIFY(!editor->markSelections().isEmpty());
       QCOMPARE(lineOf(editor->markSelections().constFirst()), d.line);
+      // The live re-check runs after its debounce; the check's underline stays.
+      QTest::qWait(2 * 400 + 200);
+      QVERIFY(!editor->markSelections().isEmpty());
+      QCOMPARE(lineOf(editor->markSelections().constFirst()), d.line);
       QCOMPARE(editor->markSelections().constFirst().format.underlineStyle(), QTextCharFormat::WaveUnderline);
       // Clicking the diagnostic puts the cursor on its line.
       editor->moveCursor(QTextCursor::Start);
@@ -233,22 +247,42 @@ class TestGuiOperatorSession : public QObject {
       s.click(ActionId::Translate);
       s.click(ActionId::DryRun);
       QVERIFY(s.session().attempts.back().failure.empty());
+      // Approve shows the summary first (read, then accepted: a failed check inside the
+      // handler would leave the dialog open).
+      bool summarised = false;
+      QString summary;
+      whenModal(
+          QStringLiteral("approvalSummary"),
+          [&summary](QWidget* w) {
+            auto* box = qobject_cast<QMessageBox*>(w);
+            if (box == nullptr) return;
+            summary = box->informativeText();
+            for (QAbstractButton* b : box->buttons())
+              if (box->buttonRole(b) == QMessageBox::AcceptRole) QTest::mouseClick(b, Qt::LeftButton);
+          },
+          &summarised);
       s.click(ActionId::Approve);
+      QVERIFY(summarised);
+      QVERIFY2(summary.contains(QStringLiteral("8 steps")), qPrintable(summary));
+      QCOMPARE(s.session().attempts.back().stage, std::string("approve"));
+      QCOMPARE(s.session().approvals.size(), std::size_t{1});
 
       // Dispatch asks first, naming the target.
       bool asked = false;
+      QString question;
       whenModal(
           QStringLiteral("dispatchConfirmation"),
-          [](QWidget* w) {
+          [&question](QWidget* w) {
             auto* box = qobject_cast<QMessageBox*>(w);
-            QVERIFY(box != nullptr);
-            QVERIFY2(box->text().contains(QStringLiteral("simulated cell")), qPrintable(box->text()));
+            if (box == nullptr) return;
+            question = box->text();
             for (QAbstractButton* b : box->buttons())
               if (box->buttonRole(b) == QMessageBox::AcceptRole) QTest::mouseClick(b, Qt::LeftButton);
           },
           &asked);
       s.click(ActionId::Dispatch);
       QVERIFY(asked);
+      QVERIFY2(question.contains(QStringLiteral("simulated cell")), qPrintable(question));
       QCOMPARE(s.session().attempts.back().stage, std::string("dispatch"));
       QVERIFY(s.session().attempts.back().failure.empty());
       QVERIFY(s.session().goal_reached);
@@ -256,12 +290,18 @@ class TestGuiOperatorSession : public QObject {
 
       // Save: Ctrl+S on an untitled session asks where.
       QVERIFY(s.window.isWindowModified());
+      activate(s.window);  // the confirmation dialog had the focus
       bool askedWhere = false;
       whenModal(
-          QStringLiteral("saveSessionDialog"), [file](QWidget* w) { answerFileDialog(w, file); }, &askedWhere);
-      activate(s.window);  // the confirmation dialog had the focus
+          QStringLiteral("saveSessionDialog"), [](QWidget* w) { cancelFileDialog(w, QFileDialog::AcceptSave); },
+          &askedWhere);
       QTest::keyClick(&s.window, Qt::Key_S, Qt::ControlModifier);
-      QTRY_VERIFY(askedWhere);
+      QVERIFY(askedWhere);
+      QVERIFY(s.window.isWindowModified());  // cancelled: nothing written
+      QVERIFY(!QFileInfo::exists(file));
+      s.document.setFileChooser([file](bool saving) { return saving ? file : QString(); });
+      activate(s.window);
+      QTest::keyClick(&s.window, Qt::Key_S, Qt::ControlModifier);
       QTRY_VERIFY(!s.window.isWindowModified());
       QCOMPARE(s.document.path(), file);
       QCOMPARE(s.window.windowTitle(), QStringLiteral("NeSyPlan — stack-session.nesy[*]"));
@@ -275,7 +315,15 @@ class TestGuiOperatorSession : public QObject {
     QVERIFY(r.document.start(nesy::test::shipped_scene("stack")));
     showAndSettle(r.window);
     activate(r.window);
-    whenModal(QStringLiteral("openSessionDialog"), [file](QWidget* w) { answerFileDialog(w, file); });
+    bool askedWhich = false;
+    whenModal(
+        QStringLiteral("openSessionDialog"), [](QWidget* w) { cancelFileDialog(w, QFileDialog::AcceptOpen); },
+        &askedWhich);
+    QTest::keyClick(&r.window, Qt::Key_O, Qt::ControlModifier);
+    QVERIFY(askedWhich);
+    QVERIFY(r.document.path().isEmpty());
+    r.document.setFileChooser([file](bool saving) { return saving ? QString() : file; });
+    activate(r.window);
     QTest::keyClick(&r.window, Qt::Key_O, Qt::ControlModifier);
     QTRY_COMPARE(r.document.path(), file);
     QTRY_VERIFY_WITH_TIMEOUT(!r.controller().isBusy(), kStageTimeoutMs);
@@ -383,6 +431,87 @@ class TestGuiOperatorSession : public QObject {
     s.action(ActionId::Undo)->trigger();
     QCOMPARE(goal->text(), QStringLiteral("first goal"));
     QCOMPARE(s.controller().goal(), QStringLiteral("first goal"));
+  }
+
+  // The docks act on each other: the pending feedback is edited before Replan; an earlier
+  // problem is reverted to (and the revert undone); a detection is deleted (and undone); a
+  // timeline action previews its end state in the 3D view, whose playback marks the
+  // timeline and the program line.
+  void docksWorkTogether() {
+    Station s(dir_.path());
+    QVERIFY(s.document.start(nesy::test::shipped_scene("stack")));
+    showAndSettle(s.window);
+    s.window.goalDock()->lineEdit()->setText(QString::fromLatin1(kGoal));
+    s.click(ActionId::Describe);
+    s.click(ActionId::Formulate);
+    QCOMPARE(s.session().attempts.back().failure, std::string("problem.syntax"));
+    int broken = 0;
+    for (const session::Attempt& a : s.session().attempts)
+      if (a.stage == "formulate") broken = a.number;
+    const std::string brokenText = s.session().problem;
+
+    // Feedback: shown before it is sent, edited, sent.
+    nesy::widgets::AttemptsDock* attempts = s.window.attemptsDock();
+    QVERIFY(attempts->hasPendingFeedback());
+    QCOMPARE(attempts->pendingFeedback(), s.controller().pendingFeedback(pipeline::Stage::Formulate));
+    const QString mine = QStringLiteral("Count the parentheses of :init again; one is missing.");
+    attempts->pendingFeedbackEditor()->setPlainText(mine);
+    QTest::mouseClick(attempts->useFeedbackButton(), Qt::LeftButton);
+    QCOMPARE(s.controller().pendingFeedback(pipeline::Stage::Formulate), mine);
+    s.click(ActionId::Replan);
+    const auto& all = s.session().attempts;
+    QCOMPARE(all[all.size() - 2].stage, std::string("formulate"));
+    QCOMPARE(QString::fromStdString(all[all.size() - 2].feedback), mine);
+    QVERIFY(all.back().failure.empty());
+    const std::string repaired = s.session().problem;
+
+    // Revert to the broken problem from the history, then undo it.
+    attempts->selectAttempt(broken);
+    QVERIFY(attempts->revertAction()->isEnabled());
+    attempts->revertAction()->trigger();
+    QCOMPARE(s.session().problem, brokenText);
+    QVERIFY(s.session().attempts.back().edited_by_operator);
+    QVERIFY(!s.action(ActionId::Plan)->isEnabled() || !s.controller().pipeline().problem_checked());
+    s.action(ActionId::Undo)->trigger();
+    QCOMPARE(s.session().problem, repaired);
+    // The undo is an edit too: check and plan it.
+    s.click(ActionId::Plan);
+    QVERIFY(s.controller().pipeline().current_plan().has_value());
+
+    // Delete the first detection in the camera dock, then undo.
+    const std::size_t seen = s.controller().pipeline().perception()->detections.size();
+    emit s.window.cameraDock()->detectionDeleted(0);
+    QCOMPARE(s.controller().pipeline().perception()->detections.size(), seen - 1);
+    QCOMPARE(s.session().attempts.back().stage, std::string("perceive"));
+    QVERIFY(s.action(ActionId::Undo)->text().contains(QStringLiteral("Delete detection")));
+    s.action(ActionId::Undo)->trigger();
+    QCOMPARE(s.controller().pipeline().perception()->detections.size(), seen);
+
+    // Plan again (the detection edit wanted a new check), translate, dry-run.
+    s.click(ActionId::Plan);
+    s.click(ActionId::Translate);
+    s.click(ActionId::DryRun);
+    QVERIFY(s.session().attempts.back().failure.empty());
+    nesy::widgets::SceneView3d* view = s.window.sceneView();
+    QVERIFY(view->hasTrace());
+    nesy::widgets::PlanTimelineView* timeline = s.window.planTimelineDock()->view();
+    int index = -1;
+    for (int i = 0; i < timeline->actions().size(); ++i)
+      if (timeline->actions().at(i).step == 2) index = i;
+    QVERIFY(index >= 0);
+    QTest::mouseClick(timeline, Qt::LeftButton, {}, timeline->blockRect(index).center());
+    QCOMPARE(timeline->highlightedStep(), 2);
+    const auto& trace = *s.controller().pipeline().dry_run_trace();
+    QVERIFY(view->stepIndex() >= 0);
+    const auto& step = trace.steps[static_cast<std::size_t>(view->stepIndex())];
+    QVERIFY(step.primitive == "pick_up_object" || step.primitive == "place_object");
+    QCOMPARE(QString::fromStdString(pddl_step_text(s, 2)).isEmpty(), false);
+    // The program view marks the line that called it.
+    QVERIFY(step.line > 0);
+    QCOMPARE(s.window.programDock()->codeEditor()->currentLine(), step.line);
+    // Stepping the playback back moves the timeline's mark with it.
+    view->showStep(0);
+    QVERIFY(timeline->highlightedStep() <= 0);
   }
 
   // Up and Down walk the goals given before; the examples are the scene's catalogue.

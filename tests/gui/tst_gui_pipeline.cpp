@@ -62,8 +62,8 @@ struct Station {
   explicit Station(pipeline::PipelineInput input)
       : controller(std::make_unique<PipelineController>(std::move(input))),
         wiring(std::make_unique<OperatorController>(window, *controller)) {
-    // Dispatch's confirmation dialog is tested in tst_gui_operator_session.
-    wiring->setDispatchConfirmation([](const QString&) { return true; });
+    // The approval and dispatch dialogs are tested in tst_gui_operator_session.
+    wiring->setConfirmation([](pipeline::Stage, const QString&) { return true; });
   }
   ~Station() {
     wiring.reset();
@@ -301,11 +301,13 @@ class TestGuiPipeline : public QObject {
       const session::Attempt& a = session.attempts[static_cast<std::size_t>(i)];
       QCOMPARE(row->text(nesy::widgets::AttemptsDock::NumberColumn), QString::number(i + 1));
       QCOMPARE(row->text(nesy::widgets::AttemptsDock::OutcomeColumn), QStringLiteral("ok"));
-      const QString detail = row->text(nesy::widgets::AttemptsDock::DetailColumn);
-      QVERIFY2(detail.contains(QStringLiteral("round 0")), qPrintable(detail));
-      QCOMPARE(detail.contains(QStringLiteral("simulated")), a.simulated);
+      using nesy::widgets::AttemptsDock;
+      QCOMPARE(row->text(AttemptsDock::RoundColumn), QStringLiteral("0"));
+      const QString model = row->text(AttemptsDock::ModelColumn);
+      QCOMPARE(model.contains(QStringLiteral("simulated")), a.simulated);
       if (a.prompt_tokens + a.completion_tokens > 0)
-        QVERIFY2(detail.contains(QStringLiteral("tokens")), qPrintable(detail));
+        QCOMPARE(row->text(AttemptsDock::TokensColumn).remove(QLatin1Char(',')).toInt(),
+                 a.prompt_tokens + a.completion_tokens);
     }
     for (const int llmRow : {1, 2, 5}) QVERIFY(session.attempts[static_cast<std::size_t>(llmRow)].simulated);
 
@@ -383,9 +385,8 @@ class TestGuiPipeline : public QObject {
     const QTreeWidget* list = s.window.attemptsDock()->list();
     const QStringList outcomes = column(list, nesy::widgets::AttemptsDock::OutcomeColumn);
     QVERIFY(outcomes.contains(QStringLiteral("problem.syntax")));
-    QVERIFY(list->topLevelItem(list->topLevelItemCount() - 2)
-                ->text(nesy::widgets::AttemptsDock::DetailColumn)
-                .contains(QStringLiteral("round 1")));
+    QCOMPARE(list->topLevelItem(list->topLevelItemCount() - 2)->text(nesy::widgets::AttemptsDock::RoundColumn),
+             QStringLiteral("1"));
   }
 
   // (c) A 3 s LLM call over HTTP: the UI thread keeps ticking.

@@ -71,8 +71,23 @@ void ProblemPddlDock::refreshDiff() {
                                  : tr("Diff"));
 }
 
-void ProblemPddlDock::showCheckResult(const QList<CodeEditor::Mark>& marks, int errors, int warnings) {
+void ProblemPddlDock::setCheckMarks(const QList<CodeEditor::Mark>& marks) {
+  checkedText_ = editor_->toPlainText();
+  checkMarks_ = marks;
   editor_->setMarks(marks);
+}
+
+void ProblemPddlDock::showCheckResult(const QList<CodeEditor::Mark>& marks, int errors, int warnings) {
+  // The pipeline's findings (perception and goal cross-checks the live check cannot make)
+  // stay with the text they were found in; an edit drops them.
+  QList<CodeEditor::Mark> shown = marks;
+  if (!checkMarks_.isEmpty() && editor_->toPlainText() == checkedText_) {
+    for (const CodeEditor::Mark& m : checkMarks_)
+      if (!shown.contains(m)) shown.append(m);
+  } else {
+    checkMarks_.clear();
+  }
+  editor_->setMarks(shown);
   if (editor_->toPlainText().trimmed().isEmpty())
     status_->clear();
   else if (errors == 0 && warnings == 0)

@@ -39,6 +39,9 @@ class ProblemPddlDock : public QDockWidget {
   // The diff shows `text` → the editor's text, refreshed on every edit.
   void setPreviousVersion(const QString& text);
   [[nodiscard]] QString previousVersion() const { return previous_; }
+  // The pipeline check's findings for the text shown now: underlined along with the live
+  // check's until the text changes.
+  void setCheckMarks(const QList<CodeEditor::Mark>& marks);
 
  signals:
   // The live check's outcome for the editor's current text.
@@ -55,6 +58,8 @@ class ProblemPddlDock : public QDockWidget {
   TextDiffView* diff_ = nullptr;
   QLabel* status_ = nullptr;
   QString previous_;
+  QString checkedText_;  // what setCheckMarks' marks were found in
+  QList<CodeEditor::Mark> checkMarks_;
 };
 
 }  // namespace nesy::widgets

@@ -1,0 +1,432 @@
+// The Korean translation is complete against the sources, not only against the file: lupdate
+// runs over the source folders into a temporary copy of translations/nesyplan_ko.ts, and every
+// tr()/translate() string without Korean is listed. Then the compiled translation is loaded
+// and the operator window and the Settings… dialog are walked for visible text still in
+// English (actions, menus, docks, tabs, buttons, labels, group boxes, headers, tooltips,
+// placeholders, combo items, spin box suffixes, 3D labels).
+#include <QAbstractButton>
+#include <QAbstractItemModel>
+#include <QAbstractSpinBox>
+#include <QAction>
+#include <QComboBox>
+#include <QDialogButtonBox>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QGroupBox>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMenu>
+#include <QPlainTextEdit>
+#include <QProcess>
+#include <QPushButton>
+#include <QRegularExpression>
+#include <QSet>
+#include <QSettings>
+#include <QSpinBox>
+#include <QStandardPaths>
+#include <QTabWidget>
+#include <QTableView>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTextDocumentFragment>
+#include <QTextEdit>
+#include <QTranslator>
+#include <QTreeView>
+#include <QXmlStreamReader>
+
+#include "widgets/main_window.h"
+#include "widgets/settings_dialog.h"
+#include "widgets/translation.h"
+#include "widgets/views/scene_geometry.h"
+#include "widgets/views/scene_view_3d.h"
+
+namespace {
+
+// ---------------------------------------------------------------- the .ts against the sources
+
+struct TsMessage {
+  QString context;
+  QString source;
+  QString type;              // "unfinished", "vanished", "obsolete" or empty (finished)
+  QStringList translations;  // one, or one per numerus form
+  bool numerus = false;
+};
+
+// Every message of a .ts file's text.
+QList<TsMessage> parseTs(const QByteArray& ts, QString* error) {
+  QList<TsMessage> out;
+  QXmlStreamReader xml(ts);
+  QString context;
+  TsMessage message;
+  while (!xml.atEnd()) {
+    xml.readNext();
+    if (xml.isStartElement()) {
+      if (xml.name() == QLatin1String("name")) {
+        context = xml.readElementText();
+      } else if (xml.name() == QLatin1String("message")) {
+        message =
+            TsMessage{context, {}, {}, {}, xml.attributes().value(QLatin1String("numerus")) == QLatin1String("yes")};
+      } else if (xml.name() == QLatin1String("source")) {
+        message.source = xml.readElementText();
+      } else if (xml.name() == QLatin1String("translation")) {
+        message.type = xml.attributes().value(QLatin1String("type")).toString();
+        if (!message.numerus) message.translations << xml.readElementText();
+      } else if (xml.name() == QLatin1String("numerusform")) {
+        message.translations << xml.readElementText();
+      }
+    } else if (xml.isEndElement() && xml.name() == QLatin1String("message")) {
+      out << message;
+    }
+  }
+  if (xml.hasError()) *error = xml.errorString();
+  return out;
+}
+
+QStringList placeholders(const QString& s, bool numerus) {
+  static const QRegularExpression kArg(QStringLiteral("%(\\d+|n)"));
+  QStringList out;
+  for (const QRegularExpressionMatch& m : kArg.globalMatch(s)) {
+    if (m.captured(1) != QLatin1String("n") || numerus) out << m.captured(0);
+  }
+  out.sort();
+  out.removeDuplicates();
+  return out;
+}
+
+int mnemonics(const QString& s) {
+  QString t = s;
+  t.remove(QStringLiteral("&&"));  // a literal ampersand
+  static const QRegularExpression kMnemonic(QStringLiteral("&[^\\s&]"));
+  return static_cast<int>(t.count(kMnemonic));
+}
+
+// What is wrong with one message's Korean; empty when nothing is.
+QString problemOf(const TsMessage& m) {
+  if (m.type == QLatin1String("unfinished")) return QStringLiteral("unfinished");
+  if (!m.type.isEmpty()) return m.type;  // vanished/obsolete: lupdate ran without -no-obsolete
+  if (m.translations.isEmpty()) return QStringLiteral("no translation");
+  for (const QString& ko : m.translations) {
+    if (ko.trimmed().isEmpty()) return QStringLiteral("empty");
+    if (placeholders(ko, m.numerus) != placeholders(m.source, m.numerus))
+      return QStringLiteral("placeholders differ: ") + ko;
+    if (mnemonics(m.source) != mnemonics(ko)) return QStringLiteral("mnemonic differs: ") + ko;
+    if (m.source.count(QLatin1Char('\n')) != ko.count(QLatin1Char('\n')))
+      return QStringLiteral("line breaks differ: ") + ko;
+  }
+  return {};
+}
+
+QStringList problems(const QList<TsMessage>& messages) {
+  QStringList out;
+  for (const TsMessage& m : messages) {
+    if (const QString p = problemOf(m); !p.isEmpty())
+      out << m.context + QStringLiteral(" | ") + m.source + QStringLiteral(" → ") + p;
+  }
+  return out;
+}
+
+// ---------------------------------------------------------------- visible text in the window
+
+bool hasHangul(const QString& s) {
+  for (const QChar c : s) {
+    const char16_t u = c.unicode();
+    if ((u >= 0xAC00 && u <= 0xD7A3) || (u >= 0x1100 && u <= 0x11FF) || (u >= 0x3130 && u <= 0x318F)) return true;
+  }
+  return false;
+}
+
+// Latin text a Korean interface writes as it is. Kept small on purpose: every entry is a name,
+// not a word (a translated string with Hangul in it may hold any of these anyway).
+//  - PDDL, LLM, URL, HTTP, API: the technical terms, written in Latin letters in Korean too;
+//  - NeSyPlan: the product's name;
+//  - fps: the camera dock's frame-rate unit ("30 fps");
+//  - URLs and file patterns (*.nesy, *.cassette.json);
+//  - image sizes such as 1280x720 (the camera resolution choices);
+//  - absolute file paths (the domain file in the domain dock's tooltip);
+//  - a Korean-style mnemonic, "(&L)": its letter is the key to press.
+bool untranslated(const QString& shown) {
+  static const QRegularExpression kAllowed(
+      QStringLiteral("\\b(?:PDDL|LLM|URL|HTTP|API|NeSyPlan|fps)\\b|https?://"
+                     "\\S+|\\*\\.[\\w.]+|\\b\\d+x\\d+\\b|(?:^|\\s)/\\S+|\\(&.\\)"));
+  static const QRegularExpression kLatin(QStringLiteral("[A-Za-z]"));
+  if (hasHangul(shown)) return false;
+  QString rest = shown;
+  rest.remove(kAllowed);
+  return rest.contains(kLatin);
+}
+
+struct Shown {
+  QString where;
+  QString text;
+};
+
+QString nameOf(const QObject* o) {
+  return QString::fromLatin1(o->metaObject()->className()) + QLatin1Char('#') + o->objectName();
+}
+
+QString plain(const QString& text) {
+  return Qt::mightBeRichText(text) ? QTextDocumentFragment::fromHtml(text).toPlainText() : text;
+}
+
+// Widgets whose text is not ours to translate:
+//  - Qt's own widgets ("qt_" names) and QDialogButtonBox's standard buttons (OK, Cancel): Qt's
+//    strings, translated by Qt's qtbase_ko.qm, which nesyplan-operator loads when installed;
+//  - core's registry text shown as it is (SettingsDialog): core has no Qt and documents its
+//    planners and their options in English; the dialog shows the planner's doc, an option's name
+//    and doc verbatim.
+bool notOurs(const QObject* o) {
+  if (o->objectName().startsWith(QLatin1String("qt_"))) return true;
+  if (const auto* button = qobject_cast<const QPushButton*>(o)) {
+    if (const auto* box = qobject_cast<const QDialogButtonBox*>(button->parent());
+        box != nullptr && box->standardButton(const_cast<QPushButton*>(button)) != QDialogButtonBox::NoButton)
+      return true;
+  }
+  if (o->objectName() == QLatin1String("plannerDocLabel") || o->property("plannerOption").isValid()) return true;
+  if (const auto* label = qobject_cast<const QLabel*>(o); label != nullptr && label->buddy() != nullptr)
+    return label->buddy()->property("plannerOption").isValid();
+  return false;
+}
+
+void addAction(QList<Shown>& out, const QAction* a) {
+  if (a->isSeparator()) return;
+  const QString n = nameOf(a);
+  out << Shown{n + QStringLiteral(" text"), a->text()} << Shown{n + QStringLiteral(" iconText"), a->iconText()}
+      << Shown{n + QStringLiteral(" toolTip"), a->toolTip()} << Shown{n + QStringLiteral(" statusTip"), a->statusTip()};
+}
+
+void addHeaders(QList<Shown>& out, const QAbstractItemView* view) {
+  const QAbstractItemModel* model = view->model();
+  if (model == nullptr) return;
+  for (int c = 0; c < model->columnCount(); ++c) {
+    for (const int role : {int(Qt::DisplayRole), int(Qt::ToolTipRole)})
+      out << Shown{nameOf(view) + QStringLiteral(" header %1").arg(c),
+                   model->headerData(c, Qt::Horizontal, role).toString()};
+  }
+}
+
+// Everything `root` and its children show as text, now or on hover.
+QList<Shown> visibleStrings(QWidget* root) {
+  QList<Shown> out;
+  QSet<const QAction*> actions;
+  QList<QWidget*> widgets = root->findChildren<QWidget*>();
+  widgets.prepend(root);
+  for (QWidget* w : widgets) {
+    if (notOurs(w)) continue;
+    const QString n = nameOf(w);
+    if (w->isWindow()) out << Shown{n + QStringLiteral(" windowTitle"), w->windowTitle()};
+    out << Shown{n + QStringLiteral(" toolTip"), w->toolTip()}
+        << Shown{n + QStringLiteral(" statusTip"), w->statusTip()};
+    for (const QAction* a : w->actions()) actions.insert(a);
+    if (const auto* dock = qobject_cast<QDockWidget*>(w))
+      out << Shown{n + QStringLiteral(" title"), dock->windowTitle()};
+    if (const auto* menu = qobject_cast<QMenu*>(w)) out << Shown{n + QStringLiteral(" title"), menu->title()};
+    if (const auto* tabs = qobject_cast<QTabWidget*>(w)) {
+      for (int i = 0; i < tabs->count(); ++i)
+        out << Shown{n + QStringLiteral(" tab %1").arg(i), tabs->tabText(i)}
+            << Shown{n + QStringLiteral(" tabToolTip %1").arg(i), tabs->tabToolTip(i)};
+    }
+    if (const auto* button = qobject_cast<QAbstractButton*>(w))
+      out << Shown{n + QStringLiteral(" text"), button->text()};
+    if (const auto* label = qobject_cast<QLabel*>(w)) out << Shown{n + QStringLiteral(" text"), plain(label->text())};
+    if (const auto* group = qobject_cast<QGroupBox*>(w)) out << Shown{n + QStringLiteral(" title"), group->title()};
+    if (const auto* tree = qobject_cast<QTreeView*>(w)) addHeaders(out, tree);
+    if (const auto* table = qobject_cast<QTableView*>(w)) addHeaders(out, table);
+    if (const auto* edit = qobject_cast<QLineEdit*>(w))
+      out << Shown{n + QStringLiteral(" placeholder"), edit->placeholderText()};
+    if (const auto* edit = qobject_cast<QPlainTextEdit*>(w))
+      out << Shown{n + QStringLiteral(" placeholder"), edit->placeholderText()};
+    if (const auto* edit = qobject_cast<QTextEdit*>(w))
+      out << Shown{n + QStringLiteral(" placeholder"), edit->placeholderText()};
+    if (const auto* spin = qobject_cast<QSpinBox*>(w))
+      out << Shown{n + QStringLiteral(" suffix"), spin->suffix()}
+          << Shown{n + QStringLiteral(" prefix"), spin->prefix()};
+    if (const auto* spin = qobject_cast<QDoubleSpinBox*>(w))
+      out << Shown{n + QStringLiteral(" suffix"), spin->suffix()}
+          << Shown{n + QStringLiteral(" prefix"), spin->prefix()};
+    if (const auto* spin = qobject_cast<QAbstractSpinBox*>(w))
+      out << Shown{n + QStringLiteral(" specialValue"), spin->specialValueText()};
+    if (const auto* combo = qobject_cast<QComboBox*>(w)) {
+      for (int i = 0; i < combo->count(); ++i) {
+        // A registry name without a readable label shows as itself (SettingsDialog's fill()):
+        // an identifier, like the planner names. A language is listed under its own name.
+        if (combo->itemText(i) == combo->itemData(i).toString()) continue;
+        if (combo->objectName() == QLatin1String("languageCombo") && combo->itemData(i) == QLatin1String("en"))
+          continue;
+        out << Shown{n + QStringLiteral(" item %1").arg(i), combo->itemText(i)};
+      }
+    }
+  }
+  for (const QAction* a : root->findChildren<QAction*>()) actions.insert(a);
+  for (const QAction* a : actions) {
+    if (!notOurs(a)) addAction(out, a);
+  }
+  return out;
+}
+
+QStringList untranslatedIn(const QList<Shown>& shown) {
+  QStringList out;
+  for (const Shown& s : shown) {
+    if (untranslated(s.text)) out << s.where + QStringLiteral(": ") + s.text;
+  }
+  out.removeDuplicates();
+  return out;
+}
+
+// The offscreen platform warns once per shown top-level window that it cannot propagate size
+// hints; that is the platform, not the code under test.
+QtMessageHandler previousHandler = nullptr;
+void quietOffscreenHandler(QtMsgType type, const QMessageLogContext& context, const QString& message) {
+  if (type == QtWarningMsg && message.contains(QLatin1String("does not support propagateSizeHints"))) return;
+  previousHandler(type, context, message);
+}
+
+}  // namespace
+
+class TestTranslations : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void initTestCase() {
+    previousHandler = qInstallMessageHandler(quietOffscreenHandler);
+    QStandardPaths::setTestModeEnabled(true);
+    QCoreApplication::setOrganizationName(QStringLiteral("NeSyPlanTests"));
+    QCoreApplication::setApplicationName(QStringLiteral("tst_gui_translations"));
+    // The .qm compiled into nesyplan_widgets, loaded the way nesyplan-operator --lang ko does.
+    QVERIFY(nesy::widgets::loadTranslation(translator_, QLocale(QLocale::Korean, QLocale::SouthKorea)));
+    QVERIFY(QCoreApplication::installTranslator(&translator_));
+  }
+
+  void cleanupTestCase() { QCoreApplication::removeTranslator(&translator_); }
+
+  // The checks themselves catch what they are for (else they could pass on anything).
+  void checksFlagWhatTheyShould() {
+    QVERIFY(untranslated(QStringLiteral("Open Session")));
+    QVERIFY(untranslated(QStringLiteral("Diff (+3 −1)")));
+    QVERIFY(untranslated(QStringLiteral("LLM backend")));
+    QVERIFY(!untranslated(QStringLiteral("세션 열기(&O)…")));
+    QVERIFY(!untranslated(QStringLiteral("문제 PDDL")));
+    QVERIFY(!untranslated(QStringLiteral("LLM: %1")));
+    QVERIFY(untranslated(QStringLiteral("NeSyPlan sessions (*.nesy)")));
+    QVERIFY(!untranslated(QStringLiteral("NeSyPlan (*.nesy)")));
+    QVERIFY(!untranslated(QStringLiteral("30 fps")));
+    QVERIFY(!untranslated(QStringLiteral("1280x720")));
+    QVERIFY(!untranslated(QStringLiteral("LLM(&L)")));
+    QVERIFY(untranslated(QStringLiteral("&Quit")));
+    QVERIFY(!untranslated(QStringLiteral("/usr/share/nesyplan/domains/blocksworld.pddl")));
+    QVERIFY(!untranslated(QString()));
+
+    QString error;
+    const QList<TsMessage> sample = parseTs(QByteArrayLiteral(R"(<?xml version="1.0" encoding="utf-8"?>
+<TS version="2.1" language="ko_KR" sourcelanguage="en"><context><name>C</name>
+<message><source>Done</source><translation>완료</translation></message>
+<message><source>Open</source><translation type="unfinished"></translation></message>
+<message><source>Seed</source><translation></translation></message>
+<message><source>%1 of %2</source><translation>%1</translation></message>
+<message><source>&amp;Quit</source><translation>종료</translation></message>
+<message numerus="yes"><source>%n error(s)</source><translation><numerusform></numerusform></translation></message>
+<message numerus="yes"><source>%n file(s)</source><translation><numerusform>파일 %n개</numerusform></translation></message>
+</context></TS>)"),
+                                            &error);
+    QVERIFY2(error.isEmpty(), qPrintable(error));
+    QCOMPARE(sample.size(), 7);
+    const QStringList found = problems(sample);
+    QCOMPARE(found.size(), 5);
+    for (const char* source : {"Open", "Seed", "%1 of %2", "&Quit", "%n error(s)"})
+      QVERIFY2(found.filter(QStringLiteral("| %1 →").arg(QLatin1String(source))).size() == 1, source);
+  }
+
+  // Without the translation the same walk finds the English window's strings: it sees what the
+  // operator sees, menus, docks, tabs, headers and tooltips included.
+  void walkFindsEnglishWithoutTheTranslation() {
+    QCoreApplication::removeTranslator(&translator_);
+    QStringList english;
+    {
+      nesy::widgets::MainWindow window;
+      english = untranslatedIn(visibleStrings(&window));
+    }
+    QVERIFY(QCoreApplication::installTranslator(&translator_));
+    for (const char* text : {"Describe", "&File", "Camera", "Severity", "Play the dry run (Space)", "Ca&ptured"})
+      QVERIFY2(english.filter(QStringLiteral(": ") + QLatin1String(text)).size() >= 1, text);
+  }
+
+  // lupdate over the source folders, with the options of widgets/CMakeLists.txt's
+  // qt_add_translations, into a copy of the .ts: a tr() string added to the code and not yet
+  // translated (or not yet in the file at all) shows up as unfinished.
+  void everySourceStringHasKorean() {
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString ts = dir.filePath(QStringLiteral("nesyplan_ko.ts"));
+    QVERIFY(QFile::copy(QStringLiteral(NESY_SOURCE_DIR "/translations/nesyplan_ko.ts"), ts));
+    QVERIFY(QFile::setPermissions(ts, QFile::ReadOwner | QFile::WriteOwner));
+    QProcess lupdate;
+    lupdate.setProcessChannelMode(QProcess::MergedChannels);
+    const QString source = QStringLiteral(NESY_SOURCE_DIR);
+    // The folders whose code has tr()/QCoreApplication::translate calls; -I resolves their
+    // "widgets/..." includes, so each class's tr() gets its namespaced context.
+    lupdate.start(
+        QStringLiteral(NESY_LUPDATE_PATH),
+        {QStringLiteral("-locations"), QStringLiteral("none"), QStringLiteral("-no-obsolete"),
+         QStringLiteral("-source-language"), QStringLiteral("en"), QStringLiteral("-I"), source,
+         source + QStringLiteral("/widgets"), source + QStringLiteral("/app/operator"), QStringLiteral("-ts"), ts});
+    QVERIFY2(lupdate.waitForFinished(120000), NESY_LUPDATE_PATH);
+    const QString log = QString::fromLocal8Bit(lupdate.readAll());
+    QVERIFY2(lupdate.exitStatus() == QProcess::NormalExit && lupdate.exitCode() == 0, qPrintable(log));
+
+    QFile file(ts);
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    QString error;
+    const QList<TsMessage> messages = parseTs(file.readAll(), &error);
+    QVERIFY2(error.isEmpty(), qPrintable(error));
+    QVERIFY2(messages.size() > 300, qPrintable(log));  // lupdate did scan the sources
+    QSet<QString> contexts;
+    for (const TsMessage& m : messages) contexts.insert(m.context);
+    QVERIFY(contexts.contains(QStringLiteral("nesy::widgets::MainWindow")));
+    QVERIFY(contexts.contains(QStringLiteral("nesy::widgets::SettingsDialog")));
+    QVERIFY(contexts.contains(QStringLiteral("nesyplan-operator")));  // app/operator's translate() calls
+    const QStringList missing = problems(messages);
+    if (!missing.isEmpty()) qWarning().noquote() << "Without Korean:\n  " + missing.join(QStringLiteral("\n  "));
+    QVERIFY2(missing.isEmpty(), qPrintable(QStringLiteral("%1 of %2 messages lack Korean (listed above); translate "
+                                                          "them in translations/nesyplan_ko.ts after `cmake --build "
+                                                          "<dir> --target update_translations`")
+                                               .arg(missing.size())
+                                               .arg(messages.size())));
+  }
+
+  void mainWindowShowsNoEnglish() {
+    nesy::widgets::MainWindow window;
+    window.resize(1600, 1000);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QCoreApplication::processEvents();
+    QList<Shown> shown = visibleStrings(&window);
+    for (const nesy::widgets::SceneLabel& label : window.sceneView()->frame().labels)
+      shown << Shown{QStringLiteral("sceneView label"), label.text};
+    QVERIFY(shown.size() > 200);
+    // The walk does see the window's text (it is not walking an empty tree).
+    bool sawDescribe = false;
+    for (const Shown& s : shown) sawDescribe = sawDescribe || s.text == QStringLiteral("설명");
+    QVERIFY(sawDescribe);
+    const QStringList english = untranslatedIn(shown);
+    QVERIFY2(english.isEmpty(), qPrintable(QStringLiteral("\n  ") + english.join(QStringLiteral("\n  "))));
+  }
+
+  void settingsDialogShowsNoEnglish() {
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    QSettings store(dir.filePath(QStringLiteral("settings.ini")), QSettings::IniFormat);
+    nesy::widgets::SettingsDialog dialog(store);
+    const QList<Shown> shown = visibleStrings(&dialog);
+    QVERIFY(shown.size() > 100);
+    QCOMPARE(dialog.windowTitle(), QStringLiteral("설정"));
+    const QStringList english = untranslatedIn(shown);
+    QVERIFY2(english.isEmpty(), qPrintable(QStringLiteral("\n  ") + english.join(QStringLiteral("\n  "))));
+  }
+
+ private:
+  QTranslator translator_;
+};
+
+QTEST_MAIN(TestTranslations)
+#include "tst_gui_translations.moc"
