@@ -113,11 +113,16 @@ bool SessionDocument::open(const QString& path, bool askFirst) {
   if (!startScene_) startScene_ = load.session->scene;
   controller->resume(std::move(*load.session));
   install(std::move(controller));
+  // Said once the resume is done (after the wiring's own "done" message).
+  auto* said = new QObject(this);
+  connect(controller_.get(), &PipelineController::stageDone, said, [this, said, path] {
+    window_.operatorStatusBar()->showMessage(tr("Opened %1").arg(QFileInfo(path).fileName()));
+    said->deleteLater();
+  });
   setPath(path);
   // A file of an older version is saved in the new one only when the operator saves.
   setModified(load.migrated);
   if (QFileInfo(path) != QFileInfo(recoveryPath())) addRecent(path);
-  window_.operatorStatusBar()->showMessage(tr("Opened %1").arg(QFileInfo(path).fileName()));
   emit opened(path);
   return true;
 }

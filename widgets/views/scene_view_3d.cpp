@@ -519,7 +519,8 @@ void SceneView3d::fitHomeView() {
   const Eigen::Vector3d centre = geometry_.cellCentre();
   const Eigen::Vector3d target(centre.x(), centre.y(), geometry_.cell().table_height + 0.12);
   // From the operator's side (-x), a little to their left and above.
-  camera_.setHome(target, M_PI - 0.32, 0.6, std::max(1.2, 1.85 * geometry_.cellRadius()));
+  // Far enough back that both arms, raised at rest, stay in a 16:10 view.
+  camera_.setHome(target, M_PI - 0.32, 0.6, std::max(1.5, 2.35 * geometry_.cellRadius()));
 }
 
 void SceneView3d::resetView() {
