@@ -1,4 +1,6 @@
 # The operator window (DESIGN.md §6), driven under -platform offscreen.
+include_directories(${PROJECT_SOURCE_DIR}/tests)  # support/: the suites' shared helpers
+
 nesy_add_qtest(tst_gui_main_window LABELS gui
   SOURCES tst_gui_main_window.cpp
   LIBS nesyplan_widgets Qt6::Widgets)

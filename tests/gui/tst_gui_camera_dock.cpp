@@ -25,6 +25,7 @@
 #include "perception/frame_sources.h"
 #include "perception/sim_camera.h"
 #include "pipeline/scene_perception.h"
+#include "support/gui_test_helpers.h"
 #include "widgets/docks/camera_dock.h"
 #include "widgets/live_camera_feed.h"
 #include "widgets/views/camera_frame_view.h"
@@ -41,37 +42,6 @@ namespace pipeline = nesy::pipeline;
 namespace world = nesy::world;
 
 namespace {
-
-// The largest time between two ticks of a 10 ms timer on the UI thread (as in tst_gui_pipeline).
-class GapMeter {
- public:
-  GapMeter() {
-    timer_.setTimerType(Qt::PreciseTimer);
-    timer_.setInterval(10);
-    QObject::connect(&timer_, &QTimer::timeout, [this] {
-      const qint64 now = clock_.elapsed();
-      maxGap_ = std::max(maxGap_, now - last_);
-      last_ = now;
-    });
-  }
-  void start() {
-    clock_.start();
-    last_ = 0;
-    maxGap_ = 0;
-    timer_.start();
-  }
-  void stop() {
-    maxGap_ = std::max(maxGap_, clock_.elapsed() - last_);
-    timer_.stop();
-  }
-  [[nodiscard]] qint64 maxGap() const { return maxGap_; }
-
- private:
-  QTimer timer_;
-  QElapsedTimer clock_;
-  qint64 last_ = 0;
-  qint64 maxGap_ = 0;
-};
 
 // Runs the event loop (no sleeps between batches) until `done` or `ms` passed.
 template <typename Done>
@@ -116,12 +86,6 @@ QImage render(const world::World& w, int width, int height) {
 
 // The offscreen platform warns that it cannot raise, grab the keyboard for a popup or
 // propagate size hints; that is the platform, not the code under test.
-QtMessageHandler previousHandler = nullptr;
-void quietOffscreenHandler(QtMsgType type, const QMessageLogContext& context, const QString& message) {
-  if (type == QtWarningMsg && message.startsWith(QLatin1String("This plugin does not support"))) return;
-  previousHandler(type, context, message);
-}
-
 void sendContextMenu(QWidget* widget, QPoint at) {
   QContextMenuEvent event(QContextMenuEvent::Mouse, at, widget->mapToGlobal(at));
   QCoreApplication::sendEvent(widget, &event);
@@ -163,7 +127,7 @@ class TestCameraDock : public QObject {
 
  private slots:
   void initTestCase() {
-    previousHandler = qInstallMessageHandler(quietOffscreenHandler);
+    nesy::test::quiet_offscreen_warnings();
     const world::SceneLoad load = world::load_scene(NESY_RESOURCE_DIR "/scenes/stack.scene.json");
     QVERIFY2(load.ok(), load.error.c_str());
     world_ = load.scene->world;
@@ -376,7 +340,7 @@ class TestCameraDock : public QObject {
     feed.setWorld(world_);
     QVERIFY(feed.isSimulated());
 
-    GapMeter meter;
+    nesy::test::GapMeter meter;
     meter.start();
     QElapsedTimer clock;
     clock.start();

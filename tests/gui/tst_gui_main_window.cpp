@@ -24,6 +24,7 @@
 
 #include "about/resource_path.h"
 #include "session/session_file.h"
+#include "support/gui_test_helpers.h"
 #include "widgets/action_bar.h"
 #include "widgets/action_registry.h"
 #include "widgets/docks/attempts_dock.h"
@@ -49,16 +50,6 @@ namespace {
 const QSize kWindowSize(1600, 1000);
 
 // Shows the window at the screenshot size and lets layout settle, without waiting on a clock.
-void showAndSettle(MainWindow& window) {
-  window.resize(kWindowSize);
-  window.show();
-  QVERIFY(QTest::qWaitForWindowExposed(&window));
-  for (int i = 0; i < 4; ++i) {
-    QCoreApplication::sendPostedEvents();
-    QCoreApplication::processEvents();
-  }
-}
-
 // The registry's actions on the action bar, in bar order (chevrons, spacer and separators
 // are left out).
 QStringList barActionNames(const MainWindow& window) {
@@ -117,12 +108,6 @@ class KoreanScope {
 
 // The offscreen platform warns once per shown top-level window that it cannot propagate size
 // hints; that is the platform, not the code under test.
-QtMessageHandler previousHandler = nullptr;
-void quietOffscreenHandler(QtMsgType type, const QMessageLogContext& context, const QString& message) {
-  if (type == QtWarningMsg && message.contains(QLatin1String("does not support propagateSizeHints"))) return;
-  previousHandler(type, context, message);
-}
-
 }  // namespace
 
 class TestMainWindow : public QObject {
@@ -130,7 +115,7 @@ class TestMainWindow : public QObject {
 
  private slots:
   void initTestCase() {
-    previousHandler = qInstallMessageHandler(quietOffscreenHandler);
+    nesy::test::quiet_offscreen_warnings();
     QStandardPaths::setTestModeEnabled(true);
     QCoreApplication::setOrganizationName(QStringLiteral("NeSyPlanTests"));
     QCoreApplication::setApplicationName(QStringLiteral("tst_gui_main_window"));
@@ -178,7 +163,7 @@ class TestMainWindow : public QObject {
 
   void defaultLayoutFollowsTheSketch() {
     MainWindow window;
-    showAndSettle(window);
+    nesy::test::show_and_settle(window, kWindowSize);
     QCOMPARE(window.docks().size(), 9);
     for (const QDockWidget* dock : window.docks()) {
       QVERIFY2(!dock->isFloating(), qPrintable(dock->objectName()));
@@ -216,7 +201,7 @@ class TestMainWindow : public QObject {
 
   void stopIsVisibleAndEnabledWhileStagesAreDisabled() {
     MainWindow window;
-    showAndSettle(window);
+    nesy::test::show_and_settle(window, kWindowSize);
     const auto& registry = window.actionRegistry();
     QList<QAction*> pending = registry.stageActions();
     pending << registry.action(ActionId::Replan);
@@ -271,7 +256,7 @@ class TestMainWindow : public QObject {
     {
       MainWindow window;
       QVERIFY(!window.restoreLayout(settings));  // nothing saved yet: defaults stay
-      showAndSettle(window);
+      nesy::test::show_and_settle(window, kWindowSize);
       window.addDockWidget(Qt::RightDockWidgetArea, window.cameraDock());
       window.attemptsDock()->hide();
       window.saveLayout(settings);
@@ -282,7 +267,7 @@ class TestMainWindow : public QObject {
     MainWindow restored;
     QCOMPARE(restored.dockWidgetArea(restored.cameraDock()), Qt::LeftDockWidgetArea);
     QVERIFY(restored.restoreLayout(settings));
-    showAndSettle(restored);
+    nesy::test::show_and_settle(restored, kWindowSize);
     QCOMPARE(restored.dockWidgetArea(restored.cameraDock()), Qt::RightDockWidgetArea);
     QVERIFY(restored.attemptsDock()->isHidden());
     QVERIFY(!restored.planTimelineDock()->isHidden());
@@ -310,7 +295,7 @@ class TestMainWindow : public QObject {
   void titleShowsFileAndUnsavedMark() {
     MainWindow window;
     QCOMPARE(window.windowTitle(), QStringLiteral("NeSyPlan — untitled[*]"));
-    showAndSettle(window);
+    nesy::test::show_and_settle(window, kWindowSize);
     QCOMPARE(window.windowHandle()->title(), QStringLiteral("NeSyPlan — untitled"));
     window.setWindowModified(true);
     QCOMPARE(window.windowHandle()->title(), QStringLiteral("NeSyPlan — untitled*"));
@@ -403,7 +388,7 @@ class TestMainWindow : public QObject {
 
   void goalIsSubmittedWithReturn() {
     MainWindow window;
-    showAndSettle(window);
+    nesy::test::show_and_settle(window, kWindowSize);
     QLineEdit* edit = window.goalDock()->lineEdit();
     QSignalSpy submitted(window.goalDock(), &nesy::widgets::GoalDock::goalSubmitted);
     QTest::keyClick(edit, Qt::Key_Return);  // empty: nothing to submit
@@ -416,7 +401,7 @@ class TestMainWindow : public QObject {
 
   void sceneViewRendersOffscreen() {
     MainWindow window;
-    showAndSettle(window);
+    nesy::test::show_and_settle(window, kWindowSize);
     auto* view = window.sceneView();
     QCOMPARE(window.centralWidget(), view);
     QVERIFY(view->width() > 400 && view->height() > 300);

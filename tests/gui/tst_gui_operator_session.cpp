@@ -27,6 +27,7 @@
 #include "llm/fault.h"
 #include "llm/simulated_backend.h"
 #include "session/session_file.h"
+#include "support/gui_test_helpers.h"
 #include "support/pipeline_test_helpers.h"
 #include "widgets/action_bar.h"
 #include "widgets/action_registry.h"
@@ -99,16 +100,6 @@ struct Station {
   SessionDocument document;
 };
 
-void showAndSettle(MainWindow& window) {
-  window.resize(1600, 1000);
-  window.show();
-  QVERIFY(QTest::qWaitForWindowExposed(&window));
-  for (int i = 0; i < 4; ++i) {
-    QCoreApplication::sendPostedEvents();
-    QCoreApplication::processEvents();
-  }
-}
-
 // Keyboard shortcuts go to the active window.
 void activate(MainWindow& window) {
   window.activateWindow();
@@ -160,12 +151,6 @@ std::string pddl_step_text(const S& s, std::size_t step) {
   return plan && step < plan->steps.size() ? plan->steps[step].action : std::string();
 }
 
-QtMessageHandler previousHandler = nullptr;
-void quietOffscreenHandler(QtMsgType type, const QMessageLogContext& context, const QString& message) {
-  if (type == QtWarningMsg && message.contains(QLatin1String("does not support propagateSizeHints"))) return;
-  previousHandler(type, context, message);
-}
-
 }  // namespace
 
 class TestGuiOperatorSession : public QObject {
@@ -173,7 +158,7 @@ class TestGuiOperatorSession : public QObject {
 
  private slots:
   void initTestCase() {
-    previousHandler = qInstallMessageHandler(quietOffscreenHandler);
+    nesy::test::quiet_offscreen_warnings();
     QStandardPaths::setTestModeEnabled(true);
     QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates));
     nesy::test::shared_robot_model();
@@ -186,7 +171,7 @@ class TestGuiOperatorSession : public QObject {
     {
       Station s(dir_.path());
       QVERIFY(s.document.start(nesy::test::shipped_scene("stack")));
-      showAndSettle(s.window);
+      nesy::test::show_and_settle(s.window);
       QCOMPARE(s.window.windowTitle(), QStringLiteral("NeSyPlan — untitled[*]"));
 
       // The goal, typed and submitted.
@@ -313,7 +298,7 @@ class TestGuiOperatorSession : public QObject {
     // A fresh window opens it (Ctrl+O, the file dialog) and finds everything.
     Station r(dir_.path());
     QVERIFY(r.document.start(nesy::test::shipped_scene("stack")));
-    showAndSettle(r.window);
+    nesy::test::show_and_settle(r.window);
     activate(r.window);
     bool askedWhich = false;
     whenModal(
@@ -354,7 +339,7 @@ class TestGuiOperatorSession : public QObject {
   void closingWithUnsavedWorkAsks() {
     Station s(dir_.path());
     QVERIFY(s.document.start(nesy::test::shipped_scene("stack")));
-    showAndSettle(s.window);
+    nesy::test::show_and_settle(s.window);
     s.click(ActionId::Describe);
     QVERIFY(s.window.isWindowModified());
     bool asked = false;
@@ -379,7 +364,7 @@ class TestGuiOperatorSession : public QObject {
     {
       Station s(crashDir.path());
       QVERIFY(s.document.start(nesy::test::shipped_scene("stack")));
-      showAndSettle(s.window);
+      nesy::test::show_and_settle(s.window);
       s.click(ActionId::Describe);
       QTRY_VERIFY(!s.document.pendingRecovery().isEmpty());  // autosaved when the stage ended
       attempts = s.session().attempts;
@@ -400,7 +385,7 @@ class TestGuiOperatorSession : public QObject {
   void undoAndRedoOperatorEdits() {
     Station s(dir_.path());
     QVERIFY(s.document.start(nesy::test::shipped_scene("stack")));
-    showAndSettle(s.window);
+    nesy::test::show_and_settle(s.window);
     s.click(ActionId::Describe);
     const std::string original = s.session().description;
     QVERIFY(!s.action(ActionId::Undo)->isEnabled());
@@ -440,7 +425,7 @@ class TestGuiOperatorSession : public QObject {
   void docksWorkTogether() {
     Station s(dir_.path());
     QVERIFY(s.document.start(nesy::test::shipped_scene("stack")));
-    showAndSettle(s.window);
+    nesy::test::show_and_settle(s.window);
     s.window.goalDock()->lineEdit()->setText(QString::fromLatin1(kGoal));
     s.click(ActionId::Describe);
     s.click(ActionId::Formulate);
@@ -456,7 +441,9 @@ class TestGuiOperatorSession : public QObject {
     QCOMPARE(attempts->pendingFeedback(), s.controller().pendingFeedback(pipeline::Stage::Formulate));
     const QString mine = QStringLiteral("Count the parentheses of :init again; one is missing.");
     attempts->pendingFeedbackEditor()->setPlainText(mine);
-    QTest::mouseClick(attempts->useFeedbackButton(), Qt::LeftButton);
+    QVERIFY(attempts->useFeedbackButton()->isEnabled());
+    // click(), not a mouse event at its place: the bottom dock may put it under the window's edge.
+    attempts->useFeedbackButton()->click();
     QCOMPARE(s.controller().pendingFeedback(pipeline::Stage::Formulate), mine);
     s.click(ActionId::Replan);
     const auto& all = s.session().attempts;
@@ -518,7 +505,7 @@ class TestGuiOperatorSession : public QObject {
   void goalHistoryAndExamples() {
     Station s(dir_.path());
     QVERIFY(s.document.start(nesy::test::shipped_scene("stack")));
-    showAndSettle(s.window);
+    nesy::test::show_and_settle(s.window);
     QLineEdit* goal = s.window.goalDock()->lineEdit();
     for (const char* g : {"one", "two", "three"}) {
       goal->setText(QString::fromLatin1(g));

@@ -24,6 +24,7 @@
 #include "llm/fault.h"
 #include "llm/http_backend.h"
 #include "llm/simulated_backend.h"
+#include "support/gui_test_helpers.h"
 #include "support/http_test_server.h"
 #include "support/pipeline_test_helpers.h"
 #include "widgets/action_bar.h"
@@ -83,16 +84,6 @@ struct Station {
   std::unique_ptr<OperatorController> wiring;
 };
 
-void showAndSettle(MainWindow& window) {
-  window.resize(1600, 1000);
-  window.show();
-  QVERIFY(QTest::qWaitForWindowExposed(&window));
-  for (int i = 0; i < 4; ++i) {
-    QCoreApplication::sendPostedEvents();
-    QCoreApplication::processEvents();
-  }
-}
-
 std::shared_ptr<llm::Backend> simulated(const llm::FaultRates& rates, double repair = 0.4) {
   llm::SimulatedConfig config;
   config.seed = 1;
@@ -118,42 +109,6 @@ QStringList column(const QTreeWidget* list, int col) {
   for (int i = 0; i < list->topLevelItemCount(); ++i) out << list->topLevelItem(i)->text(col);
   return out;
 }
-
-// The largest time between two ticks of a 10 ms timer on the UI thread.
-class GapMeter {
- public:
-  GapMeter() {
-    timer_.setTimerType(Qt::PreciseTimer);
-    timer_.setInterval(10);
-    QObject::connect(&timer_, &QTimer::timeout, [this] {
-      const qint64 now = clock_.elapsed();
-      maxGap_ = std::max(maxGap_, now - last_);
-      last_ = now;
-      ++ticks_;
-    });
-  }
-  void start() {
-    clock_.start();
-    last_ = 0;
-    maxGap_ = 0;
-    ticks_ = 0;
-    timer_.start();
-  }
-  void stop() {
-    const qint64 now = clock_.elapsed();
-    maxGap_ = std::max(maxGap_, now - last_);
-    timer_.stop();
-  }
-  [[nodiscard]] qint64 maxGap() const { return maxGap_; }
-  [[nodiscard]] int ticks() const { return ticks_; }
-
- private:
-  QTimer timer_;
-  QElapsedTimer clock_;
-  qint64 last_ = 0;
-  qint64 maxGap_ = 0;
-  int ticks_ = 0;
-};
 
 // Runs the event loop (a real one: no sleeps between event batches) for `ms`.
 void spin(int ms) {
@@ -196,12 +151,6 @@ std::string twelveBlockProblem() {
   return p.str();
 }
 
-QtMessageHandler previousHandler = nullptr;
-void quietOffscreenHandler(QtMsgType type, const QMessageLogContext& context, const QString& message) {
-  if (type == QtWarningMsg && message.contains(QLatin1String("does not support propagateSizeHints"))) return;
-  previousHandler(type, context, message);
-}
-
 }  // namespace
 
 class TestGuiPipeline : public QObject {
@@ -209,7 +158,7 @@ class TestGuiPipeline : public QObject {
 
  private slots:
   void initTestCase() {
-    previousHandler = qInstallMessageHandler(quietOffscreenHandler);
+    nesy::test::quiet_offscreen_warnings();
     QStandardPaths::setTestModeEnabled(true);
     QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates));
     nesy::test::shared_robot_model();  // loaded once, before any clock runs
@@ -218,7 +167,7 @@ class TestGuiPipeline : public QObject {
   // (a) Describe → … → Dispatch through the action bar's buttons, zero fault rates.
   void actionBarWalksTheStackSceneToItsGoal() {
     Station s(stackInput(simulated(llm::FaultRates())));
-    showAndSettle(s.window);
+    nesy::test::show_and_settle(s.window);
     QTest::keyClicks(s.window.goalDock()->lineEdit(), QString::fromLatin1(kGoal));
     QCOMPARE(s.controller->goal(), QString::fromLatin1(kGoal));
 
@@ -325,7 +274,7 @@ class TestGuiPipeline : public QObject {
     llm::FaultRates rates;
     rates.set(llm::FaultKind::UnbalancedParens, 1.0);
     Station s(stackInput(simulated(rates, 1.0)));
-    showAndSettle(s.window);
+    nesy::test::show_and_settle(s.window);
     QTest::keyClicks(s.window.goalDock()->lineEdit(), QString::fromLatin1(kGoal));
 
     QTest::mouseClick(s.button(ActionId::Describe), Qt::LeftButton);
@@ -402,9 +351,9 @@ class TestGuiPipeline : public QObject {
     settings.api_key_env = "NESY_TEST_GUI_KEY_THAT_IS_NOT_SET";
     settings.max_retries = 0;
     Station s(stackInput(std::make_shared<llm::HttpBackend>(settings)));
-    showAndSettle(s.window);
+    nesy::test::show_and_settle(s.window);
 
-    GapMeter meter;
+    nesy::test::GapMeter meter;
     meter.start();
     QTest::mouseClick(s.button(ActionId::Describe), Qt::LeftButton);
     QVERIFY(s.controller->isBusy());
@@ -429,14 +378,14 @@ class TestGuiPipeline : public QObject {
     input.settings.planner_time_limit = 120;  // STOP, not the limit, ends it
     input.settings.planner_memory_mb = 1024;
     Station s(std::move(input));
-    showAndSettle(s.window);
+    nesy::test::show_and_settle(s.window);
 
     // The operator pastes a problem: Plan goes through set_problem, check, plan.
     QVERIFY(!s.action(ActionId::Plan)->isEnabled());
     s.window.problemPddlDock()->editor()->setPlainText(QString::fromStdString(twelveBlockProblem()));
     QVERIFY(s.action(ActionId::Plan)->isEnabled());
 
-    GapMeter meter;
+    nesy::test::GapMeter meter;
     meter.start();
     QTest::mouseClick(s.button(ActionId::Plan), Qt::LeftButton);
     QVERIFY(s.controller->isBusy());

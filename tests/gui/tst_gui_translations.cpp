@@ -36,6 +36,7 @@
 #include <QTreeView>
 #include <QXmlStreamReader>
 
+#include "support/gui_test_helpers.h"
 #include "widgets/main_window.h"
 #include "widgets/settings_dialog.h"
 #include "widgets/translation.h"
@@ -276,12 +277,6 @@ QStringList untranslatedIn(const QList<Shown>& shown) {
 
 // The offscreen platform warns once per shown top-level window that it cannot propagate size
 // hints; that is the platform, not the code under test.
-QtMessageHandler previousHandler = nullptr;
-void quietOffscreenHandler(QtMsgType type, const QMessageLogContext& context, const QString& message) {
-  if (type == QtWarningMsg && message.contains(QLatin1String("does not support propagateSizeHints"))) return;
-  previousHandler(type, context, message);
-}
-
 }  // namespace
 
 class TestTranslations : public QObject {
@@ -289,7 +284,7 @@ class TestTranslations : public QObject {
 
  private slots:
   void initTestCase() {
-    previousHandler = qInstallMessageHandler(quietOffscreenHandler);
+    nesy::test::quiet_offscreen_warnings();
     QStandardPaths::setTestModeEnabled(true);
     QCoreApplication::setOrganizationName(QStringLiteral("NeSyPlanTests"));
     QCoreApplication::setApplicationName(QStringLiteral("tst_gui_translations"));
