@@ -1615,5 +1615,9 @@
         <source>NeSyPlan did not close cleanly last time. Recover the session it autosaved (%1)?</source>
         <translation>NeSyPlan이 지난번에 정상적으로 종료되지 않았습니다. 자동 저장된 세션(%1)을 복구하시겠습니까?</translation>
     </message>
+    <message>
+        <source>The settings are saved; they apply when the running stage is done and the session is opened again, or at the next start.</source>
+        <translation>설정을 저장했습니다. 실행 중인 단계가 끝난 뒤 세션을 다시 열거나 다음에 시작할 때 적용됩니다.</translation>
+    </message>
 </context>
 </TS>

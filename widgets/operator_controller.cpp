@@ -202,6 +202,12 @@ bool OperatorController::confirmDispatch() {
 }
 
 void OperatorController::pushEdit(int artifact, const QString& before, const QString& after) {
+  if (before.trimmed().isEmpty()) {
+    // Nothing to go back to (the pipeline has no empty artifact): applied, not undoable.
+    ArtifactEditCommand(controller_, static_cast<EditedArtifact>(artifact), before, after, {}).redo();
+    refreshFromSession();
+    return;
+  }
   undo_.push(new ArtifactEditCommand(controller_, static_cast<EditedArtifact>(artifact), before, after,
                                      [this] { refreshFromSession(); }));
 }
@@ -341,8 +347,10 @@ void OperatorController::onStageDone(Stage stage, bool ok) {
 }
 
 void OperatorController::setEditorText(QPlainTextEdit* editor, QString& shown, const std::string& text) {
+  // Only a new artifact replaces what is in the editor: text the operator typed and has not
+  // applied yet survives every other refresh.
   const QString value = QString::fromStdString(text);
-  if (value == shown && editor->toPlainText() == value) return;
+  if (value == shown) return;
   shown = value;
   editor->setPlainText(value);
 }
@@ -498,7 +506,6 @@ void OperatorController::showPerception() {
   if (!seen || latest == shownPerception_) return;
   shownPerception_ = latest;
   dock->setPerception(*seen);
-  dock->showFrame(true);
 }
 
 void OperatorController::showScene() {
@@ -510,10 +517,8 @@ void OperatorController::showScene() {
     if (a.stage == "dry-run") latest = a.number;
   const bool executed = p.session().final_world.has_value();
   const auto& trace = p.dry_run_trace();
-  if (latest == shownTrace_ && executed == shownExecuted_ && (trace.has_value() == view->hasTrace())) {
-    if (!trace) view->setWorld(p.world());
+  if (latest == shownTrace_ && executed == shownExecuted_ && (trace.has_value() && !executed) == view->hasTrace())
     return;
-  }
   shownTrace_ = latest;
   shownExecuted_ = executed;
   motionSteps_.clear();

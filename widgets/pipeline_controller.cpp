@@ -243,17 +243,6 @@ bool PipelineController::replan() {
   return submit(Stage::Translate, [](pipeline::Pipeline& p) { return p.translate() && p.check_code(); });
 }
 
-bool PipelineController::runAll(bool execute) {
-  if (busy_ || goal_.empty()) return false;
-  return submit(
-      Stage::Dispatch,
-      [execute](pipeline::Pipeline& p) {
-        const pipeline::Execute mode = execute ? pipeline::Execute::Simulated : pipeline::Execute::None;
-        return p.run(mode, "operator") == "success";
-      },
-      true);
-}
-
 void PipelineController::cancel() {
   if (busy_) pipeline_->cancel();
 }

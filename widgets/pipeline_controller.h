@@ -66,9 +66,6 @@ class PipelineController : public QObject {
   [[nodiscard]] QString pendingFeedback(pipeline::Stage loop) const;
   bool setPendingFeedback(pipeline::Stage loop, const QString& feedback);
 
-  // Every stage under the pipeline's replanning policy (Pipeline::run); with `execute`,
-  // approved as "operator" and executed on the simulated cell.
-  bool runAll(bool execute);
   // UI thread. Stops the running stage at its next check; it records itself cancelled.
   // The session goes on: the next job starts with the flag cleared.
   void cancel();

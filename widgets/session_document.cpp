@@ -114,11 +114,10 @@ bool SessionDocument::open(const QString& path, bool askFirst) {
   controller->resume(std::move(*load.session));
   install(std::move(controller));
   // Said once the resume is done (after the wiring's own "done" message).
-  auto* said = new QObject(this);
-  connect(controller_.get(), &PipelineController::stageDone, said, [this, said, path] {
-    window_.operatorStatusBar()->showMessage(tr("Opened %1").arg(QFileInfo(path).fileName()));
-    said->deleteLater();
-  });
+  connect(
+      controller_.get(), &PipelineController::stageDone, this,
+      [this, path] { window_.operatorStatusBar()->showMessage(tr("Opened %1").arg(QFileInfo(path).fileName())); },
+      Qt::SingleShotConnection);
   setPath(path);
   // A file of an older version is saved in the new one only when the operator saves.
   setModified(load.migrated);
@@ -261,7 +260,7 @@ void SessionDocument::fillRecentMenu() {
     action->setData(path);
     connect(action, &QAction::triggered, this, [this, path] { open(path); });
   }
-  menu->setEnabled(!recent.isEmpty());
+  updateActions();
 }
 
 void SessionDocument::updateActions() {
@@ -271,6 +270,8 @@ void SessionDocument::updateActions() {
   registry.action(ActionId::Open)->setEnabled(!controller_ || idle);
   registry.action(ActionId::Save)->setEnabled(idle);
   registry.action(ActionId::SaveAs)->setEnabled(idle);
+  // Opening replaces the controller: never while a stage runs on it.
+  if (QMenu* recent = window_.recentMenu()) recent->setEnabled((!controller_ || idle) && !recentFiles().isEmpty());
 }
 
 QString SessionDocument::recoveryPath() const {

@@ -41,6 +41,13 @@ nesy::widgets::SessionDocument::ControllerFactory controllerFactory(QSettings& s
     configured.load(settings);
     nesy::pipeline::BuiltParts built = nesy::pipeline::build_pipeline_parts(configured.parts);
     if (!built.ok()) {
+      // Saved settings this build cannot run (a cassette since moved, an executor still to
+      // come) must not lock the operator out: the defaults, said on stderr.
+      std::fprintf(stderr, "nesyplan-operator: settings in %s: %s; using the defaults\n",
+                   settings.fileName().toLocal8Bit().constData(), built.error.located().c_str());
+      built = nesy::pipeline::build_pipeline_parts(nesy::pipeline::PartsSpec{});
+    }
+    if (!built.ok()) {
       error = QString::fromStdString(built.error.located());
       return nullptr;
     }
@@ -103,7 +110,12 @@ int main(int argc, char* argv[]) {
   QObject::connect(window.actionRegistry().action(nesy::widgets::ActionId::Settings), &QAction::triggered, &window,
                    [&window, &settings, &document] {
                      nesy::widgets::SettingsDialog dialog(settings, &window);
-                     if (dialog.exec() == QDialog::Accepted) document.reconfigure();
+                     if (dialog.exec() == QDialog::Accepted && !document.reconfigure())
+                       QMessageBox::information(
+                           &window, dialog.windowTitle(),
+                           QCoreApplication::translate("nesyplan-operator",
+                                                       "The settings are saved; they apply when the running stage is "
+                                                       "done and the session is opened again, or at the next start."));
                    });
   if (!options.scenePath.isEmpty()) {
     nesy::world::SceneLoad load = nesy::world::load_scene(options.scenePath.toStdString());

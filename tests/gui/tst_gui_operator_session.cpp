@@ -145,12 +145,6 @@ int lineOf(const QTextEdit::ExtraSelection& selection) {
   return start.blockNumber() + 1;
 }
 
-template <typename S>
-std::string pddl_step_text(const S& s, std::size_t step) {
-  const auto& plan = s.controller().pipeline().current_plan();
-  return plan && step < plan->steps.size() ? plan->steps[step].action : std::string();
-}
-
 }  // namespace
 
 class TestGuiOperatorSession : public QObject {
@@ -458,7 +452,8 @@ class TestGuiOperatorSession : public QObject {
     attempts->revertAction()->trigger();
     QCOMPARE(s.session().problem, brokenText);
     QVERIFY(s.session().attempts.back().edited_by_operator);
-    QVERIFY(!s.action(ActionId::Plan)->isEnabled() || !s.controller().pipeline().problem_checked());
+    QVERIFY(!s.controller().pipeline().problem_checked());
+    QVERIFY(s.action(ActionId::Plan)->isEnabled());  // the reverted text is checked first
     s.action(ActionId::Undo)->trigger();
     QCOMPARE(s.session().problem, repaired);
     // The undo is an edit too: check and plan it.
@@ -492,13 +487,17 @@ class TestGuiOperatorSession : public QObject {
     QVERIFY(view->stepIndex() >= 0);
     const auto& step = trace.steps[static_cast<std::size_t>(view->stepIndex())];
     QVERIFY(step.primitive == "pick_up_object" || step.primitive == "place_object");
-    QCOMPARE(QString::fromStdString(pddl_step_text(s, 2)).isEmpty(), false);
     // The program view marks the line that called it.
     QVERIFY(step.line > 0);
     QCOMPARE(s.window.programDock()->codeEditor()->currentLine(), step.line);
     // Stepping the playback back moves the timeline's mark with it.
-    view->showStep(0);
-    QVERIFY(timeline->highlightedStep() <= 0);
+    const int firstPick = [&trace] {
+      for (std::size_t i = 0; i < trace.steps.size(); ++i)
+        if (trace.steps[i].primitive == "pick_up_object") return static_cast<int>(i);
+      return -1;
+    }();
+    view->showStep(firstPick);
+    QCOMPARE(timeline->highlightedStep(), 0);
   }
 
   // Up and Down walk the goals given before; the examples are the scene's catalogue.

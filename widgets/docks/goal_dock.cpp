@@ -36,12 +36,6 @@ GoalDock::GoalDock(QWidget* parent) : QDockWidget(tr("Goal"), parent) {
   setWidget(body);
 }
 
-void GoalDock::setHistory(QStringList history) {
-  while (history.size() > kHistoryLimit) history.removeFirst();
-  history_ = std::move(history);
-  historyIndex_ = -1;
-}
-
 void GoalDock::setExamples(const QStringList& goals) {
   QMenu* menu = examples_->menu();
   menu->clear();

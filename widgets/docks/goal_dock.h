@@ -24,7 +24,6 @@ class GoalDock : public QDockWidget {
   // Goals submitted, oldest first, without repeats in a row; at most kHistoryLimit.
   static constexpr int kHistoryLimit = 50;
   [[nodiscard]] const QStringList& history() const { return history_; }
-  void setHistory(QStringList history);
   // The examples menu's entries; an empty list disables the button.
   void setExamples(const QStringList& goals);
 

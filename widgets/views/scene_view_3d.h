@@ -51,7 +51,7 @@ class SceneCanvas3d : public QWidget {
 // camera and the dry run's tool paths, drawn by a QPainter renderer (triangle_renderer.h), so
 // it renders and grabs under -platform offscreen. Below the viewport, the playback bar.
 //
-// What it shows: the cell at rest (setWorld/setScene: arms in their park posture), a still
+// What it shows: the cell at rest (setWorld: arms in their park posture), a still
 // state (showState: "the world after this action"), or the dry run at time() (setTrace:
 // arms at trace.joints_at(t), a block held between its gripper's close and open following
 // the tool centre point). Playback runs on wall-clock time at speed()×; stepping walks the
@@ -68,7 +68,6 @@ class SceneView3d : public QWidget {
   // --- what is shown
   void setRobotModel(std::shared_ptr<const robot::RobotModel> model);
   [[nodiscard]] const std::shared_ptr<const robot::RobotModel>& robotModel() const { return geometry_.robotModel(); }
-  void setScene(const world::Scene& scene) { setWorld(scene.world); }
   // The cell at rest: shown while there is no trace (and the cell the view is built for).
   void setWorld(const world::World& world);
   [[nodiscard]] const world::World& world() const { return world_; }
