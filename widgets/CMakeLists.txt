@@ -38,6 +38,7 @@ add_library(nesyplan_widgets STATIC
   views/triangle_renderer.cpp views/triangle_renderer.h
   views/text_diff_view.cpp views/text_diff_view.h
   views/code_editor.cpp views/code_editor.h
+  views/highlight_format.cpp views/highlight_format.h
   views/pddl_highlighter.cpp views/pddl_highlighter.h
   views/program_highlighter.cpp views/program_highlighter.h
 )

@@ -75,9 +75,11 @@ std::string arm_arg(Interpreter& in, const CallArgs& args, const world::Cell& ce
   return {};
 }
 
-// Runs a backend call; its PrimitiveError becomes the program's RuntimeError.
+// Runs a backend call, told first which program line makes it; its PrimitiveError becomes
+// the program's RuntimeError.
 template <typename F>
-auto primitive(Interpreter& in, F&& f) {
+auto primitive(Interpreter& in, RobotBackend& backend, F&& f) {
+  backend.at_line(in.line());
   try {
     return f();
   } catch (const PrimitiveError& e) {
@@ -121,8 +123,7 @@ void bind_rw(Interpreter& interp, RobotBackend& backend, const world::Cell& cell
     if (name == "detect_object") {
       fn = [b](Interpreter& in, CallArgs& args) -> Value {
         const std::string label = label_arg(in, args.positional[0], "detect_object");
-        b->at_line(in.line());
-        Detection d = primitive(in, [&] { return b->detect_object(label); });
+        Detection d = primitive(in, *b, [&] { return b->detect_object(label); });
         HandleObject* h = in.make_handle("BBox", fmt::format("BBox({})", repr(args.positional[0], 80)));
         h->payload = std::move(d);
         return h;
@@ -137,8 +138,7 @@ void bind_rw(Interpreter& interp, RobotBackend& backend, const world::Cell& cell
                                             type_name(args.positional[1])));
         }
         const auto& d = std::any_cast<const Detection&>((*h)->payload);
-        b->at_line(in.line());
-        const world::Pose pose = primitive(in, [&] { return b->get_grasp_pose(label, d); });
+        const world::Pose pose = primitive(in, *b, [&] { return b->get_grasp_pose(label, d); });
         return pose_value(in, pose);
       };
     } else {
@@ -147,8 +147,7 @@ void bind_rw(Interpreter& interp, RobotBackend& backend, const world::Cell& cell
         const char* fname = pick ? "pick_up_object" : "place_object";
         const world::Pose pose = to_pose(in, args.positional[0], fname);
         const std::string arm = arm_arg(in, args, *c, fname);
-        b->at_line(in.line());
-        primitive(in, [&] {
+        primitive(in, *b, [&] {
           if (pick) {
             b->pick_up_object(pose, arm);
           } else {

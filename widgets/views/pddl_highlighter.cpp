@@ -4,22 +4,11 @@
 #include <QPalette>
 #include <QSet>
 
+#include "widgets/views/highlight_format.h"
+
 namespace nesy::widgets {
 
 namespace {
-
-// Dark themes get the lighter variant of each colour.
-bool darkPalette() {
-  return QGuiApplication::palette().color(QPalette::Base).lightness() < 128;
-}
-
-QTextCharFormat colored(const QColor& light, const QColor& dark, bool bold = false, bool italic = false) {
-  QTextCharFormat f;
-  f.setForeground(darkPalette() ? dark : light);
-  if (bold) f.setFontWeight(QFont::Bold);
-  f.setFontItalic(italic);
-  return f;
-}
 
 // Words that are keywords right after an opening parenthesis.
 const QSet<QString>& headWords() {
@@ -49,16 +38,16 @@ int packState(int depth, int eitherDepth) {
 }  // namespace
 
 PddlHighlighter::PddlHighlighter(QTextDocument* document) : QSyntaxHighlighter(document) {
-  keyword_ = colored(QColor(0, 70, 170), QColor(110, 170, 255), /*bold=*/true);
-  comment_ = colored(QColor(100, 110, 100), QColor(140, 150, 140), false, /*italic=*/true);
-  variable_ = colored(QColor(140, 40, 140), QColor(220, 140, 220));
-  type_ = colored(QColor(0, 120, 110), QColor(90, 200, 190));
-  number_ = colored(QColor(170, 90, 0), QColor(240, 170, 80));
+  keyword_ = highlightFormat(QColor(0, 70, 170), QColor(110, 170, 255), /*bold=*/true);
+  comment_ = highlightFormat(QColor(100, 110, 100), QColor(140, 150, 140), false, /*italic=*/true);
+  variable_ = highlightFormat(QColor(140, 40, 140), QColor(220, 140, 220));
+  type_ = highlightFormat(QColor(0, 120, 110), QColor(90, 200, 190));
+  number_ = highlightFormat(QColor(170, 90, 0), QColor(240, 170, 80));
   const QList<QPair<QColor, QColor>> cycle{{QColor(110, 110, 110), QColor(170, 170, 170)},
                                            {QColor(0, 110, 180), QColor(100, 180, 240)},
                                            {QColor(160, 100, 0), QColor(230, 180, 80)},
                                            {QColor(140, 40, 140), QColor(210, 140, 210)}};
-  for (const auto& [light, dark] : cycle) parens_.append(colored(light, dark));
+  for (const auto& [light, dark] : cycle) parens_.append(highlightFormat(light, dark));
 }
 
 QTextCharFormat PddlHighlighter::format(Role role) const {

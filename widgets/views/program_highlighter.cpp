@@ -4,24 +4,13 @@
 #include <QPalette>
 
 #include "script/rw_api.h"
+#include "widgets/views/highlight_format.h"
 
 namespace nesy::widgets {
 
 namespace {
 
 enum State { Normal = 0, InTripleSingle = 1, InTripleDouble = 2 };
-
-bool darkPalette() {
-  return QGuiApplication::palette().color(QPalette::Base).lightness() < 128;
-}
-
-QTextCharFormat colored(const QColor& light, const QColor& dark, bool bold = false, bool italic = false) {
-  QTextCharFormat f;
-  f.setForeground(darkPalette() ? dark : light);
-  if (bold) f.setFontWeight(QFont::Bold);
-  f.setFontItalic(italic);
-  return f;
-}
 
 bool isIdentStart(QChar c) {
   return c.isLetter() || c == QLatin1Char('_');
@@ -33,12 +22,12 @@ bool isIdentChar(QChar c) {
 }  // namespace
 
 ProgramHighlighter::ProgramHighlighter(QTextDocument* document) : QSyntaxHighlighter(document) {
-  keyword_ = colored(QColor(0, 70, 170), QColor(110, 170, 255), /*bold=*/true);
-  string_ = colored(QColor(0, 120, 40), QColor(130, 210, 130));
-  comment_ = colored(QColor(100, 110, 100), QColor(140, 150, 140), false, /*italic=*/true);
-  number_ = colored(QColor(170, 90, 0), QColor(240, 170, 80));
-  primitive_ = colored(QColor(150, 30, 110), QColor(230, 130, 200), /*bold=*/true);
-  builtin_ = colored(QColor(0, 120, 110), QColor(90, 200, 190));
+  keyword_ = highlightFormat(QColor(0, 70, 170), QColor(110, 170, 255), /*bold=*/true);
+  string_ = highlightFormat(QColor(0, 120, 40), QColor(130, 210, 130));
+  comment_ = highlightFormat(QColor(100, 110, 100), QColor(140, 150, 140), false, /*italic=*/true);
+  number_ = highlightFormat(QColor(170, 90, 0), QColor(240, 170, 80));
+  primitive_ = highlightFormat(QColor(150, 30, 110), QColor(230, 130, 200), /*bold=*/true);
+  builtin_ = highlightFormat(QColor(0, 120, 110), QColor(90, 200, 190));
   for (const char* k : {"def", "if",   "else",  "elif", "for",    "in",   "while", "return", "and",      "or",
                         "not", "True", "False", "None", "import", "from", "pass",  "break",  "continue", "is"})
     keywords_.insert(QString::fromLatin1(k));
