@@ -4,6 +4,7 @@
 add_library(nesyplan_widgets STATIC
   action_bar.cpp action_bar.h
   action_registry.cpp action_registry.h
+  captured_images.cpp captured_images.h
   live_camera_feed.cpp live_camera_feed.h
   main_window.cpp main_window.h
   operator_controller.cpp operator_controller.h

@@ -16,6 +16,7 @@
 #include "pddl/writer.h"
 #include "pipeline/run_summary.h"
 #include "widgets/action_registry.h"
+#include "widgets/captured_images.h"
 #include "widgets/docks/attempts_dock.h"
 #include "widgets/docks/camera_dock.h"
 #include "widgets/docks/diagnostics_dock.h"
@@ -499,13 +500,12 @@ void OperatorController::showPerception() {
   const pipeline::Pipeline& p = controller_.pipeline();
   CameraDock* dock = window_.cameraDock();
   dock->liveFeed()->setWorld(p.world());
-  int latest = 0;
-  for (const session::Attempt& a : p.session().attempts)
-    if (a.stage == "perceive") latest = a.number;
+  // Made on the worker (PipelineController::capturedImages): here they are only assigned.
+  const std::shared_ptr<const CapturedImages> images = controller_.capturedImages();
   const auto& seen = p.perception();
-  if (!seen || latest == shownPerception_) return;
-  shownPerception_ = latest;
-  dock->setPerception(*seen);
+  if (!images || !seen || images->perceiveAttempt == shownPerception_) return;
+  shownPerception_ = images->perceiveAttempt;
+  dock->setCapturedImages(*images, seen->atoms);
 }
 
 void OperatorController::showScene() {

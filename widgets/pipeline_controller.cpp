@@ -6,10 +6,23 @@
 #include <utility>
 
 #include "llm/chat.h"
+#include "widgets/captured_images.h"
 
 namespace nesy::widgets {
 
 using pipeline::Stage;
+
+namespace {
+
+// The number of the session's latest perceive attempt (a look or a detection edit), 0 = none.
+int latestPerceiveAttempt(const pipeline::Pipeline& p) {
+  const auto& attempts = p.session().attempts;
+  for (auto it = attempts.rbegin(); it != attempts.rend(); ++it)
+    if (it->stage == "perceive") return it->number;
+  return 0;
+}
+
+}  // namespace
 
 // The core observer: called on the worker thread, it copies what it is told and posts it to
 // the controller's thread. Progress is coalesced (the planner reports thousands of times a
@@ -127,7 +140,8 @@ bool PipelineController::submit(Stage stage, Job job, bool takesGoal) {
   busy_ = true;
   emit busyChanged(true);
   pipeline::Pipeline* p = pipeline_.get();
-  pool_.start([this, p, stage, first = std::move(first), job = std::move(job)] {
+  const int shownPerceive = images_ ? images_->perceiveAttempt : 0;
+  pool_.start([this, p, stage, shownPerceive, first = std::move(first), job = std::move(job)] {
     bool ok = false;
     QString error;
     try {
@@ -136,10 +150,17 @@ bool PipelineController::submit(Stage stage, Job job, bool takesGoal) {
       error = QString::fromStdString(e.what());
       p->fail_open_attempts(e.what());  // on the worker, before the UI may read the session
     }
+    // A new perception's images are made here, not at the end on the UI thread.
+    const int perceived = latestPerceiveAttempt(*p);
+    const bool imagesChanged = perceived != shownPerceive;
+    std::shared_ptr<const CapturedImages> images;
+    if (imagesChanged && p->perception())
+      images = std::make_shared<const CapturedImages>(widgets::capturedImages(*p->perception(), perceived));
     QMetaObject::invokeMethod(
         this,
-        [this, stage, ok, error] {
+        [this, stage, ok, error, imagesChanged, images = std::move(images)] {
           // Idle first: slots of the signals below may read the session or start a job.
+          if (imagesChanged) images_ = images;
           busy_ = false;
           emit busyChanged(false);
           if (!error.isEmpty()) emit failed(error);
@@ -217,7 +238,13 @@ bool PipelineController::applyProgram(const QString& program) {
 }
 
 bool PipelineController::applyDetections(std::vector<perception::Detection> detections) {
-  return !busy_ && pipeline_->set_detections(std::move(detections));
+  if (busy_ || !pipeline_->set_detections(std::move(detections))) return false;
+  // The frame stays; only the boxes and their masks' overlay are made again.
+  const int perceived = latestPerceiveAttempt(*pipeline_);
+  images_ = std::make_shared<const CapturedImages>(
+      images_ ? withDetections(*images_, pipeline_->perception()->detections, perceived)
+              : widgets::capturedImages(*pipeline_->perception(), perceived));
+  return true;
 }
 
 bool PipelineController::revertTo(int attemptNumber) {

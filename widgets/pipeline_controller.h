@@ -20,6 +20,8 @@ Q_DECLARE_METATYPE(nesy::session::LogEntry)
 
 namespace nesy::widgets {
 
+struct CapturedImages;
+
 // Runs one pipeline::Pipeline for the operator window (DESIGN.md §2, §6): every stage on one
 // worker thread, one at a time, so the UI thread never waits on the LLM, the planner or the
 // motion planner. The pipeline's observer callbacks arrive here as queued Qt signals carrying
@@ -82,6 +84,9 @@ class PipelineController : public QObject {
   [[nodiscard]] bool isBusy() const { return busy_; }
   // UI thread, while !isBusy() only.
   [[nodiscard]] const pipeline::Pipeline& pipeline() const { return *pipeline_; }
+  // The camera dock's images of the current perception, made on the worker when a job
+  // perceived (or here, for a detection edit); null without a perception. UI thread.
+  [[nodiscard]] std::shared_ptr<const CapturedImages> capturedImages() const { return images_; }
   // The robot model the pipeline plans motions with (the 3D view draws it).
   [[nodiscard]] std::shared_ptr<const robot::RobotModel> robotModel() const { return input_.robot; }
   // The LLM backend's name ("sim", "http", "replay").
@@ -118,6 +123,7 @@ class PipelineController : public QObject {
   std::unique_ptr<pipeline::Pipeline> pipeline_;
   std::string goal_;
   bool busy_ = false;
+  std::shared_ptr<const CapturedImages> images_;
   QThreadPool pool_;  // one thread: stages run one at a time, in order
 };
 

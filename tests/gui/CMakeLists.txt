@@ -15,6 +15,9 @@ add_dependencies(tst_gui_main_window nesyplan-operator)
 nesy_add_qtest(tst_gui_pipeline LABELS gui
   SOURCES tst_gui_pipeline.cpp
   LIBS nesyplan_widgets nesy_http_test_server Qt6::Widgets)
+# It measures the UI thread's event-loop gaps: alone, so a neighbouring suite's CPU use on a
+# two-core CI machine is not what it measures.
+set_tests_properties(tst_gui_pipeline PROPERTIES RUN_SERIAL TRUE)
 
 # The Settings… dialog over core's registries and the shared pipeline builder (issue 9).
 nesy_add_qtest(tst_gui_settings LABELS gui SOURCES tst_gui_settings.cpp LIBS nesyplan_widgets Qt6::Widgets)

@@ -462,12 +462,20 @@ class TestGuiOperatorSession : public QObject {
 
     // Delete the first detection in the camera dock, then undo.
     const std::size_t seen = s.controller().pipeline().perception()->detections.size();
+    // The dock shows the images the worker made of the perception.
+    const nesy::widgets::CameraFrameView* frame = s.window.cameraDock()->frameView();
+    QVERIFY(!frame->frame().isNull());
+    QCOMPARE(static_cast<std::size_t>(frame->boxes().size()), seen);
+    const QString second = frame->boxes().at(1).label;
     emit s.window.cameraDock()->detectionDeleted(0);
     QCOMPARE(s.controller().pipeline().perception()->detections.size(), seen - 1);
+    QCOMPARE(static_cast<std::size_t>(frame->boxes().size()), seen - 1);
+    QCOMPARE(frame->boxes().at(0).label, second);
     QCOMPARE(s.session().attempts.back().stage, std::string("perceive"));
     QVERIFY(s.action(ActionId::Undo)->text().contains(QStringLiteral("Delete detection")));
     s.action(ActionId::Undo)->trigger();
     QCOMPARE(s.controller().pipeline().perception()->detections.size(), seen);
+    QCOMPARE(static_cast<std::size_t>(frame->boxes().size()), seen);
 
     // Plan again (the detection edit wanted a new check), translate, dry-run.
     s.click(ActionId::Plan);

@@ -366,7 +366,8 @@ class TestGuiPipeline : public QObject {
     QVERIFY2(describe.llm_seconds >= 2.9, qPrintable(QString::number(describe.llm_seconds)));
     QCOMPARE(server.request_count(), std::size_t{1});
     QVERIFY(s.window.sceneDescriptionDock()->editor()->toPlainText().startsWith(QStringLiteral("Three blocks")));
-    qInfo("slow LLM call: %lld ms largest event-loop gap over %d ticks", meter.maxGap(), meter.ticks());
+    qInfo("slow LLM call: %lld ms largest event-loop gap (ending at %lld ms) over %d ticks", meter.maxGap(),
+          meter.maxGapEnd(), meter.ticks());
     QVERIFY(meter.ticks() > 100);  // ~3 s of 10 ms ticks; the loop was not stalled
     QVERIFY2(meter.maxGap() < 100, qPrintable(QStringLiteral("max gap %1 ms").arg(meter.maxGap())));
     QVERIFY(s.window.operatorStatusBar()->latencyLabel()->text().contains(QStringLiteral("3.")));
@@ -403,7 +404,8 @@ class TestGuiPipeline : public QObject {
     QTest::mouseClick(s.window.actionBar()->stopButton(), Qt::LeftButton);
     QVERIFY(spinUntilIdle(*s.controller, 30000));
     meter.stop();
-    qInfo("long search: %lld ms largest event-loop gap; stopped in %lld ms", meter.maxGap(), stopping.elapsed());
+    qInfo("long search: %lld ms largest event-loop gap (ending at %lld ms); stopped in %lld ms", meter.maxGap(),
+          meter.maxGapEnd(), stopping.elapsed());
     QVERIFY2(stopping.elapsed() < 5000, qPrintable(QString::number(stopping.elapsed())));
     QVERIFY2(meter.maxGap() < 100, qPrintable(QStringLiteral("max gap %1 ms").arg(meter.maxGap())));
 

@@ -38,8 +38,7 @@ class GapMeter {
     timer_.setInterval(10);
     QObject::connect(&timer_, &QTimer::timeout, [this] {
       const qint64 now = clock_.elapsed();
-      maxGap_ = std::max(maxGap_, now - last_);
-      last_ = now;
+      note(now);
       ++ticks_;
     });
   }
@@ -47,23 +46,35 @@ class GapMeter {
     clock_.start();
     last_ = 0;
     maxGap_ = 0;
+    maxGapEnd_ = 0;
     ticks_ = 0;
     timer_.start();
   }
   void stop() {
-    const qint64 now = clock_.elapsed();
-    maxGap_ = std::max(maxGap_, now - last_);
+    note(clock_.elapsed());
     timer_.stop();
   }
   [[nodiscard]] qint64 maxGap() const { return maxGap_; }
   [[nodiscard]] int ticks() const { return ticks_; }
+  // When (ms after start()) the largest gap ended: tells a stall at a stage's end from one
+  // in the middle of the call.
+  [[nodiscard]] qint64 maxGapEnd() const { return maxGapEnd_; }
 
  private:
   QTimer timer_;
   QElapsedTimer clock_;
   qint64 last_ = 0;
   qint64 maxGap_ = 0;
+  qint64 maxGapEnd_ = 0;
   int ticks_ = 0;
+
+  void note(qint64 now) {
+    if (now - last_ > maxGap_) {
+      maxGap_ = now - last_;
+      maxGapEnd_ = now;
+    }
+    last_ = now;
+  }
 };
 
 }  // namespace nesy::test

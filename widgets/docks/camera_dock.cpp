@@ -9,6 +9,7 @@
 #include <QVBoxLayout>
 
 #include "pipeline/scene_perception.h"
+#include "widgets/captured_images.h"
 #include "widgets/live_camera_feed.h"
 #include "widgets/views/perceived_atoms_view.h"
 #include "widgets/views/placeholder_view.h"
@@ -144,16 +145,16 @@ void CameraDock::setAtoms(const perception::PerceivedAtoms& atoms, QStringList d
   atoms_->setAtoms(atoms, std::move(detectionLabels));
 }
 
+void CameraDock::setCapturedImages(const CapturedImages& images, const perception::PerceivedAtoms& atoms) {
+  const bool shown = !images.colour.isNull();
+  frame_->setFrame(images.colour, images.boxes, images.maskOverlay);
+  frame_->setDepth(images.depth);
+  showFrame(shown);
+  setAtoms(atoms, images.labels());
+}
+
 void CameraDock::setPerception(const pipeline::ScenePerception& perception) {
-  QList<CameraFrameView::Box> boxes;
-  QStringList labels;
-  for (const perception::Detection& d : perception.detections) {
-    boxes.push_back(CameraFrameView::boxFromDetection(d));
-    labels << boxes.back().label;
-  }
-  setCaptured(colourImage(perception.frame.colour), std::move(boxes));
-  setCapturedDepth(depthImage(perception.frame.depth));
-  setAtoms(perception.atoms, labels);
+  setCapturedImages(capturedImages(perception, 0), perception.atoms);
 }
 
 void CameraDock::setMode(Mode mode) {

@@ -22,6 +22,7 @@ struct ScenePerception;
 
 namespace nesy::widgets {
 
+struct CapturedImages;
 class LiveCameraFeed;
 class PerceivedAtomsView;
 class PlaceholderView;
@@ -50,8 +51,11 @@ class CameraDock : public QDockWidget {
   void setCapturedDepth(QImage depth);
   // `detectionLabels[i]` is detection i's label, for the Evidence column.
   void setAtoms(const perception::PerceivedAtoms& atoms, QStringList detectionLabels);
-  // All of the above from what the pipeline perceived (colour, boxes with masks, depth,
-  // atoms). It converts images: call it when the perception changes, not on every refresh.
+  // All of the above from images made already (off the UI thread: captured_images.h) and
+  // the atoms perceived with them.
+  void setCapturedImages(const CapturedImages& images, const perception::PerceivedAtoms& atoms);
+  // The same from what the pipeline perceived, converting its images here: for a caller
+  // without a worker; the operator window uses setCapturedImages.
   void setPerception(const pipeline::ScenePerception& perception);
 
   void setMode(Mode mode);

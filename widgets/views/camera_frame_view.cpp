@@ -71,7 +71,7 @@ CameraFrameView::CameraFrameView(QWidget* parent) : QWidget(parent) {
   });
 }
 
-void CameraFrameView::setFrame(QImage frame, QList<Box> boxes) {
+void CameraFrameView::setFrame(QImage frame, QList<Box> boxes, QImage overlay) {
   // The same frame and boxes again (the operator window refreshes often) keep the highlight.
   const bool same = frame.cacheKey() == frame_.cacheKey() && boxes.size() == boxes_.size() &&
                     std::equal(boxes.begin(), boxes.end(), boxes_.begin(), [](const Box& a, const Box& b) {
@@ -83,7 +83,7 @@ void CameraFrameView::setFrame(QImage frame, QList<Box> boxes) {
   finishRename(false);
   highlighted_.clear();
   if (depth_.size() != frame_.size()) depth_ = QImage();
-  rebuildMaskOverlay();
+  maskOverlay_ = overlay.isNull() && !frame_.isNull() ? maskOverlay(frame_.size(), boxes_) : std::move(overlay);
   update();
 }
 
@@ -151,28 +151,27 @@ int CameraFrameView::boxAt(QPointF widgetPoint) const {
   return best;
 }
 
-void CameraFrameView::rebuildMaskOverlay() {
-  // One premultiplied image for every mask, so painting stays one drawImage per frame.
-  maskOverlay_ = QImage();
-  if (frame_.isNull() || !hasMasks()) return;
-  maskOverlay_ = QImage(frame_.size(), QImage::Format_ARGB32_Premultiplied);
-  maskOverlay_.fill(Qt::transparent);
-  const QRect frameRect = frame_.rect();
-  for (int i = 0; i < boxes_.size(); ++i) {
-    const Box& b = boxes_[i];
-    if (b.mask.isNull() || b.mask.size() != frame_.size()) continue;
+QImage CameraFrameView::maskOverlay(QSize frameSize, const QList<Box>& boxes) {
+  const bool any = std::any_of(boxes.begin(), boxes.end(), [](const Box& b) { return !b.mask.isNull(); });
+  if (frameSize.isEmpty() || !any) return {};
+  QImage overlay(frameSize, QImage::Format_ARGB32_Premultiplied);
+  overlay.fill(Qt::transparent);
+  const QRect frameRect(QPoint(0, 0), frameSize);
+  for (int i = 0; i < boxes.size(); ++i) {
+    const Box& b = boxes[i];
+    if (b.mask.isNull() || b.mask.size() != frameSize) continue;
     const QImage mask = b.mask.convertToFormat(QImage::Format_Grayscale8);
-    const QRgb tint = maskTint(i).rgba();
-    const QRgb premultiplied = qPremultiply(tint);
+    const QRgb premultiplied = qPremultiply(maskTint(i).rgba());
     // A mask is inside its box (detection.h); the box bounds the loop, padded for rounding.
     const QRect area = b.rect.toAlignedRect().adjusted(-1, -1, 1, 1).intersected(frameRect);
     for (int y = area.top(); y <= area.bottom(); ++y) {
       const uchar* in = mask.constScanLine(y);
-      auto* out = reinterpret_cast<QRgb*>(maskOverlay_.scanLine(y));
+      auto* out = reinterpret_cast<QRgb*>(overlay.scanLine(y));
       for (int x = area.left(); x <= area.right(); ++x)
         if (in[x] != 0) out[x] = premultiplied;
     }
   }
+  return overlay;
 }
 
 void CameraFrameView::paintEvent(QPaintEvent*) {

@@ -37,8 +37,14 @@ class CameraFrameView : public QWidget {
 
   explicit CameraFrameView(QWidget* parent = nullptr);
 
+  // The tinted masks of all `boxes` in one image of `frameSize`, premultiplied, so painting
+  // stays one drawImage per frame; null when no box has a mask. Pure: any thread.
+  [[nodiscard]] static QImage maskOverlay(QSize frameSize, const QList<Box>& boxes);
+
   // Clears the highlight and cancels a rename in progress (the indices may mean other boxes).
-  void setFrame(QImage frame, QList<Box> boxes);
+  // `overlay` is maskOverlay(frame.size(), boxes) when the caller made it already (off the
+  // UI thread); null = made here.
+  void setFrame(QImage frame, QList<Box> boxes, QImage overlay = {});
   [[nodiscard]] const QImage& frame() const { return frame_; }
   [[nodiscard]] const QList<Box>& boxes() const { return boxes_; }
 
@@ -90,8 +96,6 @@ class CameraFrameView : public QWidget {
 
  private:
   [[nodiscard]] const QImage& shownImage() const;
-  // The tinted masks of all boxes in one frame-sized image, rebuilt when the boxes change.
-  void rebuildMaskOverlay();
   void finishRename(bool commit);
   void placeEditor();
 
