@@ -132,6 +132,7 @@ add_library(nesyplan_core STATIC
   world/problem.cpp
   world/scenario.cpp
   world/scene_file.cpp
+  world/section_move.cpp
   world/world.cpp
 )
 # Public headers are included as "pddl/parse.h", "about/build_info.h", ...

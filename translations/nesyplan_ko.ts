@@ -503,6 +503,84 @@
         <source>The captured frame has no depth image (a reopened session keeps only its colour image).</source>
         <translation>캡처된 프레임에 깊이 영상이 없습니다 (다시 연 세션에는 컬러 영상만 남습니다).</translation>
     </message>
+    <message>
+        <source>&amp;Source</source>
+        <translation>소스(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Not opened — %1</source>
+        <translation>열지 못함 — %1</translation>
+    </message>
+    <message>
+        <source>The remembered camera source did not open — %1</source>
+        <translation>기억된 카메라 소스를 열지 못했습니다 — %1</translation>
+    </message>
+    <message>
+        <source>the simulated camera has no scene to render yet</source>
+        <translation>시뮬레이션 카메라가 아직 렌더링할 장면이 없습니다</translation>
+    </message>
+    <message>
+        <source>The camera source stopped — %1</source>
+        <translation>카메라 소스가 멈췄습니다 — %1</translation>
+    </message>
+    <message>
+        <source>&amp;Simulated camera (scene)</source>
+        <translation>시뮬레이션 카메라(장면)(&amp;S)</translation>
+    </message>
+    <message>
+        <source>The D455 rendering the scene&apos;s cell, with its noise.</source>
+        <translation>장면의 셀을 잡음과 함께 렌더링하는 D455입니다.</translation>
+    </message>
+    <message>
+        <source>There is no scene to render yet.</source>
+        <translation>아직 렌더링할 장면이 없습니다.</translation>
+    </message>
+    <message>
+        <source>Video devices</source>
+        <translation>비디오 장치</translation>
+    </message>
+    <message>
+        <source>The camera at %1 (V4L2), asked for the scene camera&apos;s image size.</source>
+        <translation>%1의 카메라(V4L2), 장면 카메라의 이미지 크기로 요청합니다.</translation>
+    </message>
+    <message>
+        <source>No video devices found (%1)</source>
+        <translation>비디오 장치를 찾지 못했습니다(%1)</translation>
+    </message>
+    <message>
+        <source>Video &amp;File…</source>
+        <translation>비디오 파일(&amp;F)…</translation>
+    </message>
+    <message>
+        <source>A recording (AVI, MP4, MKV, …) of the scene camera&apos;s image size; it loops.</source>
+        <translation>장면 카메라의 이미지 크기로 된 녹화(AVI, MP4, MKV, …)이며, 반복 재생됩니다.</translation>
+    </message>
+    <message>
+        <source>Device &amp;Path…</source>
+        <translation>장치 경로(&amp;P)…</translation>
+    </message>
+    <message>
+        <source>A video device by its path or index, for one not listed above.</source>
+        <translation>위 목록에 없는 비디오 장치를 경로나 번호로 지정합니다.</translation>
+    </message>
+    <message>
+        <source>nothing yet</source>
+        <translation>아직 없음</translation>
+    </message>
+    <message>
+        <source>The live picture&apos;s source: %1.</source>
+        <translation>실시간 화면의 소스: %1.</translation>
+    </message>
+    <message>
+        <source>%1
+The live picture shows: %2.</source>
+        <translation>%1
+실시간 화면: %2.</translation>
+    </message>
+    <message>
+        <source>Choose the live picture&apos;s source: the simulated camera, a video device or a video file. Now: %1.</source>
+        <translation>실시간 화면의 소스를 고릅니다: 시뮬레이션 카메라, 비디오 장치 또는 비디오 파일. 현재: %1.</translation>
+    </message>
 </context>
 <context>
     <name>nesy::widgets::CameraFrameView</name>
@@ -529,6 +607,25 @@
     <message>
         <source>Drop this detection: perception did not see it (the atoms are derived again).</source>
         <translation>이 검출을 버립니다: 인식 결과에서 제외합니다 (원자식을 다시 도출합니다).</translation>
+    </message>
+</context>
+<context>
+    <name>nesy::widgets::CameraSource</name>
+    <message>
+        <source>Open a Video File</source>
+        <translation>비디오 파일 열기</translation>
+    </message>
+    <message>
+        <source>Videos (*.avi *.mp4 *.mkv *.mov *.webm *.m4v);;All files (*)</source>
+        <translation>비디오 (*.avi *.mp4 *.mkv *.mov *.webm *.m4v);;모든 파일 (*)</translation>
+    </message>
+    <message>
+        <source>Video Device</source>
+        <translation>비디오 장치</translation>
+    </message>
+    <message>
+        <source>Device &amp;path or index (/dev/video0 or 0):</source>
+        <translation>장치 경로 또는 번호(&amp;P) (/dev/video0 또는 0):</translation>
     </message>
 </context>
 <context>
@@ -684,14 +781,6 @@
         <translation>%1 단계 실행 중…</translation>
     </message>
     <message>
-        <source>%1: %2 (%3 %)</source>
-        <translation>%1: %2 (%3 %)</translation>
-    </message>
-    <message>
-        <source>%1: %2</source>
-        <translation>%1: %2</translation>
-    </message>
-    <message>
         <source>Internal error: %1</source>
         <translation>내부 오류: %1</translation>
     </message>
@@ -778,6 +867,14 @@
     <message>
         <source>Not approved.</source>
         <translation>승인하지 않았습니다.</translation>
+    </message>
+    <message>
+        <source>%1 not moved: %2</source>
+        <translation>%1을(를) 옮기지 않았습니다: %2</translation>
+    </message>
+    <message>
+        <source>Move section %1 to (%2, %3)</source>
+        <translation>구역 %1을(를) (%2, %3)(으)로 이동</translation>
     </message>
 </context>
 <context>
@@ -1055,6 +1152,41 @@
     </message>
 </context>
 <context>
+    <name>nesy::widgets::ProgressPanel</name>
+    <message>
+        <source>The pipeline stage that is running</source>
+        <translation>실행 중인 파이프라인 단계</translation>
+    </message>
+    <message>
+        <source>Progress of the running step</source>
+        <translation>실행 중인 단계의 진행 상황</translation>
+    </message>
+    <message>
+        <source>How far the running step is; a moving bar when it cannot tell</source>
+        <translation>실행 중인 단계가 얼마나 진행되었는지; 알 수 없으면 움직이는 막대</translation>
+    </message>
+    <message>
+        <source>Seconds since the stage started</source>
+        <translation>단계가 시작된 뒤 지난 초</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>취소</translation>
+    </message>
+    <message>
+        <source>Cancel the running step: it stops at its next check and is recorded as cancelled (same as STOP, Esc)</source>
+        <translation>실행 중인 단계를 취소합니다: 다음 확인 지점에서 멈추고 취소됨으로 기록됩니다(정지, Esc와 같음)</translation>
+    </message>
+    <message>
+        <source>Cancel the running step</source>
+        <translation>실행 중인 단계 취소</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1초</translation>
+    </message>
+</context>
+<context>
     <name>nesy::widgets::SceneCanvas3d</name>
     <message>
         <source>Drag to orbit, Shift+drag or middle-drag to pan, wheel to zoom, double-click for the home view</source>
@@ -1124,6 +1256,41 @@
     <message>
         <source>No robot model loaded</source>
         <translation>로봇 모델이 로드되지 않음</translation>
+    </message>
+</context>
+<context>
+    <name>nesy::widgets::SectionsDock</name>
+    <message>
+        <source>Table sections</source>
+        <translation>테이블 구역</translation>
+    </message>
+    <message>
+        <source>Section</source>
+        <translation>구역</translation>
+    </message>
+    <message>
+        <source>Label</source>
+        <translation>이름</translation>
+    </message>
+    <message>
+        <source>x (m)</source>
+        <translation>x (미터)</translation>
+    </message>
+    <message>
+        <source>y (m)</source>
+        <translation>y (미터)</translation>
+    </message>
+    <message>
+        <source>Blocks on it</source>
+        <translation>놓인 블록</translation>
+    </message>
+    <message>
+        <source>Where each table section stands, in metres in the world frame. Edit x or y (F2 or a double-click) to recalibrate a section; Ctrl+Z undoes it.</source>
+        <translation>각 테이블 구역의 위치(월드 좌표계, 미터). x나 y를 편집하면(F2 또는 더블클릭) 구역을 다시 보정합니다. Ctrl+Z로 되돌립니다.</translation>
+    </message>
+    <message>
+        <source>(free)</source>
+        <translation>(비어 있음)</translation>
     </message>
 </context>
 <context>

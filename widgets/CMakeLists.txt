@@ -13,11 +13,13 @@ add_library(nesyplan_widgets STATIC
   operator_status_bar.cpp operator_status_bar.h
   pddl_live_checker.cpp pddl_live_checker.h
   pipeline_controller.cpp pipeline_controller.h
+  progress_panel.cpp progress_panel.h
   session_document.cpp session_document.h
   settings_dialog.cpp settings_dialog.h
   translation.cpp translation.h
   docks/attempts_dock.cpp docks/attempts_dock.h
   docks/camera_dock.cpp docks/camera_dock.h
+  docks/sections_dock.cpp docks/sections_dock.h
   docks/diagnostics_dock.cpp docks/diagnostics_dock.h
   docks/domain_dock.cpp docks/domain_dock.h
   docks/goal_dock.cpp docks/goal_dock.h
@@ -28,6 +30,7 @@ add_library(nesyplan_widgets STATIC
   models/attempts_model.cpp models/attempts_model.h
   views/attempt_detail_view.cpp views/attempt_detail_view.h
   views/camera_frame_view.cpp views/camera_frame_view.h
+  views/camera_source_dialog.cpp views/camera_source_dialog.h
   views/code_font.cpp views/code_font.h
   views/perceived_atoms_view.cpp views/perceived_atoms_view.h
   views/placeholder_view.cpp views/placeholder_view.h

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <exception>
 #include <opencv2/core.hpp>
+#include <stdexcept>
+#include <utility>
 
 #include "perception/frame_sources.h"
 #include "perception/simulated_source.h"
@@ -43,6 +45,45 @@ QImage depthImage(const cv::Mat& depth) {
   }
   return out;
 }
+
+namespace {
+
+// A video file that starts over at its end. core's VideoSource ends with its file, as the
+// pipeline wants; the live picture stands for a camera, which never stops. Reopened rather
+// than rewound: seeking back to frame 0 is not exact for every codec and container.
+class LoopingVideoFile final : public perception::FrameSource {
+ public:
+  LoopingVideoFile(std::filesystem::path file, world::Camera camera)
+      : file_(std::move(file)), camera_(std::move(camera)), source_(open()) {
+    // The first frame on the opening thread: a file the camera cannot show (another size,
+    // no frames) is refused where it is chosen.
+    first_ = source_->next();
+    if (!first_) throw std::runtime_error("video file " + file_.string() + ": has no frames");
+  }
+
+  [[nodiscard]] std::optional<perception::Frame> next() override {
+    if (first_) return std::exchange(first_, std::nullopt);
+    if (std::optional<perception::Frame> frame = source_->next()) return frame;
+    source_ = open();  // the end: from the start again
+    std::optional<perception::Frame> frame = source_->next();
+    if (!frame) throw std::runtime_error("video file " + file_.string() + ": no frames when read again");
+    return frame;
+  }
+
+  [[nodiscard]] std::string describe() const override { return source_->describe() + ", looping"; }
+
+ private:
+  [[nodiscard]] std::unique_ptr<perception::VideoSource> open() const {
+    return std::make_unique<perception::VideoSource>(file_, camera_);
+  }
+
+  std::filesystem::path file_;
+  world::Camera camera_;
+  std::unique_ptr<perception::VideoSource> source_;
+  std::optional<perception::Frame> first_;
+};
+
+}  // namespace
 
 // Owns the source and reads it, on the feed's thread.
 class LiveCameraFeed::Worker : public QObject {
@@ -138,13 +179,23 @@ bool LiveCameraFeed::openVideo(const QString& deviceOrFile, const world::Camera&
     if (m.hasMatch())
       source = std::make_unique<perception::VideoSource>(m.captured(1).toInt(), camera);
     else
-      source = std::make_unique<perception::VideoSource>(std::filesystem::path(deviceOrFile.toStdString()), camera);
+      source = std::make_unique<LoopingVideoFile>(std::filesystem::path(deviceOrFile.toStdString()), camera);
     setSource(std::move(source));
     return true;
   } catch (const std::exception& e) {
     if (error) *error = QString::fromStdString(e.what());
     return false;
   }
+}
+
+bool LiveCameraFeed::hasWorld() const {
+  const std::lock_guard lock(world_->mutex);
+  return world_->world != nullptr;
+}
+
+world::Camera LiveCameraFeed::camera() const {
+  const std::lock_guard lock(world_->mutex);
+  return world_->world ? world_->world->cell.camera : world::Camera{};
 }
 
 void LiveCameraFeed::installSource(std::shared_ptr<perception::FrameSource> source, QString description,

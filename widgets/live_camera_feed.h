@@ -30,8 +30,9 @@ namespace nesy::widgets {
 
 // The camera dock's live picture (DESIGN.md §6): frames from a perception::FrameSource at
 // up to `fps` — the simulated D455 rendering the cell (perception::SimulatedSource) or a
-// real one (perception::VideoSource: a file or /dev/videoN). The source is read on a worker
-// thread of the feed's own, never on the UI thread; a tick that finds the worker still busy
+// real one (perception::VideoSource: a file, which loops, or /dev/videoN). The source is read
+// on a worker thread of the feed's own, never on the UI thread (but a video file's first frame,
+// read where it is opened so that a file the camera cannot show fails there); a tick that finds the worker still busy
 // is dropped rather than queued, so a slow source lowers the rate instead of building a lag.
 // The live picture is for watching only: detections refer to the pipeline's captured frame.
 class LiveCameraFeed : public QObject {
@@ -56,8 +57,15 @@ class LiveCameraFeed : public QObject {
   // Any other source instead (read on the worker from now on, never again here).
   void setSource(std::unique_ptr<perception::FrameSource> source);
   // A device ("/dev/video2", "2") or a video file seen through `camera` (its intrinsics give
-  // the expected size). False with a one-line `error` when it does not open.
+  // the expected size). False with a one-line `error` when it does not open, and then the
+  // feed keeps the source it had. A file starts over at its end (a live picture never runs
+  // out); its first frame is read here, so a file of another size fails here, not a tick later.
   bool openVideo(const QString& deviceOrFile, const world::Camera& camera, QString* error = nullptr);
+  // Whether setWorld was called: the simulated camera needs a world to render.
+  [[nodiscard]] bool hasWorld() const;
+  // The camera a real source is seen through: the world's (world.cell.camera), or the
+  // default one (1280×720) before there is a world.
+  [[nodiscard]] world::Camera camera() const;
   [[nodiscard]] bool hasSource() const { return hasSource_; }
   [[nodiscard]] bool isSimulated() const { return simulated_; }
   // "simulated: 640x360, noise on", "video: device 0".

@@ -19,6 +19,7 @@
 #include "widgets/docks/problem_pddl_dock.h"
 #include "widgets/docks/program_dock.h"
 #include "widgets/docks/scene_description_dock.h"
+#include "widgets/docks/sections_dock.h"
 #include "widgets/operator_status_bar.h"
 #include "widgets/views/scene_view_3d.h"
 
@@ -57,6 +58,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   program_ = new ProgramDock(this);
   planTimeline_ = new PlanTimelineDock(this);
   attempts_ = new AttemptsDock(this);
+  sections_ = new SectionsDock(this);
 
   statusBar_ = new OperatorStatusBar(this);
   setStatusBar(statusBar_);
@@ -75,7 +77,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 MainWindow::~MainWindow() = default;
 
 QList<QDockWidget*> MainWindow::docks() const {
-  return {camera_, sceneDescription_, goal_, problemPddl_, domain_, diagnostics_, program_, planTimeline_, attempts_};
+  return {camera_,      sceneDescription_, goal_,         problemPddl_, domain_,
+          diagnostics_, program_,          planTimeline_, attempts_,    sections_};
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
@@ -161,9 +164,11 @@ void MainWindow::resetLayout() {
   // Bottom, full width: the plan timeline over the attempt history.
   addDockWidget(Qt::BottomDockWidgetArea, planTimeline_);
   splitDockWidget(planTimeline_, attempts_, Qt::Vertical);
+  tabifyDockWidget(attempts_, sections_);
 
   for (QDockWidget* dock : docks()) dock->show();
   problemPddl_->raise();
+  attempts_->raise();
 
   resizeDocks({camera_, sceneDescription_, goal_}, {300, 200, 60}, Qt::Vertical);
   resizeDocks({problemPddl_, diagnostics_, program_}, {300, 130, 160}, Qt::Vertical);

@@ -22,6 +22,7 @@ class PlanTimelineDock;
 class ProblemPddlDock;
 class ProgramDock;
 class SceneDescriptionDock;
+class SectionsDock;
 class SceneView3d;
 
 // The operator window (DESIGN.md §6): a composition of docks around the central 3D view, the
@@ -52,6 +53,7 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] ProgramDock* programDock() const { return program_; }
   [[nodiscard]] PlanTimelineDock* planTimelineDock() const { return planTimeline_; }
   [[nodiscard]] AttemptsDock* attemptsDock() const { return attempts_; }
+  [[nodiscard]] SectionsDock* sectionsDock() const { return sections_; }
   // Every dock, in the order the View menu lists them.
   [[nodiscard]] QList<QDockWidget*> docks() const;
 
@@ -96,6 +98,7 @@ class MainWindow : public QMainWindow {
   ProgramDock* program_ = nullptr;
   PlanTimelineDock* planTimeline_ = nullptr;
   AttemptsDock* attempts_ = nullptr;
+  SectionsDock* sections_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   std::function<bool()> closeGuard_;
   QString sessionPath_;

@@ -25,15 +25,18 @@
 #include "widgets/docks/problem_pddl_dock.h"
 #include "widgets/docks/program_dock.h"
 #include "widgets/docks/scene_description_dock.h"
+#include "widgets/docks/sections_dock.h"
 #include "widgets/live_camera_feed.h"
 #include "widgets/main_window.h"
 #include "widgets/operator_edits.h"
 #include "widgets/operator_status_bar.h"
 #include "widgets/pipeline_controller.h"
+#include "widgets/progress_panel.h"
 #include "widgets/views/camera_frame_view.h"
 #include "widgets/views/code_editor.h"
 #include "widgets/views/plan_timeline_view.h"
 #include "widgets/views/scene_view_3d.h"
+#include "world/section_move.h"
 
 namespace nesy::widgets {
 
@@ -113,11 +116,11 @@ OperatorController::OperatorController(MainWindow& window, PipelineController& c
   connect(&controller_, &PipelineController::stageStarted, this, [this](Stage stage, int round) {
     window_.operatorStatusBar()->showMessage(round > 0 ? tr("Running %1 (replan %2)…").arg(stageName(stage)).arg(round)
                                                        : tr("Running %1…").arg(stageName(stage)));
+    window_.operatorStatusBar()->progressPanel()->start(stageName(stage));
   });
   connect(&controller_, &PipelineController::progress, this, [this](Stage stage, double fraction, const QString& text) {
-    const QString what = fraction >= 0 ? tr("%1: %2 (%3 %)").arg(stageName(stage), text).arg(qRound(fraction * 100))
-                                       : tr("%1: %2").arg(stageName(stage), text);
-    window_.operatorStatusBar()->showMessage(what);
+    // The panel shows it (the status bar's message keeps "Running …").
+    window_.operatorStatusBar()->progressPanel()->setProgress(fraction, text);
     // The running action, while the program runs in the dry run or on the cell: the
     // fraction counts plan steps done.
     if ((stage == Stage::DryRun || stage == Stage::Dispatch) && fraction >= 0) {
@@ -145,11 +148,18 @@ OperatorController::OperatorController(MainWindow& window, PipelineController& c
           [this](int index, const QString& label) { editDetections(index, label, false); });
   connect(window_.cameraDock(), &CameraDock::detectionDeleted, this,
           [this](int index) { editDetections(index, {}, true); });
+  connect(window_.sectionsDock(), &SectionsDock::sectionMoveRequested, this, &OperatorController::moveSection);
   window_.sceneView()->setRobotModel(controller_.robotModel());
   connect(window_.planTimelineDock()->view(), &PlanTimelineView::stepClicked, this,
           &OperatorController::previewPlanStep);
   connect(window_.sceneView(), &SceneView3d::stepChanged, this, &OperatorController::onPlaybackStep);
-  connect(&controller_, &PipelineController::busyChanged, this, &OperatorController::updateActions);
+  connect(&controller_, &PipelineController::busyChanged, this, [this](bool busy) {
+    if (!busy) window_.operatorStatusBar()->progressPanel()->finish();
+    updateActions();
+  });
+  // The panel's Cancel is STOP: the same cancel path and message.
+  connect(window_.operatorStatusBar()->progressPanel(), &ProgressPanel::cancelRequested,
+          registry.action(ActionId::Stop), &QAction::trigger);
   connect(&controller_, &PipelineController::stageDone, this, &OperatorController::onStageDone);
   connect(&controller_, &PipelineController::failed, this, [this](const QString& message) {
     window_.operatorStatusBar()->showMessage(tr("Internal error: %1").arg(message));
@@ -281,6 +291,7 @@ void OperatorController::updateActions() {
   registry.action(ActionId::Undo)->setText(undoText.isEmpty() ? tr("&Undo") : tr("&Undo %1").arg(undoText));
   registry.action(ActionId::Redo)->setText(redoText.isEmpty() ? tr("&Redo") : tr("&Redo %1").arg(redoText));
   registry.action(ActionId::Stop)->setEnabled(true);  // always: it is the operator's way out
+  window_.sectionsDock()->setEditable(!busy);
 }
 
 bool OperatorController::notCheckedYet(Stage checker) const {
@@ -496,6 +507,34 @@ void OperatorController::editDetections(int index, const QString& label, bool re
                                        [this] { refreshFromSession(); }));
 }
 
+void OperatorController::moveSection(const QString& section, double x, double y) {
+  SectionsDock* dock = window_.sectionsDock();
+  const world::Cell& cell = controller_.pipeline().world().cell;
+  const world::TableSection* s = controller_.isBusy() ? nullptr : cell.section(section.toStdString());
+  if (s == nullptr) {
+    dock->setWorld(controller_.pipeline().world());
+    return;
+  }
+  const SectionMoveCommand::Position before{s->pose.position.x, s->pose.position.y}, after{x, y};
+  if (before.x == after.x && before.y == after.y) return;
+  // Checked here, before the undo stack sees it: a refused move is no step to undo.
+  const world::Issues issues = world::check_section_move(cell, s->id, x, y);
+  if (!issues.empty()) {
+    QStringList reasons;
+    for (const world::Issue& issue : issues) reasons << QString::fromStdString(issue.message);
+    const QString message = tr("%1 not moved: %2").arg(section, reasons.join(QStringLiteral("; ")));
+    dock->setMessage(message);
+    window_.operatorStatusBar()->showMessage(message);
+    dock->setWorld(controller_.pipeline().world());  // back to where it stands
+    return;
+  }
+  dock->setMessage({});
+  undo_.push(new SectionMoveCommand(
+      controller_, section, before, after,
+      tr("Move section %1 to (%2, %3)").arg(section, QLocale().toString(x, 'f', 3), QLocale().toString(y, 'f', 3)),
+      [this] { refreshFromSession(); }));
+}
+
 void OperatorController::showPerception() {
   const pipeline::Pipeline& p = controller_.pipeline();
   CameraDock* dock = window_.cameraDock();
@@ -517,7 +556,14 @@ void OperatorController::showScene() {
     if (a.stage == "dry-run") latest = a.number;
   const bool executed = p.session().final_world.has_value();
   const auto& trace = p.dry_run_trace();
-  if (latest == shownTrace_ && executed == shownExecuted_ && (trace.has_value() && !executed) == view->hasTrace())
+  // A moved section moves what stands on it: the 3D view is redrawn.
+  const bool cellMoved = p.world().cell != shownWorld_.cell;
+  if (p.world() != shownWorld_) {
+    shownWorld_ = p.world();
+    window_.sectionsDock()->setWorld(p.world());
+  }
+  if (!cellMoved && latest == shownTrace_ && executed == shownExecuted_ &&
+      (trace.has_value() && !executed) == view->hasTrace())
     return;
   shownTrace_ = latest;
   shownExecuted_ = executed;

@@ -64,6 +64,7 @@ class OperatorController : public QObject {
   [[nodiscard]] bool notCheckedYet(pipeline::Stage checker) const;
   void revertTo(int attemptNumber);
   void editDetections(int index, const QString& label, bool remove);
+  void moveSection(const QString& section, double x, double y);
   void showPerception();
   void showScene();
   void previewPlanStep(int planStep);
@@ -88,6 +89,7 @@ class OperatorController : public QObject {
   // perceive (or a detection edit) or dry-run redraws them, nothing else does.
   int shownPerception_ = -1;
   int shownTrace_ = -1;
+  world::World shownWorld_;  // what the sections dock (and, for its cell, the 3D view) last got
   bool shownExecuted_ = false;
   std::vector<int> motionSteps_;  // trace step index of each pick/place, in order
   Confirmation confirm_;

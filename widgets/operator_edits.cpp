@@ -92,4 +92,18 @@ void DetectionsEditCommand::redo() {
   if (changed_) changed_();
 }
 
+SectionMoveCommand::SectionMoveCommand(PipelineController& controller, QString section, Position before, Position after,
+                                       const QString& text, std::function<void()> changed)
+    : QUndoCommand(text),
+      controller_(controller),
+      section_(std::move(section)),
+      before_(before),
+      after_(after),
+      changed_(std::move(changed)) {}
+
+void SectionMoveCommand::apply(Position position) {
+  (void)controller_.applySectionPosition(section_, position.x, position.y);
+  if (changed_) changed_();
+}
+
 }  // namespace nesy::widgets

@@ -77,4 +77,26 @@ class DetectionsEditCommand : public QUndoCommand {
   std::function<void()> changed_;
 };
 
+// An operator moving a table section (the sections dock): undo moves it back. Both
+// directions were checked when the move was made, so neither is refused.
+class SectionMoveCommand : public QUndoCommand {
+ public:
+  struct Position {
+    double x = 0;
+    double y = 0;
+  };
+  SectionMoveCommand(PipelineController& controller, QString section, Position before, Position after,
+                     const QString& text, std::function<void()> changed);
+  void undo() override { apply(before_); }
+  void redo() override { apply(after_); }
+
+ private:
+  void apply(Position position);
+
+  PipelineController& controller_;
+  QString section_;
+  Position before_, after_;
+  std::function<void()> changed_;
+};
+
 }  // namespace nesy::widgets

@@ -3,10 +3,16 @@
 #include <QLabel>
 #include <QLocale>
 
+#include "widgets/progress_panel.h"
+
 namespace nesy::widgets {
 
 OperatorStatusBar::OperatorStatusBar(QWidget* parent) : QStatusBar(parent) {
   setObjectName(QStringLiteral("statusBar"));
+  // First permanent widget: left of the fields, right of the transient message.
+  progress_ = new ProgressPanel(this);
+  addPermanentWidget(progress_);
+  progress_->hide();  // idle; the operator controller shows it when a stage starts
   backend_ = addField("backendLabel");
   planner_ = addField("plannerLabel");
   tokens_ = addField("tokensLabel");

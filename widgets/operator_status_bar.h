@@ -6,8 +6,11 @@ class QLabel;
 
 namespace nesy::widgets {
 
+class ProgressPanel;
+
 // The status bar of DESIGN.md §6: LLM backend and model, planner, tokens used, latency of the
-// last LLM call. Transient messages (what just happened) show on its left.
+// last LLM call. Transient messages (what just happened) show on its left; while a step runs,
+// its progress panel (with Cancel) shows left of the fields.
 class OperatorStatusBar : public QStatusBar {
   Q_OBJECT
 
@@ -23,10 +26,13 @@ class OperatorStatusBar : public QStatusBar {
   [[nodiscard]] QLabel* plannerLabel() const { return planner_; }
   [[nodiscard]] QLabel* tokensLabel() const { return tokens_; }
   [[nodiscard]] QLabel* latencyLabel() const { return latency_; }
+  // The running step's progress and Cancel; hidden while idle.
+  [[nodiscard]] ProgressPanel* progressPanel() const { return progress_; }
 
  private:
   QLabel* addField(const char* objectName);
 
+  ProgressPanel* progress_ = nullptr;
   QLabel* backend_ = nullptr;
   QLabel* planner_ = nullptr;
   QLabel* tokens_ = nullptr;

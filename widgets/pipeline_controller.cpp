@@ -247,6 +247,11 @@ bool PipelineController::applyDetections(std::vector<perception::Detection> dete
   return true;
 }
 
+world::Issues PipelineController::applySectionPosition(const QString& section, double x, double y) {
+  if (busy_) return {{"busy", "a stage is running"}};
+  return pipeline_->set_section_position(section.toStdString(), x, y);
+}
+
 bool PipelineController::revertTo(int attemptNumber) {
   return !busy_ && pipeline_->revert_to(attemptNumber);
 }

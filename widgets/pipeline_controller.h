@@ -63,6 +63,9 @@ class PipelineController : public QObject {
   bool applyProblem(const QString& problem);
   bool applyProgram(const QString& program);
   bool applyDetections(std::vector<perception::Detection> detections);
+  // A table section moved on the table (Pipeline::set_section_position): its reasons when
+  // refused (one, "busy", while a stage runs), empty when applied.
+  [[nodiscard]] world::Issues applySectionPosition(const QString& section, double x, double y);
   bool revertTo(int attemptNumber);
   // The feedback the next Replan of that loop sends (Stage::Formulate or Stage::Translate).
   [[nodiscard]] QString pendingFeedback(pipeline::Stage loop) const;

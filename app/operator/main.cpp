@@ -21,6 +21,7 @@
 #include "pipeline/pipeline_parts.h"
 #include "session/session_file.h"
 #include "widgets/action_registry.h"
+#include "widgets/docks/camera_dock.h"
 #include "widgets/main_window.h"
 #include "widgets/operator_settings.h"
 #include "widgets/pipeline_controller.h"
@@ -148,6 +149,8 @@ int main(int argc, char* argv[]) {
   }
 
   window.restoreLayout(settings);
+  // The live feed's remembered real camera (not for screenshots, above: they show the scene).
+  window.cameraDock()->restoreLiveSource(settings);
   QObject::connect(&app, &QCoreApplication::aboutToQuit, &window,
                    [&window, &settings] { window.saveLayout(settings); });
   window.show();

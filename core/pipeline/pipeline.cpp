@@ -28,6 +28,7 @@
 #include "script/translator.h"
 #include "world/atoms.h"
 #include "world/problem.h"
+#include "world/section_move.h"
 
 namespace nesy::pipeline {
 namespace {
@@ -714,6 +715,24 @@ bool Pipeline::set_detections(std::vector<perception::Detection> detections) {
   record_edit(Stage::Perceive, perception_->summary());
   invalidate_after(Stage::Perceive);
   return true;
+}
+
+world::Issues Pipeline::set_section_position(const std::string& section, double x, double y) {
+  world::Issues issues = world::check_section_move(world_.cell, section, x, y);
+  if (!issues.empty()) return issues;
+  const world::TableSection& before = *world_.cell.section(section);
+  std::string change = fmt::format("moved {} ({}) from ({:.3f}, {:.3f}) to ({:.3f}, {:.3f})\n", before.id, before.label,
+                                   before.pose.position.x, before.pose.position.y, x, y);
+  world_.cell = world::with_section_moved(std::move(world_.cell), section, x, y);
+  in_.scene.world.cell = world_.cell;
+  session_.scene.world.cell = world_.cell;
+  if (perception_) {
+    perception_->atoms = perception::perceive_atoms(perception_->detections, world_.cell, &world_);
+    change += perception_->summary();
+  }
+  record_edit(Stage::Perceive, change);
+  invalidate_after(Stage::Perceive);
+  return issues;
 }
 
 std::string Pipeline::pending_feedback(Stage loop) const {

@@ -39,6 +39,7 @@
 #include "planner/deorder.h"
 #include "robot/robot_model.h"
 #include "session/session.h"
+#include "world/issue.h"
 #include "world/scene_file.h"
 
 namespace nesy::pipeline {
@@ -118,6 +119,13 @@ class Pipeline {
   // a perceive attempt edited by the operator; the problem must be checked again. False
   // when nothing has been perceived yet.
   bool set_detections(std::vector<perception::Detection> detections);
+  // An operator moving a table section on the table (a recalibration): refused with the
+  // reasons of world::check_section_move, else the cell changes everywhere it is kept (the
+  // world, the scene and the session's scene, so a save carries it), the perceived atoms
+  // are derived again from the same detections against the moved section, and the change
+  // is recorded as a perceive attempt edited by the operator. Everything after perception
+  // is invalidated: the problem must be checked and the program dry-run again.
+  [[nodiscard]] world::Issues set_section_position(const std::string& section, double x, double y);
   // The feedback the next fix request of a loop (Stage::Formulate or Stage::Translate) will
   // send; the operator may rewrite it before Replan. "" when that loop has nothing pending.
   [[nodiscard]] std::string pending_feedback(Stage loop) const;

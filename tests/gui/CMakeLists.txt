@@ -59,3 +59,8 @@ nesy_add_qtest(tst_gui_translations LABELS gui
   SOURCES tst_gui_translations.cpp
   LIBS nesyplan_widgets Qt6::Widgets)
 target_compile_definitions(tst_gui_translations PRIVATE NESY_LUPDATE_PATH="$<TARGET_FILE:Qt6::lupdate>")
+
+# The status bar's progress panel (issue 9, DESIGN.md §6): on its own (percentage, busy bar,
+# elapsed time only while shown, Cancel by mouse and keyboard), then a long planner search in
+# the real window cancelled with the panel's button.
+nesy_add_qtest(tst_gui_progress LABELS gui SOURCES tst_gui_progress.cpp LIBS nesyplan_widgets Qt6::Widgets)

@@ -3,13 +3,21 @@
 // delete are asked for through the context menu and the keyboard; masks toggle; an atom
 // lights up exactly its detections' boxes; and the live feed renders the scene on its own
 // thread — at whatever rate this machine manages — without blocking the UI thread, and
-// stops when told.
+// stops when told. The Source menu opens a real source (a video file, written here as an
+// uncompressed AVI, or a device), says why one does not open, remembers the choice in the
+// settings for the next start, and a video file loops.
 #include <QAction>
+#include <QApplication>
 #include <QContextMenuEvent>
+#include <QDialog>
+#include <QDir>
 #include <QElapsedTimer>
 #include <QEventLoop>
+#include <QFile>
+#include <QLabel>
 #include <QLineEdit>
 #include <QMenu>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QStackedWidget>
 #include <QTemporaryDir>
@@ -19,6 +27,7 @@
 #include <QTreeWidget>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <memory>
 
@@ -91,6 +100,102 @@ void sendContextMenu(QWidget* widget, QPoint at) {
   QCoreApplication::sendEvent(widget, &event);
 }
 
+// An uncompressed (BGR24) AVI of `colours.size()` single-coloured frames at 30 fps: what
+// FFmpeg reads without any encoder here (the GUI tests do not link OpenCV's videoio).
+bool writeAvi(const QString& path, int width, int height, const QList<QColor>& colours) {
+  const auto frames = static_cast<std::uint32_t>(colours.size());
+  const auto frameBytes = static_cast<std::uint32_t>(width * height * 3);  // width*3 % 4 == 0 here
+  QByteArray out;
+  auto u32 = [&out](std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) out.append(static_cast<char>((v >> (8 * i)) & 0xff));
+  };
+  auto u16 = [&out](std::uint32_t v) {
+    out.append(static_cast<char>(v & 0xff));
+    out.append(static_cast<char>((v >> 8) & 0xff));
+  };
+  auto tag = [&out](const char* fourcc) { out.append(fourcc, 4); };
+  auto w = static_cast<std::uint32_t>(width), h = static_cast<std::uint32_t>(height);
+  const std::uint32_t strl = 4 + (8 + 56) + (8 + 40), hdrl = 4 + (8 + 56) + (8 + strl);
+  const std::uint32_t movi = 4 + frames * (8 + frameBytes), idx1 = 16 * frames;
+  tag("RIFF");
+  u32(4 + (8 + hdrl) + (8 + movi) + (8 + idx1));
+  tag("AVI ");
+  tag("LIST");
+  u32(hdrl);
+  tag("hdrl");
+  tag("avih");
+  u32(56);
+  for (const std::uint32_t v :
+       {33333u, 0u, 0u, 0x10u /* has index */, frames, 0u, 1u, frameBytes, w, h, 0u, 0u, 0u, 0u})
+    u32(v);
+  tag("LIST");
+  u32(strl);
+  tag("strl");
+  tag("strh");
+  u32(56);
+  tag("vids");
+  tag("DIB ");
+  u32(0);
+  u16(0);
+  u16(0);
+  for (const std::uint32_t v : {0u, 1u, 30u, 0u, frames, frameBytes, 0xffffffffu, 0u}) u32(v);
+  for (const std::uint32_t v : {0u, 0u, w, h}) u16(v);
+  tag("strf");
+  u32(40);
+  u32(40);
+  u32(w);
+  u32(h);  // positive: rows bottom-up, as a DIB has them
+  u16(1);
+  u16(24);
+  for (const std::uint32_t v : {0u /* BI_RGB */, frameBytes, 0u, 0u, 0u, 0u}) u32(v);
+  tag("LIST");
+  u32(movi);
+  tag("movi");
+  for (const QColor& c : colours) {
+    tag("00db");
+    u32(frameBytes);
+    QByteArray pixel;
+    pixel.append(static_cast<char>(c.blue())).append(static_cast<char>(c.green())).append(static_cast<char>(c.red()));
+    out.append(pixel.repeated(width * height));
+  }
+  tag("idx1");
+  u32(idx1);
+  for (std::uint32_t i = 0; i < frames; ++i) {
+    tag("00db");
+    u32(0x10);                      // a key frame
+    u32(4 + i * (8 + frameBytes));  // from the "movi" tag
+    u32(frameBytes);
+  }
+  QFile file(path);
+  return file.open(QIODevice::WriteOnly) && file.write(out) == out.size();
+}
+
+// Rejects the modal dialog named `objectName` once it is up; `seen` says whether it came.
+void rejectWhenUp(const QString& objectName, bool* seen) {
+  auto* timer = new QTimer(qApp);
+  timer->setInterval(20);
+  QObject::connect(timer, &QTimer::timeout, timer, [timer, objectName, seen] {
+    auto* modal = qobject_cast<QDialog*>(QApplication::activeModalWidget());
+    if (modal == nullptr || modal->objectName() != objectName) return;
+    timer->stop();
+    timer->deleteLater();
+    *seen = true;
+    modal->reject();
+  });
+  timer->start();
+}
+
+QAction* sourceAction(const CameraDock& dock, const char* name) {
+  return dock.sourceMenu()->findChild<QAction*>(QString::fromLatin1(name));
+}
+
+QList<QAction*> deviceActions(const CameraDock& dock) {
+  QList<QAction*> found;
+  for (QAction* a : dock.sourceMenu()->actions())
+    if (a->objectName() == QStringLiteral("videoDeviceAction")) found << a;
+  return found;
+}
+
 }  // namespace
 
 class TestCameraDock : public QObject {
@@ -101,6 +206,11 @@ class TestCameraDock : public QObject {
   pipeline::ScenePerception seen_;
   QImage frame_;
   QList<CameraFrameView::Box> boxes_;
+  // The stack scene seen by a 160×90 camera, and a 3-frame video of that size.
+  world::World small_;
+  QTemporaryDir videoDir_;
+  QString video_;
+  static constexpr int kVideoFrames = 3;
 
   // A view of 640×480 showing the 1280×720 frame: scale 0.5, a 60-pixel band above and below.
   std::unique_ptr<CameraFrameView> makeView() {
@@ -138,6 +248,17 @@ class TestCameraDock : public QObject {
     frame_ = nesy::widgets::colourImage(seen_.frame.colour);
     QCOMPARE(frame_.size(), QSize(1280, 720));
     for (const perception::Detection& d : seen_.detections) boxes_.push_back(CameraFrameView::boxFromDetection(d));
+
+    small_ = world_;
+    world::CameraIntrinsics& k = small_.cell.camera.intrinsics;
+    k.width = 160;
+    k.height = 90;
+    k.fx = k.fy = 80;
+    k.cx = 80;
+    k.cy = 45;
+    QVERIFY(videoDir_.isValid());
+    video_ = videoDir_.filePath(QStringLiteral("clip.avi"));
+    QVERIFY(writeAvi(video_, 160, 90, {Qt::red, Qt::green, Qt::blue}));
   }
 
   void boxesAreWhereTheLetterboxPutsThem() {
@@ -441,6 +562,218 @@ class TestCameraDock : public QObject {
     feed.start(30);
     QVERIFY(spinUntil([&] { return frames.count() >= 1; }, 30000));
     QCOMPARE(frames.at(0).at(0).value<QImage>().width(), LiveCameraFeed::kSimulatedWidth);
+  }
+
+  void theSourceMenuListsTheDevicesThereAre() {
+    CameraDock dock;
+    QVERIFY(!sourceAction(dock, "simulatedSourceAction")->isEnabled());  // no scene yet
+    dock.liveFeed()->setWorld(small_);
+    QTemporaryDir none, some;
+    dock.setDeviceDirectory(none.path());
+    QVERIFY(sourceAction(dock, "simulatedSourceAction")->isEnabled());
+    QVERIFY(sourceAction(dock, "simulatedSourceAction")->isChecked());
+    QAction* noDevices = sourceAction(dock, "noVideoDevicesAction");
+    QVERIFY(noDevices != nullptr);
+    QVERIFY(!noDevices->isEnabled());
+    QVERIFY(deviceActions(dock).isEmpty());
+    QVERIFY(sourceAction(dock, "videoFileSourceAction")->isEnabled());
+    QVERIFY(sourceAction(dock, "devicePathSourceAction")->isEnabled());
+    // Plain files stand in for device nodes: listed in number order, others left out.
+    for (const char* name : {"video10", "video2", "video0", "vbi0", "videox"}) {
+      QFile f(some.filePath(QString::fromLatin1(name)));
+      QVERIFY(f.open(QIODevice::WriteOnly));
+    }
+    dock.setDeviceDirectory(some.path());
+    QStringList listed;
+    for (QAction* a : deviceActions(dock)) listed << a->data().toString();
+    const QDir d(some.path());
+    QCOMPARE(listed, QStringList({d.filePath(QStringLiteral("video0")), d.filePath(QStringLiteral("video2")),
+                                  d.filePath(QStringLiteral("video10"))}));
+    QVERIFY(sourceAction(dock, "noVideoDevicesAction") == nullptr);
+    // Such a "device" does not open: the feed stays on the simulated camera and says why.
+    deviceActions(dock).first()->trigger();
+    QVERIFY(dock.liveFeed()->isSimulated());
+    QVERIFY2(dock.liveSourceError().contains(listed.first()), qPrintable(dock.liveSourceError()));
+    // The menu is made anew when it opens; the simulated camera is still the one checked.
+    emit dock.sourceMenu()->aboutToShow();
+    QVERIFY(sourceAction(dock, "simulatedSourceAction")->isChecked());
+    QVERIFY(!deviceActions(dock).first()->isChecked());
+  }
+
+  void aChosenVideoFileIsShownLiveAndLoops() {
+    QTemporaryDir dir;
+    QSettings settings(dir.filePath(QStringLiteral("settings.ini")), QSettings::IniFormat);
+    CameraDock dock;
+    dock.resize(480, 600);
+    dock.show();
+    dock.liveFeed()->setWorld(small_);
+    dock.restoreLiveSource(settings);  // nothing remembered: the simulated camera
+    QVERIFY(dock.liveFeed()->isSimulated());
+    QCOMPARE(dock.sourceLabel()->text(), dock.liveFeed()->sourceDescription());
+    int asked = 0;
+    dock.setVideoFileChooser([&] {
+      ++asked;
+      return video_;
+    });
+    sourceAction(dock, "videoFileSourceAction")->trigger();
+    QCOMPARE(asked, 1);
+    LiveCameraFeed* feed = dock.liveFeed();
+    QVERIFY(!feed->isSimulated());
+    QCOMPARE(dock.liveSource(), video_);
+    QVERIFY(dock.liveSourceError().isEmpty());
+    QVERIFY2(feed->sourceDescription().contains(video_), qPrintable(feed->sourceDescription()));
+    QCOMPARE(dock.sourceLabel()->text(), feed->sourceDescription());
+    QVERIFY(dock.sourceLabel()->toolTip().contains(video_));
+    QVERIFY(dock.liveButton()->toolTip().contains(video_));
+    QCOMPARE(settings.value(QStringLiteral("camera/liveSource")).toString(), video_);
+    // Chosen to be watched: the dock shows it live, and the video has no depth.
+    QCOMPARE(dock.mode(), CameraDock::Mode::Live);
+    QVERIFY(feed->isRunning());
+    QVERIFY(!dock.depthButton()->isEnabled());
+
+    // Frames come past the file's end: it starts over instead of stopping the feed.
+    QSignalSpy frames(feed, &LiveCameraFeed::frameReady);
+    QSignalSpy failed(feed, &LiveCameraFeed::sourceFailed);
+    QVERIFY(spinUntil([&] { return frames.count() >= 3 * kVideoFrames + 1 || failed.count() > 0; }, 60000));
+    QCOMPARE(failed.count(), 0);
+    QVERIFY(frames.count() > 3 * kVideoFrames);
+    QVERIFY(feed->isRunning());
+    QVERIFY(!feed->isSimulated());
+    QCOMPARE(dock.liveView()->frame().size(), QSize(160, 90));
+    QCOMPARE(frames.last().at(0).value<QImage>().size(), QSize(160, 90));
+
+    // The menu checks nothing but the file now; back to the simulated camera.
+    emit dock.sourceMenu()->aboutToShow();
+    QVERIFY(!sourceAction(dock, "simulatedSourceAction")->isChecked());
+    sourceAction(dock, "simulatedSourceAction")->trigger();
+    QVERIFY(feed->isSimulated());
+    QVERIFY(dock.liveSource().isEmpty());
+    QCOMPARE(settings.value(QStringLiteral("camera/liveSource")).toString(), QString());
+    QCOMPARE(dock.sourceLabel()->text(), feed->sourceDescription());
+    frames.clear();
+    QVERIFY(spinUntil([&] { return frames.count() >= 1; }, 30000));
+    QCOMPARE(frames.last().at(0).value<QImage>().width(), LiveCameraFeed::kSimulatedWidth);
+  }
+
+  void aSourceThatDoesNotOpenLeavesTheFeedAsItWas() {
+    QTemporaryDir dir;
+    QSettings settings(dir.filePath(QStringLiteral("settings.ini")), QSettings::IniFormat);
+    CameraDock dock;
+    dock.liveFeed()->setWorld(small_);
+    dock.restoreLiveSource(settings);
+    const QString missing = dir.filePath(QStringLiteral("missing.avi"));
+    QString answer = missing;
+    dock.setVideoFileChooser([&] { return answer; });
+    sourceAction(dock, "videoFileSourceAction")->trigger();
+    QVERIFY(dock.liveFeed()->isSimulated());
+    QVERIFY(dock.liveSource().isEmpty());
+    QCOMPARE(dock.mode(), CameraDock::Mode::Captured);  // not switched to a picture that is not there
+    QVERIFY2(dock.liveSourceError().contains(missing), qPrintable(dock.liveSourceError()));
+    QVERIFY(dock.sourceLabel()->text().contains(missing));
+    QVERIFY(dock.sourceLabel()->toolTip().contains(missing));
+    QVERIFY(dock.sourceLabel()->toolTip().contains(dock.liveFeed()->sourceDescription()));
+    QVERIFY(!settings.contains(QStringLiteral("camera/liveSource")));
+    // A file of another size than the scene's camera is refused when chosen, too.
+    answer = video_;
+    CameraDock large;
+    large.liveFeed()->setWorld(world_);  // 1280×720
+    large.setVideoFileChooser([&] { return answer; });
+    sourceAction(large, "videoFileSourceAction")->trigger();
+    QVERIFY(large.liveFeed()->isSimulated());
+    QVERIFY2(large.liveSourceError().contains(QStringLiteral("160x90")), qPrintable(large.liveSourceError()));
+
+    // On a real source, a failed choice keeps the real one.
+    QVERIFY(dock.setLiveSource(video_));
+    QVERIFY(dock.liveSourceError().isEmpty());
+    answer = missing;
+    sourceAction(dock, "videoFileSourceAction")->trigger();
+    QVERIFY(!dock.liveFeed()->isSimulated());
+    QCOMPARE(dock.liveSource(), video_);
+    QVERIFY(!dock.liveSourceError().isEmpty());
+    QCOMPARE(settings.value(QStringLiteral("camera/liveSource")).toString(), video_);
+    // A typed device: cancelled asks nothing; one that is not there says which.
+    QString typed;
+    dock.setDevicePathChooser([&] { return typed; });
+    const QString before = dock.liveSourceError();
+    sourceAction(dock, "devicePathSourceAction")->trigger();
+    QCOMPARE(dock.liveSourceError(), before);
+    typed = QStringLiteral("/dev/video987");
+    sourceAction(dock, "devicePathSourceAction")->trigger();
+    QVERIFY2(dock.liveSourceError().contains(QStringLiteral("987")), qPrintable(dock.liveSourceError()));
+    QCOMPARE(dock.liveSource(), video_);
+  }
+
+  void withoutAChooserTheDialogsAskAndCancelChangesNothing() {
+    CameraDock dock;
+    dock.resize(480, 600);
+    dock.show();
+    dock.liveFeed()->setWorld(small_);
+    bool fileAsked = false, deviceAsked = false;
+    rejectWhenUp(QStringLiteral("videoFileDialog"), &fileAsked);
+    sourceAction(dock, "videoFileSourceAction")->trigger();
+    QVERIFY(fileAsked);
+    rejectWhenUp(QStringLiteral("videoDeviceDialog"), &deviceAsked);
+    sourceAction(dock, "devicePathSourceAction")->trigger();
+    QVERIFY(deviceAsked);
+    QVERIFY(dock.liveFeed()->isSimulated());
+    QVERIFY(dock.liveSourceError().isEmpty());
+    QCOMPARE(dock.mode(), CameraDock::Mode::Captured);
+    // Alt+S opens the Source menu (closed here once it is up: it runs a loop of its own).
+    dock.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&dock));
+    bool menuShown = false;
+    QTimer poll;
+    poll.setInterval(10);
+    connect(&poll, &QTimer::timeout, &dock, [&] {
+      if (!dock.sourceMenu()->isVisible()) return;
+      menuShown = true;
+      dock.sourceMenu()->hide();
+    });
+    poll.start();
+    QTest::keyClick(&dock, Qt::Key_S, Qt::AltModifier);
+    QVERIFY(spinUntil([&] { return menuShown; }, 5000));
+  }
+
+  void theRememberedSourceIsReopenedAtStart() {
+    QTemporaryDir dir;
+    const QString clip = dir.filePath(QStringLiteral("clip.avi"));
+    QVERIFY(QFile::copy(video_, clip));
+    QSettings settings(dir.filePath(QStringLiteral("settings.ini")), QSettings::IniFormat);
+    {
+      CameraDock first;
+      first.liveFeed()->setWorld(small_);
+      first.restoreLiveSource(settings);
+      QVERIFY(first.setLiveSource(clip));
+    }
+    QCOMPARE(settings.value(QStringLiteral("camera/liveSource")).toString(), clip);
+    {
+      // The window's order: the settings before the first scene; it opens with the scene's camera.
+      CameraDock next;
+      next.restoreLiveSource(settings);
+      QVERIFY(!next.liveFeed()->hasSource());
+      next.liveFeed()->setWorld(small_);
+      QVERIFY(!next.liveFeed()->isSimulated());
+      QCOMPARE(next.liveSource(), clip);
+      QVERIFY(next.liveFeed()->sourceDescription().contains(clip));
+      QVERIFY(next.liveSourceError().isEmpty());
+    }
+    {
+      CameraDock withScene;
+      withScene.liveFeed()->setWorld(small_);
+      withScene.restoreLiveSource(settings);
+      QVERIFY(!withScene.liveFeed()->isSimulated());
+      QCOMPARE(withScene.liveSource(), clip);
+    }
+    // Gone since: the simulated camera, saying so; the setting stays for when it is back.
+    QVERIFY(QFile::remove(clip));
+    CameraDock gone;
+    gone.liveFeed()->setWorld(small_);
+    gone.restoreLiveSource(settings);
+    QVERIFY(gone.liveFeed()->isSimulated());
+    QVERIFY(gone.liveSource().isEmpty());
+    QVERIFY2(gone.liveSourceError().contains(clip), qPrintable(gone.liveSourceError()));
+    QVERIFY(gone.sourceLabel()->text().contains(clip));
+    QCOMPARE(settings.value(QStringLiteral("camera/liveSource")).toString(), clip);
   }
 };
 

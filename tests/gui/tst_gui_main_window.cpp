@@ -164,7 +164,7 @@ class TestMainWindow : public QObject {
   void defaultLayoutFollowsTheSketch() {
     MainWindow window;
     nesy::test::show_and_settle(window, kWindowSize);
-    QCOMPARE(window.docks().size(), 9);
+    QCOMPARE(window.docks().size(), 10);
     for (const QDockWidget* dock : window.docks()) {
       QVERIFY2(!dock->isFloating(), qPrintable(dock->objectName()));
       QVERIFY2(!dock->isHidden(), qPrintable(dock->objectName()));

@@ -9,6 +9,7 @@
 #include <QApplication>
 #include <QDialogButtonBox>
 #include <QFileDialog>
+#include <QLabel>
 #include <QLineEdit>
 #include <QMenu>
 #include <QMessageBox>
@@ -16,6 +17,7 @@
 #include <QSet>
 #include <QSettings>
 #include <QStandardPaths>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
@@ -39,6 +41,7 @@
 #include "widgets/docks/problem_pddl_dock.h"
 #include "widgets/docks/program_dock.h"
 #include "widgets/docks/scene_description_dock.h"
+#include "widgets/docks/sections_dock.h"
 #include "widgets/main_window.h"
 #include "widgets/operator_controller.h"
 #include "widgets/pipeline_controller.h"
@@ -410,6 +413,79 @@ class TestGuiOperatorSession : public QObject {
     s.action(ActionId::Undo)->trigger();
     QCOMPARE(goal->text(), QStringLiteral("first goal"));
     QCOMPARE(s.controller().goal(), QStringLiteral("first goal"));
+  }
+
+  // A section recalibrated in the sections dock, by keyboard: the cell moves in the pipeline,
+  // the 3D view and the dock; undo moves it back. A move out of the arms' reach is refused
+  // with its reason and leaves nothing to undo.
+  void sectionMovesAreUndoable() {
+    Station s(dir_.path());
+    QVERIFY(s.document.start(nesy::test::shipped_scene("stack")));
+    nesy::test::show_and_settle(s.window);
+    s.window.goalDock()->lineEdit()->setText(QString::fromLatin1(kGoal));
+    s.click(ActionId::Describe);
+    nesy::widgets::SectionsDock* dock = s.window.sectionsDock();
+    dock->show();
+    dock->raise();
+    QTableWidget* table = dock->table();
+    const nesy::world::World& world = s.controller().pipeline().world();
+    QCOMPARE(table->rowCount(), static_cast<int>(world.cell.sections.size()));
+    // The row of the section the tower stands on lists its blocks, bottom to top.
+    int row = -1;
+    for (int r = 0; r < table->rowCount(); ++r)
+      if (!world.tower(table->item(r, 0)->text().toStdString()).empty()) row = r;
+    QVERIFY(row >= 0);
+    const std::string section = table->item(row, 0)->text().toStdString();
+    const std::vector<std::string> tower = world.tower(section);
+    QVERIFY(table->item(row, nesy::widgets::SectionsDock::BlocksColumn)
+                ->text()
+                .startsWith(QString::fromStdString(tower.front())));
+    const double x0 = world.cell.section(section)->pose.position.x;
+    const double y0 = world.cell.section(section)->pose.position.y;
+
+    // Type the new x into the cell's editor: F2, select all, type, Return.
+    const auto typeInto = [&](int r, int column, const QString& value) {
+      table->setFocus();
+      table->setCurrentCell(r, column);
+      QTest::keyClick(table, Qt::Key_F2);
+      QWidget* editor = QApplication::focusWidget();
+      QVERIFY(editor != nullptr && editor->objectName() == QStringLiteral("sectionPositionEditor"));
+      QTest::keyClick(editor, Qt::Key_A, Qt::ControlModifier);
+      QTest::keyClicks(editor, value);
+      QTest::keyClick(editor, Qt::Key_Return);
+    };
+    const double x1 = x0 - 0.02;
+    typeInto(row, nesy::widgets::SectionsDock::XColumn, QString::number(x1, 'f', 3));
+    // The delegate commits an editor's value once the event loop runs again.
+    QTRY_COMPARE(s.controller().pipeline().world().cell.section(section)->pose.position.x, x1);
+    QCOMPARE(s.controller().pipeline().world().cell.section(section)->pose.position.y, y0);
+    QCOMPARE(s.window.sceneView()->world().cell.section(section)->pose.position.x, x1);
+    QCOMPARE(s.session().attempts.back().stage, std::string("perceive"));
+    QVERIFY(s.session().attempts.back().edited_by_operator);
+    QVERIFY(s.action(ActionId::Undo)->text().contains(QStringLiteral("Move section")));
+    QVERIFY(!dock->messageLabel()->isVisible());
+
+    // Out of both arms' reach: refused, said, set back; the undo step is still the move.
+    const std::size_t attempts = s.session().attempts.size();
+    table->item(row, nesy::widgets::SectionsDock::XColumn)->setData(Qt::EditRole, 2.0);
+    QCOMPARE(s.session().attempts.size(), attempts);
+    QVERIFY(dock->messageLabel()->isVisible());
+    QVERIFY2(dock->messageLabel()->text().contains(QStringLiteral("reach")),
+             qPrintable(dock->messageLabel()->text()));
+    QCOMPARE(table->item(row, nesy::widgets::SectionsDock::XColumn)->data(Qt::EditRole).toDouble(), x1);
+    QCOMPARE(table->item(row, nesy::widgets::SectionsDock::YColumn)->data(Qt::EditRole).toDouble(), y0);
+    QCOMPARE(s.controller().pipeline().world().cell.section(section)->pose.position.x, x1);
+
+    // Undo: back where it stood, in the pipeline, the dock and the 3D view; redo again.
+    activate(s.window);
+    QTest::keyClick(&s.window, Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(s.controller().pipeline().world().cell.section(section)->pose.position.x, x0);
+    QCOMPARE(table->item(row, nesy::widgets::SectionsDock::XColumn)->data(Qt::EditRole).toDouble(), x0);
+    QCOMPARE(s.window.sceneView()->world().cell.section(section)->pose.position.x, x0);
+    s.action(ActionId::Redo)->trigger();
+    QCOMPARE(s.controller().pipeline().world().cell.section(section)->pose.position.x, x1);
+    // Saved with the session (a reopened pipeline's cell: tst_pipeline_resume).
+    QCOMPARE(s.session().scene.world.cell.section(section)->pose.position.x, x1);
   }
 
   // The docks act on each other: the pending feedback is edited before Replan; an earlier

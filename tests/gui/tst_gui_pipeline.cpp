@@ -129,28 +129,6 @@ bool spinUntilIdle(PipelineController& controller, int ms) {
   return !controller.isBusy();
 }
 
-// Twelve blocks in two towers of six on t1 and t2, with only t3 free, to be rebuilt as one
-// interleaved tower on t1: A* with LM-cut does not finish this in seconds.
-std::string twelveBlockProblem() {
-  std::ostringstream p;
-  p << "(define (problem twelve)\n  (:domain blocksworld)\n  (:objects";
-  for (int i = 1; i <= 12; ++i) p << " b" << i;
-  p << " - block t1 t2 t3 - table)\n  (:init\n    (arm-empty)\n";
-  const auto tower = [&p](const std::vector<int>& blocks, const char* table) {
-    p << "    (on-table b" << blocks.front() << " " << table << ")\n";
-    for (std::size_t i = 1; i < blocks.size(); ++i) p << "    (on b" << blocks[i] << " b" << blocks[i - 1] << ")\n";
-    p << "    (clear b" << blocks.back() << ")\n";
-  };
-  tower({1, 2, 3, 4, 5, 6}, "t1");
-  tower({7, 8, 9, 10, 11, 12}, "t2");
-  p << "    (clear-table t3)\n  )\n  (:goal (and\n";
-  const std::vector<int> goal = {7, 1, 8, 2, 9, 3, 10, 4, 11, 5, 12, 6};
-  p << "    (on-table b" << goal.front() << " t1)\n";
-  for (std::size_t i = 1; i < goal.size(); ++i) p << "    (on b" << goal[i] << " b" << goal[i - 1] << ")\n";
-  p << "  ))\n)\n";
-  return p.str();
-}
-
 }  // namespace
 
 class TestGuiPipeline : public QObject {
@@ -383,7 +361,7 @@ class TestGuiPipeline : public QObject {
 
     // The operator pastes a problem: Plan goes through set_problem, check, plan.
     QVERIFY(!s.action(ActionId::Plan)->isEnabled());
-    s.window.problemPddlDock()->editor()->setPlainText(QString::fromStdString(twelveBlockProblem()));
+    s.window.problemPddlDock()->editor()->setPlainText(QString::fromStdString(nesy::test::twelve_block_problem()));
     QVERIFY(s.action(ActionId::Plan)->isEnabled());
 
     nesy::test::GapMeter meter;

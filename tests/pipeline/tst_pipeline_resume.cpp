@@ -1,5 +1,6 @@
 // Pipeline::resume (a saved session reopened) and the operator's edits the window makes:
-// revert to an attempt, rewrite the pending feedback, rename or delete a detection.
+// revert to an attempt, rewrite the pending feedback, rename or delete a detection, move a
+// table section.
 #include <QtTest>
 #include <algorithm>
 #include <memory>
@@ -154,6 +155,56 @@ class TestPipelineResume : public QObject {
     QVERIFY(!p.problem_checked());
     QVERIFY(!p.check());
     QCOMPARE(p.session().attempts.back().failure, std::string("problem.semantic.perception-mismatch"));
+  }
+
+  // Moving the section the tower stands on: refused where it may not go; else the cell
+  // changes everywhere, the tower moves with it, what followed perception is invalidated,
+  // the motion planner plans to the new place, and the file carries the moved section.
+  void sectionMovesChangeTheCellEverywhere() {
+    pipeline::Pipeline p(test::pipeline_input("stack", test::kStackRedGreenBlue, test::simulated_llm(false)));
+    QVERIFY(p.perceive() && p.describe() && p.formulate() && p.check() && p.plan() && p.translate() && p.check_code() &&
+            p.dry_run());
+    const world::Block& base =
+        *std::find_if(p.world().blocks.begin(), p.world().blocks.end(),
+                      [](const world::Block& b) { return b.on.kind == world::Support::Kind::Table; });
+    const std::string section = base.on.id;
+    const std::string block = base.id;
+    const world::Pose was = p.world().cell.section(section)->pose;
+    const std::size_t attempts = p.session().attempts.size();
+
+    // Refused: onto another section. Nothing changes.
+    const world::TableSection& other = *std::find_if(p.world().cell.sections.begin(), p.world().cell.sections.end(),
+                                                     [&](const world::TableSection& s) { return s.id != section; });
+    const world::Issues refused = p.set_section_position(section, other.pose.position.x, other.pose.position.y);
+    QVERIFY(!refused.empty());
+    QCOMPARE(refused.front().code, std::string("world.section-overlap"));
+    QCOMPARE(p.session().attempts.size(), attempts);
+    QCOMPARE(p.world().cell.section(section)->pose, was);
+    QVERIFY(p.dry_run_trace().has_value());
+
+    // 2 cm towards the front.
+    const double x = was.position.x - 0.02, y = was.position.y;
+    QVERIFY(p.set_section_position(section, x, y).empty());
+    QCOMPARE(p.world().cell.section(section)->pose.position.x, x);
+    QCOMPARE(p.session().scene.world.cell, p.world().cell);
+    const std::optional<world::Pose> moved = world::pose_of(p.world(), block);
+    QVERIFY(moved.has_value());
+    QCOMPARE(moved->position.x, x);
+    const session::Attempt& edit = p.session().attempts.back();
+    QCOMPARE(edit.stage, std::string("perceive"));
+    QVERIFY(edit.edited_by_operator);
+    QVERIFY2(edit.artifact.find("moved " + section) != std::string::npos, edit.artifact.c_str());
+    QVERIFY(!p.problem_checked());
+    QVERIFY(!p.dry_run_trace().has_value());
+
+    // The same problem checks against the moved cell; the dry run's motion goes there.
+    QVERIFY(p.check() && p.plan() && p.check_code() && p.dry_run());
+    // Saved and reopened: the moved section comes back.
+    auto q = reopened(p, test::simulated_llm(false));
+    QCOMPARE(q->world().cell.section(section)->pose.position.x, x);
+    QCOMPARE(q->session().scene, p.session().scene);
+    QVERIFY(q->dry_run() && q->approve("operator") && q->dispatch());
+    QVERIFY(q->session().goal_reached);
   }
 };
 

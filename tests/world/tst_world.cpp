@@ -5,6 +5,7 @@
 
 #include <QTemporaryDir>
 #include <QtTest>
+#include <cmath>
 #include <set>
 
 #include "pddl/analysis.h"
@@ -16,6 +17,7 @@
 #include "world/problem.h"
 #include "world/scenario.h"
 #include "world/scene_file.h"
+#include "world/section_move.h"
 
 using namespace nesy;
 using namespace nesy::world;
@@ -87,6 +89,40 @@ class TestWorld : public QObject {
     QCOMPARE(cell.table_objects(), (std::vector<std::string>{"t1", "t2", "t3", "t4", "t5", "t6", "basket"}));
     QCOMPARE(cell.arms.size(), std::size_t{2});
     QVERIFY(cell.arm("left")->base.position.y > 0 && cell.arm("right")->base.position.y < -0.975);
+  }
+
+  // An operator's recalibration of a section: where it may stand and why not elsewhere.
+  void sectionMovesAreChecked() {
+    const Cell cell = default_cell();
+    // Every section where the default cell has it passes (the check does not count itself).
+    for (const TableSection& s : cell.sections)
+      QVERIFY2(check_section_move(cell, s.id, s.pose.position.x, s.pose.position.y).empty(), s.id.c_str());
+    const auto codes = [](const Issues& issues) {
+      std::set<std::string> out;
+      for (const Issue& i : issues) out.insert(i.code);
+      return out;
+    };
+    const Pose& t2 = cell.section("t2")->pose;
+    // 3 cm from t2: blocks on both would touch.
+    const Issues close = check_section_move(cell, "t1", t2.position.x, t2.position.y + 0.03);
+    QCOMPARE(codes(close), (std::set<std::string>{"world.section-overlap"}));
+    QVERIFY2(close.front().message.find("t2") != std::string::npos, close.front().message.c_str());
+    // Into the basket.
+    QCOMPARE(codes(check_section_move(cell, "t6", cell.basket.pose.position.x, cell.basket.pose.position.y)),
+             (std::set<std::string>{"world.section-overlap"}));
+    // On an arm's base; out of both arms' reach; not a number; not a section.
+    const Pose& left = cell.arm("left")->base;
+    QCOMPARE(codes(check_section_move(cell, "t1", left.position.x, left.position.y)),
+             (std::set<std::string>{"world.section-pose"}));
+    QCOMPARE(codes(check_section_move(cell, "t1", 2.0, -0.5)), (std::set<std::string>{"world.section-pose"}));
+    QCOMPARE(codes(check_section_move(cell, "t1", std::nan(""), -0.5)), (std::set<std::string>{"world.section-pose"}));
+    QCOMPARE(codes(check_section_move(cell, "basket", -0.5, -0.5)), (std::set<std::string>{"world.unknown-object"}));
+    // 2 cm along y is fine; only the position moves.
+    const Cell moved = with_section_moved(cell, "t1", -0.40, -0.32);
+    QCOMPARE(moved.section("t1")->pose.position.y, -0.32);
+    QCOMPARE(moved.section("t1")->pose.position.z, cell.section("t1")->pose.position.z);
+    QCOMPARE(moved.section("t1")->pose.orientation, cell.section("t1")->pose.orientation);
+    QCOMPARE(moved.section("t2")->pose, cell.section("t2")->pose);
   }
 
   void theThreeScenesLoadOnTheDefaultCell() {

@@ -1,8 +1,13 @@
 #include "widgets/docks/camera_dock.h"
 
+#include <QAction>
+#include <QActionGroup>
 #include <QButtonGroup>
+#include <QDir>
+#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QMenu>
 #include <QSplitter>
 #include <QStackedWidget>
 #include <QToolButton>
@@ -11,6 +16,7 @@
 #include "pipeline/scene_perception.h"
 #include "widgets/captured_images.h"
 #include "widgets/live_camera_feed.h"
+#include "widgets/views/camera_source_dialog.h"
 #include "widgets/views/perceived_atoms_view.h"
 #include "widgets/views/placeholder_view.h"
 
@@ -68,12 +74,28 @@ CameraDock::CameraDock(QWidget* parent) : QDockWidget(tr("Camera"), parent) {
   fpsLabel_ = new QLabel(top);
   fpsLabel_->setObjectName(QStringLiteral("liveFpsLabel"));
   fpsLabel_->setToolTip(tr("Frames per second the live picture arrives at."));
+  sourceButton_ = new QToolButton(top);
+  sourceButton_->setObjectName(QStringLiteral("liveSourceButton"));
+  sourceButton_->setText(tr("&Source"));
+  sourceButton_->setAutoRaise(true);
+  sourceButton_->setPopupMode(QToolButton::InstantPopup);
+  sourceMenu_ = new QMenu(sourceButton_);
+  sourceMenu_->setObjectName(QStringLiteral("liveSourceMenu"));
+  sourceMenu_->setToolTipsVisible(true);
+  sourceButton_->setMenu(sourceMenu_);
+  sourceLabel_ = new QLabel(top);
+  sourceLabel_->setObjectName(QStringLiteral("liveSourceLabel"));
+  // Clipped rather than widening the dock: a file path can be long (the tooltip has it whole).
+  sourceLabel_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  sourceLabel_->setMinimumWidth(0);
   toggles->addWidget(capturedButton_);
   toggles->addWidget(liveButton_);
   toggles->addSpacing(8);
   toggles->addWidget(masks_);
   toggles->addWidget(depth_);
-  toggles->addStretch(1);
+  toggles->addSpacing(8);
+  toggles->addWidget(sourceButton_);
+  toggles->addWidget(sourceLabel_, 1);
   toggles->addWidget(fpsLabel_);
   layout->addLayout(toggles);
 
@@ -101,10 +123,14 @@ CameraDock::CameraDock(QWidget* parent) : QDockWidget(tr("Camera"), parent) {
     feed_->setDepthShown(on);
   });
   connect(feed_, &LiveCameraFeed::sourceChanged, this, &CameraDock::updateState);
-  connect(feed_, &LiveCameraFeed::sourceFailed, this, [this](const QString& message) {
-    fpsLabel_->setText(tr("stopped"));
-    fpsLabel_->setToolTip(message);
+  connect(feed_, &LiveCameraFeed::sourceChanged, this, &CameraDock::updateSourceLabel);
+  connect(feed_, &LiveCameraFeed::sourceChanged, this, [this] {
+    if (!restorePending_ || !feed_->hasWorld()) return;
+    restorePending_ = false;  // the first world came: now the remembered source
+    reopenRemembered();
   });
+  connect(feed_, &LiveCameraFeed::sourceFailed, this, &CameraDock::onSourceFailed);
+  connect(sourceMenu_, &QMenu::aboutToShow, this, &CameraDock::fillSourceMenu);
   connect(feed_, &LiveCameraFeed::frameReady, this, [this](const QImage& image) {
     live_->setFrame(image, {});
     if (!fpsShown_.isValid() || fpsShown_.elapsed() > 500) {
@@ -122,6 +148,8 @@ CameraDock::CameraDock(QWidget* parent) : QDockWidget(tr("Camera"), parent) {
   });
   connect(frame_, &CameraFrameView::boxClicked, atoms_, &PerceivedAtomsView::showAtomsOf);
 
+  fillSourceMenu();
+  updateSourceLabel();
   updateState();
 }
 
@@ -212,6 +240,150 @@ void CameraDock::updateState() {
   } else if (!run && feed_->isRunning()) {
     feed_->stop();
   }
+}
+
+bool CameraDock::setLiveSource(const QString& source) {
+  QString error;
+  if (!openSource(source, &error)) {
+    sourceError_ = tr("Not opened — %1").arg(error);
+    updateSourceLabel();
+    return false;
+  }
+  sourceError_.clear();
+  restorePending_ = false;  // chosen now: what was remembered no longer applies
+  if (settings_ != nullptr) rememberLiveSource(*settings_, source);
+  updateSourceLabel();
+  return true;
+}
+
+void CameraDock::restoreLiveSource(QSettings& settings) {
+  settings_ = &settings;
+  // Seen through the scene's camera (its image size), so not before there is a scene.
+  restorePending_ = !feed_->hasWorld();
+  if (!restorePending_) reopenRemembered();
+}
+
+void CameraDock::reopenRemembered() {
+  const QString source = rememberedLiveSource(*settings_);
+  if (source.isEmpty()) return;
+  QString error;
+  if (openSource(source, &error)) {
+    sourceError_.clear();
+  } else {
+    // The setting stays: a camera unplugged today is there again tomorrow.
+    sourceError_ = tr("The remembered camera source did not open — %1").arg(error);
+    if (feed_->hasWorld() && !feed_->isSimulated()) {
+      feed_->useSimulated();
+      liveSource_.clear();
+    }
+  }
+  updateSourceLabel();
+}
+
+void CameraDock::setDeviceDirectory(const QString& directory) {
+  deviceDirectory_ = directory;
+  fillSourceMenu();
+}
+
+bool CameraDock::openSource(const QString& source, QString* error) {
+  if (source.isEmpty()) {
+    if (!feed_->hasWorld()) {
+      *error = tr("the simulated camera has no scene to render yet");
+      return false;
+    }
+    feed_->useSimulated();
+  } else if (!feed_->openVideo(source, feed_->camera(), error)) {
+    return false;
+  }
+  liveSource_ = source;
+  return true;
+}
+
+void CameraDock::chooseSource(const QString& source) {
+  if (setLiveSource(source)) setMode(Mode::Live);  // chosen to be watched
+}
+
+void CameraDock::onSourceFailed(const QString& message) {
+  fpsLabel_->setText(tr("stopped"));
+  fpsLabel_->setToolTip(message);
+  sourceError_ = tr("The camera source stopped — %1").arg(message);
+  // A real camera that stopped (unplugged, frames of another size): the scene instead, as at
+  // a start where the remembered source does not open.
+  if (!feed_->isSimulated() && feed_->hasWorld()) {
+    liveSource_.clear();
+    feed_->useSimulated();  // sourceChanged: updateState runs it again while Live is shown
+  }
+  updateSourceLabel();
+}
+
+void CameraDock::fillSourceMenu() {
+  sourceMenu_->clear();
+  delete sourceGroup_;
+  sourceGroup_ = new QActionGroup(sourceMenu_);
+  const bool real = feed_->hasSource() && !feed_->isSimulated();
+
+  QAction* simulated = sourceMenu_->addAction(tr("&Simulated camera (scene)"));
+  simulated->setObjectName(QStringLiteral("simulatedSourceAction"));
+  simulated->setCheckable(true);
+  simulated->setChecked(feed_->isSimulated());
+  simulated->setEnabled(feed_->hasWorld());
+  simulated->setToolTip(feed_->hasWorld() ? tr("The D455 rendering the scene's cell, with its noise.")
+                                          : tr("There is no scene to render yet."));
+  sourceGroup_->addAction(simulated);
+  connect(simulated, &QAction::triggered, this, [this] { chooseSource(QString()); });
+
+  sourceMenu_->addSection(tr("Video devices"));
+  const QStringList devices = videoDevices(deviceDirectory_);
+  for (const QString& device : devices) {
+    QAction* action = sourceMenu_->addAction(device);
+    action->setObjectName(QStringLiteral("videoDeviceAction"));
+    action->setData(device);
+    action->setCheckable(true);
+    action->setChecked(real && liveSource_ == device);
+    action->setToolTip(tr("The camera at %1 (V4L2), asked for the scene camera's image size.").arg(device));
+    sourceGroup_->addAction(action);
+    connect(action, &QAction::triggered, this, [this, device] { chooseSource(device); });
+  }
+  if (devices.isEmpty()) {
+    QAction* none = sourceMenu_->addAction(
+        tr("No video devices found (%1)").arg(QDir(deviceDirectory_).filePath(QStringLiteral("video*"))));
+    none->setObjectName(QStringLiteral("noVideoDevicesAction"));
+    none->setEnabled(false);
+  }
+
+  sourceMenu_->addSeparator();
+  QAction* file = sourceMenu_->addAction(tr("Video &File…"));
+  file->setObjectName(QStringLiteral("videoFileSourceAction"));
+  file->setToolTip(tr("A recording (AVI, MP4, MKV, …) of the scene camera's image size; it loops."));
+  connect(file, &QAction::triggered, this, [this] {
+    const QString path =
+        fileChooser_ ? fileChooser_()
+                     : askVideoFile(this, lastFile_.isEmpty() ? QString() : QFileInfo(lastFile_).absolutePath());
+    if (path.isEmpty()) return;  // cancelled
+    lastFile_ = path;
+    chooseSource(path);
+  });
+  QAction* device = sourceMenu_->addAction(tr("Device &Path…"));
+  device->setObjectName(QStringLiteral("devicePathSourceAction"));
+  device->setToolTip(tr("A video device by its path or index, for one not listed above."));
+  connect(device, &QAction::triggered, this, [this] {
+    const QString text = deviceChooser_ ? deviceChooser_() : askDevicePath(this, QStringLiteral("/dev/video0"));
+    if (text.trimmed().isEmpty()) return;  // cancelled
+    chooseSource(text.trimmed());
+  });
+}
+
+void CameraDock::updateSourceLabel() {
+  const QString now = feed_->hasSource() ? feed_->sourceDescription() : tr("nothing yet");
+  if (sourceError_.isEmpty()) {
+    sourceLabel_->setText(now);
+    sourceLabel_->setToolTip(tr("The live picture's source: %1.").arg(now));
+  } else {
+    sourceLabel_->setText(sourceError_);
+    sourceLabel_->setToolTip(tr("%1\nThe live picture shows: %2.").arg(sourceError_, now));
+  }
+  sourceButton_->setToolTip(
+      tr("Choose the live picture's source: the simulated camera, a video device or a video file. Now: %1.").arg(now));
 }
 
 }  // namespace nesy::widgets
