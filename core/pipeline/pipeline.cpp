@@ -165,6 +165,7 @@ bool Pipeline::perceive() {
     return finish(a, "perception.failed", e.what());
   }
   session_.frame_png = encode_png(perception_->frame);
+  session_.edited_detections.reset();  // a new look: the operator's edits were of the last one
   a.artifact = perception_->summary();
   for (const std::string& note : perception_->atoms.notes)
     a.diagnostics.push_back({"note", "perception.note", 0, 0, 0, 0, note, ""});
@@ -640,6 +641,7 @@ bool Pipeline::replan_from(const Deviation& deviation, exec::SimulatedExecutor& 
   session_.problem = a.artifact;
   world_ = *observed.world;
   perception_ = deviation.seen;
+  session_.edited_detections.reset();
   invalidate_after(Stage::Formulate);
   finish(a);
   if (!check() || !plan() || !run_program_loop()) return false;
@@ -712,6 +714,7 @@ bool Pipeline::set_detections(std::vector<perception::Detection> detections) {
   if (!perception_) return false;
   perception_->detections = std::move(detections);
   perception_->atoms = perception::perceive_atoms(perception_->detections, world_.cell, &world_);
+  session_.edited_detections = detection_records(perception_->detections);  // a reopened session keeps them
   record_edit(Stage::Perceive, perception_->summary());
   invalidate_after(Stage::Perceive);
   return true;

@@ -107,6 +107,7 @@ void Pipeline::derive_after_load() {
   const std::size_t attempts = session_.attempts.size();
   const std::size_t entries = session_.log.size();
   const std::string frame = session_.frame_png, saved_plan = session_.plan;
+  const std::optional<std::vector<session::DetectionRecord>> edited = session_.edited_detections;
   const std::vector<session::Approval> approvals = session_.approvals;  // plan() would invalidate them
   const auto succeeded = [this, attempts](const char* stage) {
     for (std::size_t i = attempts; i-- > 0;)
@@ -117,6 +118,12 @@ void Pipeline::derive_after_load() {
   if (std::any_of(session_.attempts.begin(), session_.attempts.end(),
                   [](const session::Attempt& a) { return a.stage == "perceive" && a.failure.empty(); }))
     perceive();
+  // The operator's renames and deletes, over what the camera sees again.
+  if (edited && perception_) {
+    perception_->detections = detections_from_records(*edited, perception_->detections);
+    perception_->atoms = perception::perceive_atoms(perception_->detections, world_.cell, &world_);
+  }
+  session_.edited_detections = edited;
   if (!session_.problem.empty()) check();
   if (problem_ && !saved_plan.empty() && succeeded("plan")) {
     plan();

@@ -1,6 +1,7 @@
 #include "pipeline/scene_perception.h"
 
 #include <fmt/format.h>
+#include <algorithm>
 #include <chrono>
 
 #include "perception/colour_detector.h"
@@ -38,6 +39,62 @@ std::string encode_png(const perception::Frame& frame) {
   if (frame.colour.empty() || frame.colour.type() != CV_8UC3) return {};
   return platform::encode_png(frame.colour.data, frame.colour.cols, frame.colour.rows, frame.colour.step,
                               platform::PixelOrder::Bgr);
+}
+
+std::vector<session::DetectionRecord> detection_records(const std::vector<perception::Detection>& detections) {
+  std::vector<session::DetectionRecord> out;
+  for (const perception::Detection& d : detections) {
+    session::DetectionRecord r;
+    r.label = d.label;
+    r.colour = d.colour;
+    r.letter = d.letter;
+    r.score = d.score;
+    r.box = {d.box.x_min, d.box.y_min, d.box.x_max, d.box.y_max};
+    if (d.box3d) {
+      r.box3d_pose = d.box3d->pose;
+      r.box3d_size = d.box3d->size;
+    }
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+namespace {
+
+double box_iou(const perception::Box2d& a, const perception::Box2d& b) {
+  const double w = std::min(a.x_max, b.x_max) - std::max(a.x_min, b.x_min);
+  const double h = std::min(a.y_max, b.y_max) - std::max(a.y_min, b.y_min);
+  if (w <= 0 || h <= 0) return 0;
+  const double inter = w * h;
+  return inter / (a.area() + b.area() - inter);
+}
+
+}  // namespace
+
+std::vector<perception::Detection> detections_from_records(const std::vector<session::DetectionRecord>& records,
+                                                           const std::vector<perception::Detection>& seen) {
+  constexpr double kSameBox = 0.5;
+  std::vector<perception::Detection> out;
+  for (const session::DetectionRecord& r : records) {
+    perception::Detection d;
+    d.label = r.label;
+    d.colour = r.colour;
+    d.letter = r.letter;
+    d.score = r.score;
+    d.box = {r.box[0], r.box[1], r.box[2], r.box[3]};
+    if (r.box3d_pose) d.box3d = perception::Box3d{*r.box3d_pose, r.box3d_size};
+    const perception::Detection* best = nullptr;
+    double best_iou = kSameBox;
+    for (const perception::Detection& s : seen) {
+      if (const double iou = box_iou(d.box, s.box); iou >= best_iou) {
+        best = &s;
+        best_iou = iou;
+      }
+    }
+    if (best != nullptr) d.mask = best->mask.clone();
+    out.push_back(std::move(d));
+  }
+  return out;
 }
 
 }  // namespace nesy::pipeline

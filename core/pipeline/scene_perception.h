@@ -13,6 +13,7 @@
 #include "perception/detection.h"
 #include "perception/frame.h"
 #include "perception/perceived_atoms.h"
+#include "session/session.h"
 #include "world/world.h"
 
 namespace nesy::pipeline {
@@ -40,5 +41,13 @@ struct ScenePerception {
 
 // The colour image as PNG bytes (for the session file).
 [[nodiscard]] std::string encode_png(const perception::Frame& frame);
+
+// The operator's detection edits as the session keeps them, and back: each record is given
+// the mask of the freshly seen detection whose box overlaps it most (IoU ≥ 0.5), if any —
+// the camera sees the same frame again when a session is reopened.
+[[nodiscard]] std::vector<session::DetectionRecord> detection_records(
+    const std::vector<perception::Detection>& detections);
+[[nodiscard]] std::vector<perception::Detection> detections_from_records(
+    const std::vector<session::DetectionRecord>& records, const std::vector<perception::Detection>& seen);
 
 }  // namespace nesy::pipeline

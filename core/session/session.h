@@ -8,6 +8,7 @@
 // and loads it; it depends on neither. It never holds an API key: settings name the
 // environment variable, never its value.
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -94,9 +95,25 @@ struct LogEntry {
   friend bool operator==(const LogEntry&, const LogEntry&) = default;
 };
 
+// A detection as the operator left it (renamed, or the others after a delete): what the
+// perceived atoms are derived from. Without its mask, which is the camera's to give again.
+struct DetectionRecord {
+  std::string label;
+  std::string colour;  // "" when unread
+  std::string letter;  // "" when none
+  double score = 0;
+  std::array<double, 4> box{};            // x_min, y_min, x_max, y_max: pixels of the colour image
+  std::optional<world::Pose> box3d_pose;  // the box lifted onto the table, when depth gave one
+  world::Vec3 box3d_size;
+  friend bool operator==(const DetectionRecord&, const DetectionRecord&) = default;
+};
+
 struct Session {
   world::Scene scene;
-  std::string frame_png;    // the captured colour frame, PNG bytes ("" when none); base64 in the file
+  std::string frame_png;  // the captured colour frame, PNG bytes ("" when none); base64 in the file
+  // The detections after the operator's edits of them; nullopt while perception's own stand
+  // (a reopened session takes those from the camera again).
+  std::optional<std::vector<DetectionRecord>> edited_detections;
   std::string description;  // the scene description as it stands (the LLM's, or edited)
   std::string goal;         // the operator's goal text
   Settings settings;

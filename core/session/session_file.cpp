@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <cmath>
@@ -173,12 +174,36 @@ LogEntry read_log_entry(const JsonNode& n) {
   return LogEntry{n.at("time").number(), n.at("kind").string(), n.at("arm").string(), n.at("text").string()};
 }
 
+DetectionRecord read_detection(const JsonNode& n) {
+  n.only({"label", "colour", "letter", "score", "box", "box3d"});
+  DetectionRecord d;
+  d.label = n.at("label").string();
+  d.colour = n.at("colour").string();
+  d.letter = n.at("letter").string();
+  d.score = n.at("score").number();
+  const std::vector<double> box = n.at("box").numbers(4);
+  std::copy(box.begin(), box.end(), d.box.begin());
+  if (const JsonNode b3 = n.at("box3d"); !b3.value().is_null()) {
+    b3.only({"position", "orientation", "size"});
+    const std::vector<double> p = b3.at("position").numbers(3), q = b3.at("orientation").numbers(4),
+                              size = b3.at("size").numbers(3);
+    d.box3d_pose = world::Pose{{p[0], p[1], p[2]}, {q[0], q[1], q[2], q[3]}};
+    d.box3d_size = {size[0], size[1], size[2]};
+  }
+  return d;
+}
+
 Session read_session(const JsonNode& root) {
-  root.only({"format", "version", "scene", "frame_png", "description", "goal", "settings", "attempts", "problem",
-             "plan", "program", "approvals", "log", "outcome", "failure", "final_world", "goal_reached"});
+  root.only({"format", "version", "scene", "frame_png", "edited_detections", "description", "goal", "settings",
+             "attempts", "problem", "plan", "program", "approvals", "log", "outcome", "failure", "final_world",
+             "goal_reached"});
   Session s;
   if (const JsonNode scene = root.at("scene"); !scene.value().is_null()) s.scene = read_scene(scene);
   s.frame_png = read_base64(root.at("frame_png"));
+  if (const JsonNode edited = root.at("edited_detections"); !edited.value().is_null()) {
+    s.edited_detections.emplace();
+    for (const JsonNode& d : edited.items()) s.edited_detections->push_back(read_detection(d));
+  }
   s.description = root.at("description").string();
   s.goal = root.at("goal").string();
   s.settings = read_settings(root.at("settings"));
@@ -230,9 +255,18 @@ void migrate_v1_to_v2(Json& doc) {
         Json{{"by", "operator (migrated)"}, {"at", 0}, {"artifact_hash", ""}, {"summary", ""}, {"valid", true}});
 }
 
+// v2 → v3: the operator's detection edits are kept (none in a v2 file: perception's own).
+void migrate_v2_to_v3(Json& doc) {
+  const JsonNode root(doc, "");
+  if (const auto edited = root.find("edited_detections"))
+    edited->fail("a version 2 session has no 'edited_detections'");
+  doc["edited_detections"] = nullptr;
+}
+
 using Migration = void (*)(Json&);
 // kMigrations[v - kOldestSessionVersion] turns a version v document into version v + 1.
-constexpr std::array<Migration, kSessionVersion - kOldestSessionVersion> kMigrations{migrate_v1_to_v2};
+constexpr std::array<Migration, kSessionVersion - kOldestSessionVersion> kMigrations{migrate_v1_to_v2,
+                                                                                     migrate_v2_to_v3};
 
 std::string versions_read() {
   return "this build reads versions " + std::to_string(kOldestSessionVersion) + " to " +
@@ -397,6 +431,26 @@ std::string write_session(const Session& s) {
   // A session not yet given a scene has the empty one, which no scene file can hold.
   root["scene"] = s.scene == world::Scene{} ? OrderedJson() : scene_json(s.scene);
   root["frame_png"] = absl::Base64Escape(s.frame_png);
+  root["edited_detections"] = OrderedJson();
+  if (s.edited_detections) {
+    root["edited_detections"] = OrderedJson::array();
+    for (const DetectionRecord& d : *s.edited_detections) {
+      OrderedJson box3d;
+      if (d.box3d_pose)
+        box3d =
+            OrderedJson{{"position", {d.box3d_pose->position.x, d.box3d_pose->position.y, d.box3d_pose->position.z}},
+                        {"orientation",
+                         {d.box3d_pose->orientation.x, d.box3d_pose->orientation.y, d.box3d_pose->orientation.z,
+                          d.box3d_pose->orientation.w}},
+                        {"size", {d.box3d_size.x, d.box3d_size.y, d.box3d_size.z}}};
+      root["edited_detections"].push_back(OrderedJson{{"label", d.label},
+                                                      {"colour", d.colour},
+                                                      {"letter", d.letter},
+                                                      {"score", finite(d.score)},
+                                                      {"box", {d.box[0], d.box[1], d.box[2], d.box[3]}},
+                                                      {"box3d", box3d}});
+    }
+  }
   root["description"] = s.description;
   root["goal"] = s.goal;
   root["settings"] = write_settings(s.settings);

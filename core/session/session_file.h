@@ -14,7 +14,7 @@
 namespace nesy::session {
 
 inline constexpr const char* kSessionFormat = "nesyplan-session";
-inline constexpr int kSessionVersion = 2;
+inline constexpr int kSessionVersion = 3;  // 3: edited_detections
 // The oldest version this build still reads (migrated in memory on load).
 inline constexpr int kOldestSessionVersion = 1;
 

@@ -153,8 +153,26 @@ class TestPipelineResume : public QObject {
     QVERIFY(p.session().attempts.back().edited_by_operator);
     QCOMPARE(p.session().attempts.back().stage, std::string("perceive"));
     QVERIFY(!p.problem_checked());
+    // Saved and reopened: the edit stands (the camera's own detections do not come back),
+    // each kept detection with its mask again.
+    QVERIFY(p.session().edited_detections.has_value());
+    auto q = reopened(p, test::simulated_llm(false));
+    QCOMPARE(q->perception()->detections.size(), detections.size());
+    QCOMPARE(q->perception()->atoms.atoms.size(), p.perception()->atoms.atoms.size());
+    for (std::size_t i = 0; i < detections.size(); ++i) {
+      QCOMPARE(q->perception()->detections[i].label, detections[i].label);
+      QCOMPARE(q->perception()->detections[i].mask.empty(), detections[i].mask.empty());
+      if (!detections[i].mask.empty())
+        QCOMPARE(cv::countNonZero(q->perception()->detections[i].mask != detections[i].mask), 0);
+    }
     QVERIFY(!p.check());
     QCOMPARE(p.session().attempts.back().failure, std::string("problem.semantic.perception-mismatch"));
+    QVERIFY(!q->check());
+    QCOMPARE(q->session().attempts.back().failure, std::string("problem.semantic.perception-mismatch"));
+    // A new look replaces the edit.
+    QVERIFY(q->perceive());
+    QVERIFY(!q->session().edited_detections.has_value());
+    QCOMPARE(q->perception()->detections.size(), detections.size() + 1);
   }
 
   // Moving the section the tower stands on: refused where it may not go; else the cell

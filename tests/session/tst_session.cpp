@@ -70,6 +70,14 @@ Session full_session() {
   Session s;
   s.scene = load_scene("stack");
   s.frame_png = all_bytes();
+  s.edited_detections = std::vector<DetectionRecord>{{"red block",
+                                                      "red",
+                                                      "",
+                                                      0.1 + 0.7,
+                                                      {1.5, 2, 640.25, 359},
+                                                      world::Pose{{-0.4, -0.3, 0.79}, {0, 0, 0.6, 0.8}},
+                                                      {0.05, 0.05, 0.05}},
+                                                     {"letter \"X\" 블록", "", "X", 1, {0, 0, 1, 1}, std::nullopt, {}}};
   s.description = "Red on t1, blue on red; \"quoted\", a tab\there, a newline\nand UTF-8: 빨간 블록, ünïcödé";
   s.goal = "stack the red block on the blue one";
   s.settings = Settings{"http",
@@ -253,6 +261,16 @@ class TestSession : public QObject {
     NESY_SET(s, d, log);
     NESY_SET(s, d, final_world);
     NESY_SET(s, d, goal_reached);
+    NESY_SET(s, d, edited_detections);
+    const DetectionRecord& r = s.edited_detections->front();
+    const DetectionRecord dr;
+    NESY_SET(r, dr, label);
+    NESY_SET(r, dr, colour);
+    NESY_SET(r, dr, score);
+    NESY_SET(r, dr, box);
+    NESY_SET(r, dr, box3d_pose);
+    NESY_SET(r, dr, box3d_size);
+    NESY_SET(s.edited_detections->back(), dr, letter);
     const Settings ds;
     NESY_SET(s.settings, ds, llm_backend);
     NESY_SET(s.settings, ds, llm_model);
@@ -316,7 +334,7 @@ class TestSession : public QObject {
     const SessionLoad l = parse_session(text, "full.nesy");
     QVERIFY2(l.ok(), l.error.c_str());
     QVERIFY(l.error.empty());
-    QCOMPARE(l.version_read, 2);
+    QCOMPARE(l.version_read, 3);
     QVERIFY(!l.migrated);
     QVERIFY(*l.session == s);
     QCOMPARE(l.session->attempts.front().started_at, 0.1 + 0.2);  // bit for bit, not "0.3"
@@ -345,15 +363,15 @@ class TestSession : public QObject {
 
   void writtenLayout() {
     const std::string text = write_session(full_session());
-    QVERIFY(text.starts_with("{\n  \"format\": \"nesyplan-session\",\n  \"version\": 2,\n  \"scene\": {\n"));
+    QVERIFY(text.starts_with("{\n  \"format\": \"nesyplan-session\",\n  \"version\": 3,\n  \"scene\": {\n"));
     QVERIFY(text.ends_with("}\n"));
     const auto doc = nlohmann::ordered_json::parse(text);
     std::vector<std::string> keys;
     for (const auto& [key, value] : doc.items()) keys.push_back(key);
-    const std::vector<std::string> expected{"format",      "version",     "scene",    "frame_png", "description",
-                                            "goal",        "settings",    "attempts", "problem",   "plan",
-                                            "program",     "approvals",   "log",      "outcome",   "failure",
-                                            "final_world", "goal_reached"};
+    const std::vector<std::string> expected{
+        "format",   "version",  "scene",       "frame_png",   "edited_detections", "description", "goal",
+        "settings", "attempts", "problem",     "plan",        "program",           "approvals",   "log",
+        "outcome",  "failure",  "final_world", "goal_reached"};
     QCOMPARE(keys, expected);
     QVERIFY(doc["frame_png"].get<std::string>().starts_with("AAECAwQF"));  // bytes 0, 1, 2, 3, 4, 5
     QCOMPARE(doc["scene"]["format"].get<std::string>(), std::string("nesyplan-scene"));
@@ -378,10 +396,10 @@ class TestSession : public QObject {
     row("no format", without(base, "/format"), "not a NeSyPlan session (no 'format' field)");
     row("not an object", "[1, 2]", "not a NeSyPlan session (a JSON array, not an object)");
     row("format not a string", with(base, "/format", 2), "/format: expected a string, found number");
-    row("newer version", with(base, "/version", 3),
-        "/version: written by a newer NeSyPlan (version 3); this build reads versions 1 to 2");
+    row("newer version", with(base, "/version", 4),
+        "/version: written by a newer NeSyPlan (version 4); this build reads versions 1 to 3");
     row("version 0", with(base, "/version", 0),
-        "/version: version 0 is not a session version; this build reads versions 1 to 2");
+        "/version: version 0 is not a session version; this build reads versions 1 to 3");
     row("version a string", with(base, "/version", "2"), "/version: expected a number, found string");
     row("version a fraction", with(base, "/version", 1.5), "/version: expected a whole number, found 1.5");
     row("no version", without(base, "/version"), "/: missing key 'version'");
@@ -491,7 +509,8 @@ class TestSession : public QObject {
     // (b) "approved": true → one valid approval by "operator (migrated)".
     QCOMPARE(s.approvals.size(), std::size_t{1});
     QVERIFY(s.approvals.front() == (Approval{"operator (migrated)", 0, "", "", true}));
-    // The rest reads as version 2 would.
+    // The rest reads as version 2 would (and version 3: no detection edits).
+    QVERIFY(!s.edited_detections.has_value());
     QCOMPARE(s.scene, load_scene("pickplace"));
     QVERIFY(s.frame_png.starts_with("\x89PNG\r\n\x1a\n"));
     QCOMPARE(s.goal, std::string("put the red block in the basket"));
@@ -502,14 +521,14 @@ class TestSession : public QObject {
     QCOMPARE(s.final_world->block("red")->on, world::Support::table("basket"));
     QVERIFY(s.goal_reached);
 
-    // Saving writes version 2, which reads back unchanged and unmigrated.
+    // Saving writes version 3, which reads back unchanged and unmigrated.
     const std::string text = write_session(s);
-    QVERIFY(text.find("\"version\": 2,") != std::string::npos);
+    QVERIFY(text.find("\"version\": 3,") != std::string::npos);
     QVERIFY(text.find("\"tokens\"") == std::string::npos);
     QVERIFY(text.find("\"approved\"") == std::string::npos);
-    const SessionLoad again = parse_session(text, "v2.nesy");
+    const SessionLoad again = parse_session(text, "v3.nesy");
     QVERIFY2(again.ok(), again.error.c_str());
-    QCOMPARE(again.version_read, 2);
+    QCOMPARE(again.version_read, 3);
     QVERIFY(!again.migrated);
     QVERIFY(*again.session == s);
 
@@ -534,14 +553,35 @@ class TestSession : public QObject {
              std::string("v1.nesy: /approvals: a version 1 session has 'approved', not 'approvals'"));
   }
 
+  // v2 → v3: a version 2 file has no detection edits; one that claims some is damaged.
+  void migratesVersion2() {
+    Session s = full_session();
+    s.edited_detections.reset();
+    const std::string v3 = write_session(s);
+    std::string v2 = without(with(v3, "/version", 2), "/edited_detections");
+    const SessionLoad l = parse_session(v2, "v2.nesy");
+    QVERIFY2(l.ok(), l.error.c_str());
+    QCOMPARE(l.version_read, 2);
+    QVERIFY(l.migrated);
+    QVERIFY(*l.session == s);
+    QCOMPARE(parse_session(with(v3, "/version", 2), "v2.nesy").error,
+             std::string("v2.nesy: /edited_detections: a version 2 session has no 'edited_detections'"));
+    // A version 3 file's detections are checked like every other member.
+    QCOMPARE(parse_session(with(write_session(full_session()), "/edited_detections/0/box",
+                                nlohmann::ordered_json::array({1, 2, 3})),
+                           "d.nesy")
+                 .error,
+             std::string("d.nesy: /edited_detections/0/box: expected 4 numbers, found 3"));
+  }
+
   void newerVersionIsRefused() {
     QTemporaryDir dir;
     const std::string path = dir.filePath("future.nesy").toStdString();
-    std::ofstream(path) << with(write_session(full_session()), "/version", 3);
+    std::ofstream(path) << with(write_session(full_session()), "/version", 4);
     const SessionLoad l = load_session(path);
     QVERIFY(!l.ok());
-    QCOMPARE(l.version_read, 3);
-    QCOMPARE(l.error, path + ": /version: written by a newer NeSyPlan (version 3); this build reads versions 1 to 2");
+    QCOMPARE(l.version_read, 4);
+    QCOMPARE(l.error, path + ": /version: written by a newer NeSyPlan (version 4); this build reads versions 1 to 3");
   }
 
   void loadErrors() {
