@@ -5,6 +5,7 @@ add_library(nesyplan_core STATIC
   exec/cell_view.cpp
   exec/execution_trace.cpp
   exec/motion_benchmark.cpp
+  exec/rtde_protocol.cpp
   exec/simulated_executor.cpp
   llm/accounting.cpp
   llm/backend_factory.cpp

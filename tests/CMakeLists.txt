@@ -86,6 +86,13 @@ set_tests_properties(tst_run_cli PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscre
 nesy_add_qtest(tst_pipeline_policy LABELS integration SOURCES pipeline/tst_pipeline_policy.cpp)
 nesy_add_qtest(tst_pipeline_parts LABELS unit SOURCES pipeline/tst_pipeline_parts.cpp)
 nesy_add_qtest(tst_pipeline_resume LABELS integration SOURCES pipeline/tst_pipeline_resume.cpp)
+# The UR dispatch suites (issue 10) talk to a simulated UR controller on 127.0.0.1 (script port + RTDE).
+add_library(nesy_fake_ur_controller STATIC support/fake_ur_controller.cpp)
+target_include_directories(nesy_fake_ur_controller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(nesy_fake_ur_controller PUBLIC nesyplan_core)
+nesy_set_warnings(nesy_fake_ur_controller)
+nesy_add_qtest(tst_rtde_protocol LABELS dispatch SOURCES exec/tst_rtde_protocol.cpp)
+nesy_add_qtest(tst_fake_ur_controller LABELS dispatch SOURCES exec/tst_fake_ur_controller.cpp LIBS nesy_fake_ur_controller)
 
 if(NESY_BUILD_GUI)
   add_subdirectory(gui)
