@@ -3,10 +3,15 @@ add_library(nesyplan_core STATIC
   about/build_info.cpp
   about/resource_path.cpp
   exec/cell_view.cpp
+  exec/dispatch_result.cpp
+  exec/dispatch_steps.cpp
   exec/execution_trace.cpp
   exec/motion_benchmark.cpp
   exec/rtde_protocol.cpp
   exec/simulated_executor.cpp
+  exec/ur_connection.cpp
+  exec/ur_dispatcher.cpp
+  exec/urscript.cpp
   llm/accounting.cpp
   llm/backend_factory.cpp
   llm/cassette.cpp

@@ -503,6 +503,7 @@ struct FakeUrController::Impl {
   std::vector<ReceivedScript> scripts;
   std::vector<ProgramRecord> programs;
   std::vector<GripperRecord> gripper;
+  std::vector<FaultRecord> fired;
   std::vector<std::string> errors;
   std::size_t data_packages = 0, refused = 0;
 
@@ -642,6 +643,7 @@ struct FakeUrController::Impl {
     }
   }
   void fire(const Fault& f) {
+    fired.push_back({f.kind, Clock::now()});
     switch (f.kind) {
       case FaultKind::Disconnect:
         disconnected = true;
@@ -1024,6 +1026,11 @@ std::vector<ProgramRecord> FakeUrController::programs() const {
 std::vector<GripperRecord> FakeUrController::gripper_events() const {
   std::lock_guard lock(impl_->mutex);
   return impl_->gripper;
+}
+
+std::vector<FaultRecord> FakeUrController::fired_faults() const {
+  std::lock_guard lock(impl_->mutex);
+  return impl_->fired;
 }
 
 std::vector<std::string> FakeUrController::errors() const {

@@ -67,6 +67,13 @@ struct GripperRecord {
   std::chrono::steady_clock::time_point time;
 };
 
+// A fault taking effect (not its injection, when it was armed for a later movej or delay):
+// the moment it became observable to a client, for measuring how fast a driver reacts.
+struct FaultRecord {
+  FaultKind kind = FaultKind::Disconnect;
+  std::chrono::steady_clock::time_point fired;
+};
+
 enum class ProgramOutcome { Running, Finished, Stopped, Replaced, Failed, ProtectiveStop, Ignored };
 [[nodiscard]] const char* outcome_name(ProgramOutcome outcome);
 
@@ -115,6 +122,7 @@ class FakeUrController {
   [[nodiscard]] std::vector<ReceivedScript> scripts() const;
   [[nodiscard]] std::vector<ProgramRecord> programs() const;
   [[nodiscard]] std::vector<GripperRecord> gripper_events() const;
+  [[nodiscard]] std::vector<FaultRecord> fired_faults() const;  // in the order they took effect
   // Everything that went wrong on the controller's side, in order: failed programs,
   // ignored scripts, malformed RTDE streams, refused requests.
   [[nodiscard]] std::vector<std::string> errors() const;
