@@ -876,6 +876,14 @@ The live picture shows: %2.</source>
         <source>Move section %1 to (%2, %3)</source>
         <translation>구역 %1을(를) (%2, %3)(으)로 이동</translation>
     </message>
+    <message>
+        <source>%1 arm at %2:%3</source>
+        <translation>%2:%3의 %1 팔</translation>
+    </message>
+    <message>
+        <source>the UR controllers (%1): the arms move</source>
+        <translation>UR 컨트롤러(%1): 팔이 실제로 움직입니다</translation>
+    </message>
 </context>
 <context>
     <name>nesy::widgets::OperatorEdits</name>

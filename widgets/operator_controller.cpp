@@ -174,8 +174,14 @@ OperatorController::OperatorController(MainWindow& window, PipelineController& c
 }
 
 QString OperatorController::dispatchTarget() const {
-  // Until the UR driver (issue 10) the only executor is the simulated cell.
-  return tr("the simulated cell (simulator: no real arm moves)");
+  const auto& cell = controller_.pipeline().settings().ur_cell;
+  if (!cell) return tr("the simulated cell (simulator: no real arm moves)");
+  QStringList arms;
+  for (const auto& [arm, endpoint] : cell->arms)
+    arms << tr("%1 arm at %2:%3")
+                .arg(QString::fromStdString(arm), QString::fromStdString(endpoint.host))
+                .arg(endpoint.script_port);
+  return tr("the UR controllers (%1): the arms move").arg(arms.join(QStringLiteral(", ")));
 }
 
 bool OperatorController::confirmApproval() {

@@ -42,8 +42,8 @@ nesy::widgets::SessionDocument::ControllerFactory controllerFactory(QSettings& s
     configured.load(settings);
     nesy::pipeline::BuiltParts built = nesy::pipeline::build_pipeline_parts(configured.parts);
     if (!built.ok()) {
-      // Saved settings this build cannot run (a cassette since moved, an executor still to
-      // come) must not lock the operator out: the defaults, said on stderr.
+      // Saved settings this build cannot run (a cassette since moved, the HTTP detector)
+      // must not lock the operator out: the defaults, said on stderr.
       std::fprintf(stderr, "nesyplan-operator: settings in %s: %s; using the defaults\n",
                    settings.fileName().toLocal8Bit().constData(), built.error.located().c_str());
       built = nesy::pipeline::build_pipeline_parts(nesy::pipeline::PartsSpec{});

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "about/resource_path.h"
+#include "exec/dispatch_steps.h"
 #include "llm/extract.h"
 #include "llm/fingerprint.h"
 #include "llm/prompt_template.h"
@@ -470,7 +471,54 @@ bool Pipeline::dispatch() {
     session::Attempt& a = begin(Stage::Dispatch);
     return finish(a, kNotApproved, "nothing is dispatched without an approved dry-run of exactly these artifacts");
   }
-  return execute();
+  return in_.settings.ur_cell ? execute_on_ur() : execute();
+}
+
+bool Pipeline::execute_on_ur() {
+  const PipelineSettings::UrCell& cell = *in_.settings.ur_cell;
+  session::Attempt& a = begin(Stage::Dispatch);
+  const std::size_t index = a.number - 1;  // replanning never runs here: the reference stays, but by index anyway
+  std::string target = "target: UR controllers";
+  for (const auto& [arm, endpoint] : cell.arms)
+    target += fmt::format(" {}={}:{} (RTDE {})", arm, endpoint.host, endpoint.script_port, endpoint.rtde_port);
+  a.artifact = target + "\n";
+  log("dispatch", target);
+  const exec::ExecutionTrace& trace = *trace_;  // the approved dry run: dispatch_approved() checked its hash
+  const std::vector<exec::DispatchStep> order = exec::dispatch_steps(trace);
+  const std::size_t steps = order.size();
+  std::size_t done = 0;
+  exec::UrDispatcher dispatcher(cell.arms, cell.dispatch);
+  const exec::DispatchResult result =
+      dispatcher.dispatch(trace, &cancel_, [this, steps, &done](const exec::DispatchLogEntry& entry) {
+        using Kind = exec::DispatchLogEntry::Kind;
+        // Every script whole (what the arm was told); the rest one line each.
+        const bool script = entry.kind == Kind::Sent || entry.kind == Kind::Stop;
+        log(exec::to_string(entry.kind),
+            script ? fmt::format("[{:8.3f}] {}{}\n{}", entry.seconds, entry.delivered ? "" : "(not delivered) ",
+                                 entry.kind == Kind::Sent ? "sent" : "stop", entry.text)
+                   : exec::format_log_entry(entry),
+            entry.arm);
+        if (entry.kind == Kind::Confirmed)
+          progress(Stage::Dispatch, static_cast<double>(++done) / static_cast<double>(steps), entry.text);
+      });
+  session::Attempt& attempt = session_.attempts[index];
+  // The world as far as the arms got: after the last primitive whose every motion and
+  // gripper event was confirmed (on the trace's clock: none of its steps after the first
+  // unconfirmed one).
+  const double unconfirmed = result.steps_confirmed < steps ? order[result.steps_confirmed].time : trace.duration() + 1;
+  world::World reached = world_;
+  for (const exec::PrimitiveStep& step : trace.steps)
+    if (step.end_time <= unconfirmed && !step.failure_code) reached = step.world_after;
+  world_ = reached;
+  session_.final_world = world_;
+  session_.goal_reached = result.ok && goal_satisfied(world_);
+  attempt.artifact += fmt::format("{} of {} steps confirmed\n", result.steps_confirmed, steps);
+  if (result.ok) return finish(attempt);
+  const bool cancelled = result.fault == exec::DispatchFault::Cancelled;
+  for (const auto& [arm, observed] : result.arms)
+    if (const auto q = result.last_joints(arm))
+      log("state", fmt::format("{} arm last seen at [{:.4f}]", arm, fmt::join(*q, ", ")), arm);
+  return finish(attempt, cancelled ? std::string(kCancelledCode) : result.code, result.message);
 }
 
 // ---- policy -------------------------------------------------------------------------

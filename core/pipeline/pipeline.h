@@ -144,6 +144,7 @@ class Pipeline {
 
   [[nodiscard]] const session::Session& session() const { return session_; }
   [[nodiscard]] const world::World& world() const { return world_; }  // the cell now
+  [[nodiscard]] const PipelineSettings& settings() const { return in_.settings; }
   [[nodiscard]] const std::optional<pddl::Plan>& current_plan() const { return plan_; }
   [[nodiscard]] const std::optional<planner::TwoArmSchedule>& schedule() const { return schedule_; }
   [[nodiscard]] const std::optional<exec::ExecutionTrace>& dry_run_trace() const { return trace_; }
@@ -184,6 +185,10 @@ class Pipeline {
   bool run_program_loop();
   bool use_program(const std::string& program, bool from_fallback);
   bool execute();
+  // Dispatch to the UR controllers of settings.ur_cell: the approved trace's segments, as
+  // planned, with the driver's safety gate and fault halts; the session log gets every
+  // script, state summary and fault.
+  bool execute_on_ur();
   bool replan_from(const Deviation& deviation, exec::SimulatedExecutor& executor);
   void invalidate_after(Stage stage);
   void rebuild_loops();

@@ -193,8 +193,6 @@ std::vector<PartsError> unsupported_parts(const PartsSpec& s) {
   if (s.detector == "http")
     out.push_back(
         {"detector", "runs cannot use the HTTP detector yet: the pipeline perceives with the colour detector"});
-  if (s.executor == "ur")
-    out.push_back({"executor", "runs cannot drive the UR controllers yet: the pipeline executes on the simulator"});
   return out;
 }
 
@@ -259,6 +257,16 @@ BuiltParts build_pipeline_parts(const PartsSpec& s) {
   p.camera.width = width;
   p.camera.height = height;
   p.camera.seed = s.seed;
+  if (s.executor == "ur") {
+    // The address's port is the script interface's; RTDE is at the controller's fixed port.
+    PipelineSettings::UrCell cell;
+    for (const auto& [arm, address] :
+         {std::pair{"left", &s.left_controller}, std::pair{"right", &s.right_controller}}) {
+      const ControllerAddress a = *parse_controller_address(*address);  // checked above
+      cell.arms[arm] = exec::UrEndpoint{a.host, a.port, kRtdePort};
+    }
+    p.ur_cell = std::move(cell);
+  }
 
   session::Settings& r = in.recorded;
   r.llm_backend = b.backend;

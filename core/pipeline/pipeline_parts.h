@@ -72,16 +72,18 @@ struct PartsError {
 // Malformed values, every one found (the settings dialog flags each field; the builder
 // refuses the first). Files are not looked at here.
 [[nodiscard]] std::vector<PartsError> check_parts_spec(const PartsSpec& spec);
-// Well-formed choices a run cannot use yet: the HTTP detector and the UR executor (core
-// has neither in the pipeline). The dialog warns of them; the builder refuses them.
+// Well-formed choices a run cannot use yet: the HTTP detector (the pipeline perceives with
+// the colour detector). The dialog warns of them; the builder refuses them.
 [[nodiscard]] std::vector<PartsError> unsupported_parts(const PartsSpec& spec);
 
 // A controller's "host:port": a host name, a dotted IPv4 address or a bracketed IPv6 one,
 // and a port in 1…65535. A name that looks numeric ("10.0.0.x") must be an IPv4 address.
 struct ControllerAddress {
   std::string host;
-  int port = 0;
+  int port = 0;  // the script interface's (a UR's secondary client interface: 30002)
 };
+// RTDE's port on every UR controller.
+inline constexpr int kRtdePort = 30004;
 [[nodiscard]] std::optional<ControllerAddress> parse_controller_address(std::string_view text);
 
 // The camera's "WxH", 64x36 … 8192x8192.

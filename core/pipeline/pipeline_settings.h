@@ -3,9 +3,12 @@
 // How the pipeline runs: the replanning policy's limits, the planner, the checks, the
 // camera and the executor. Everything here may be saved with a session (no secrets).
 
+#include <map>
+#include <optional>
 #include <string>
 
 #include "exec/simulated_executor.h"
+#include "exec/ur_dispatcher.h"
 #include "pipeline/scene_perception.h"
 #include "planner/planner_registry.h"
 
@@ -28,6 +31,14 @@ struct PipelineSettings {
   int max_execution_replans = 4;  // replans from an observed state during one execution
   CameraSettings camera;
   exec::ExecutorSettings executor;
+  // The real cell: each arm's UR controller (arm id → endpoint). Set, Dispatch sends the
+  // approved dry run's trajectories there (exec::UrDispatcher); unset, it runs on the
+  // simulated cell.
+  struct UrCell {
+    std::map<std::string, exec::UrEndpoint> arms;
+    exec::UrDispatchSettings dispatch;
+  };
+  std::optional<UrCell> ur_cell;
   double llm_timeout_seconds = 120;
   int llm_max_tokens = 2048;
 };

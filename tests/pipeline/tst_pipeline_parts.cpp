@@ -178,10 +178,23 @@ class TstPipelineParts : public QObject {
     PartsSpec s;
     s.executor = "ur";
     s.left_controller = "192.168.1.10:30002";
-    s.right_controller = "192.168.1.11:30002";
+    s.right_controller = "[fe80::1]:30012";
     QVERIFY(check_parts_spec(s).empty());
-    QCOMPARE(build_pipeline_parts(s).error.field, std::string("executor"));
+    QVERIFY(nesy::pipeline::unsupported_parts(s).empty());
+    // The UR executor: each arm's controller, its script port as given, RTDE at 30004.
+    const auto built = build_pipeline_parts(s);
+    QVERIFY2(built.ok(), built.error.located().c_str());
+    const auto& cell = built.input.settings.ur_cell;
+    QVERIFY(cell.has_value());
+    QCOMPARE(cell->arms.size(), std::size_t{2});
+    QCOMPARE(cell->arms.at("left").host, std::string("192.168.1.10"));
+    QCOMPARE(cell->arms.at("left").script_port, 30002);
+    QCOMPARE(cell->arms.at("left").rtde_port, 30004);
+    QCOMPARE(cell->arms.at("right").host, std::string("fe80::1"));
+    QCOMPARE(cell->arms.at("right").script_port, 30012);
+    QCOMPARE(cell->dispatch.script.speed_scaling, 0.25);  // the safety gate's default
     s.executor = "sim";
+    QVERIFY(!build_pipeline_parts(s).input.settings.ur_cell.has_value());
     s.detector = "http";
     QCOMPARE(build_pipeline_parts(s).error.field, std::string("detector"));
   }
