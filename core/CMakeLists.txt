@@ -12,6 +12,7 @@ add_library(nesyplan_core STATIC
   exec/ur_connection.cpp
   exec/ur_dispatcher.cpp
   exec/urscript.cpp
+  exec/workspace_box.cpp
   llm/accounting.cpp
   llm/backend_factory.cpp
   llm/cassette.cpp

@@ -11,6 +11,7 @@
 
 #include "about/resource_path.h"
 #include "exec/dispatch_steps.h"
+#include "exec/workspace_box.h"
 #include "llm/extract.h"
 #include "llm/fingerprint.h"
 #include "llm/prompt_template.h"
@@ -487,7 +488,9 @@ bool Pipeline::execute_on_ur() {
   const std::vector<exec::DispatchStep> order = exec::dispatch_steps(trace);
   const std::size_t steps = order.size();
   std::size_t done = 0;
-  exec::UrDispatcher dispatcher(cell.arms, cell.dispatch);
+  exec::UrDispatchSettings settings = cell.dispatch;
+  if (!settings.workspace) settings.workspace = exec::workspace_check(*in_.robot, exec::cell_workspace(world_.cell));
+  exec::UrDispatcher dispatcher(cell.arms, settings);
   const exec::DispatchResult result =
       dispatcher.dispatch(trace, &cancel_, [this, steps, &done](const exec::DispatchLogEntry& entry) {
         using Kind = exec::DispatchLogEntry::Kind;

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "exec/dispatch_steps.h"
+#include "exec/workspace_box.h"
 #include "session/session_file.h"
 #include "support/fake_ur_controller.h"
 #include "support/pipeline_test_helpers.h"
@@ -140,6 +141,30 @@ class TestPipelineUrDispatch : public QObject {
     const session::SessionLoad load = session::parse_session(session::write_session(s), "halted.nesy");
     QVERIFY2(load.ok(), load.error.c_str());
     QVERIFY(*load.session == s);
+  }
+
+  // The gate's workspace box: every waypoint of the demo's dry run is inside; an arm
+  // stretched out level, turned away from the table, is not.
+  void theWorkspaceBoxBoundsTheTool() {
+    const auto p = demo_on(nullptr, false);
+    QVERIFY(p != nullptr);
+    const robot::RobotModel& model = *test::shared_robot_model();
+    const exec::WorkspaceCheck check = exec::workspace_check(model, exec::cell_workspace(p->world().cell));
+    for (const exec::TimedSegment& seg : p->dry_run_trace()->segments)
+      for (const robot::Joints& q : seg.motion.waypoints) {
+        const auto why = check(seg.arm, q);
+        QVERIFY2(!why, why ? why->c_str() : "");
+      }
+    int outside = 0;
+    for (const double pan : {0.0, 1.5708, 3.1416, -1.5708}) {
+      const auto why = check("left", robot::Joints{pan, 0, 0, 0, 0, 0});
+      if (why) {
+        ++outside;
+        QVERIFY2(why->find("outside the workspace box") != std::string::npos, why->c_str());
+      }
+    }
+    QVERIFY(outside >= 1);
+    QVERIFY(check("middle", robot::Joints{}).has_value());
   }
 
   // Nothing is sent without an approved dry run, nor after the trajectories changed since
