@@ -47,5 +47,7 @@ class Detector {
 
 // Intersection over union of two masks (CV_8UC1, same size; non-zero = inside).
 [[nodiscard]] double mask_iou(const cv::Mat& a, const cv::Mat& b);
+// Intersection over union of two boxes; 0 when they do not overlap or both are empty.
+[[nodiscard]] double box_iou(const Box2d& a, const Box2d& b);
 
 }  // namespace nesy::perception

@@ -53,6 +53,14 @@ std::optional<std::string> check_frame(const Frame& frame, bool need_depth) {
   return std::nullopt;
 }
 
+double box_iou(const Box2d& a, const Box2d& b) {
+  const cv::Rect2d ra(a.x_min, a.y_min, a.x_max - a.x_min, a.y_max - a.y_min);
+  const cv::Rect2d rb(b.x_min, b.y_min, b.x_max - b.x_min, b.y_max - b.y_min);
+  const double inter = (ra & rb).area();
+  const double united = ra.area() + rb.area() - inter;
+  return united > 0 ? inter / united : 0;
+}
+
 double mask_iou(const cv::Mat& a, const cv::Mat& b) {
   // A detection may come without a mask (box only): it overlaps nothing.
   if (a.empty() || b.empty()) return 0;

@@ -59,18 +59,6 @@ std::vector<session::DetectionRecord> detection_records(const std::vector<percep
   return out;
 }
 
-namespace {
-
-double box_iou(const perception::Box2d& a, const perception::Box2d& b) {
-  const double w = std::min(a.x_max, b.x_max) - std::max(a.x_min, b.x_min);
-  const double h = std::min(a.y_max, b.y_max) - std::max(a.y_min, b.y_min);
-  if (w <= 0 || h <= 0) return 0;
-  const double inter = w * h;
-  return inter / (a.area() + b.area() - inter);
-}
-
-}  // namespace
-
 std::vector<perception::Detection> detections_from_records(const std::vector<session::DetectionRecord>& records,
                                                            const std::vector<perception::Detection>& seen) {
   constexpr double kSameBox = 0.5;
@@ -86,7 +74,7 @@ std::vector<perception::Detection> detections_from_records(const std::vector<ses
     const perception::Detection* best = nullptr;
     double best_iou = kSameBox;
     for (const perception::Detection& s : seen) {
-      if (const double iou = box_iou(d.box, s.box); iou >= best_iou) {
+      if (const double iou = perception::box_iou(d.box, s.box); iou >= best_iou) {
         best = &s;
         best_iou = iou;
       }

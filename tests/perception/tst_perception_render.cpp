@@ -444,6 +444,14 @@ class TestPerceptionRender : public QObject {
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, (void)mask_iou(a, cv::Mat::zeros(5, 5, CV_8UC1)));
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, (void)mask_iou(a, cv::Mat::zeros(10, 10, CV_16UC1)));
   }
+
+  void boxIouOnSimpleBoxes() {
+    const Box2d a{0, 0, 4, 5}, b{2, 0, 6, 5};  // 20 each, 10 shared
+    QCOMPARE(box_iou(a, b), 10.0 / 30.0);
+    QCOMPARE(box_iou(a, a), 1.0);
+    QCOMPARE(box_iou(a, Box2d{4, 0, 8, 5}), 0.0);  // touching edges share nothing
+    QCOMPARE(box_iou(Box2d{}, Box2d{}), 0.0);
+  }
 };
 
 QTEST_APPLESS_MAIN(TestPerceptionRender)
