@@ -515,8 +515,13 @@ void OperatorController::editDetections(int index, const QString& label, bool re
 
 void OperatorController::moveSection(const QString& section, double x, double y) {
   SectionsDock* dock = window_.sectionsDock();
+  // While a stage runs the worker owns the pipeline: the dock goes back to what it was shown.
+  if (controller_.isBusy()) {
+    dock->setWorld(shownWorld_);
+    return;
+  }
   const world::Cell& cell = controller_.pipeline().world().cell;
-  const world::TableSection* s = controller_.isBusy() ? nullptr : cell.section(section.toStdString());
+  const world::TableSection* s = cell.section(section.toStdString());
   if (s == nullptr) {
     dock->setWorld(controller_.pipeline().world());
     return;

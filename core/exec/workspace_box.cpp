@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <map>
+
+#include "robot/pose_conversion.h"
 
 namespace nesy::exec {
 
@@ -28,11 +31,15 @@ WorkspaceBox cell_workspace(const world::Cell& cell, double margin, double heigh
   return box;
 }
 
-WorkspaceCheck workspace_check(const robot::RobotModel& model, const WorkspaceBox& box) {
-  return [&model, box](const std::string& arm, const robot::Joints& q) -> std::optional<std::string> {
+WorkspaceCheck workspace_check(const robot::RobotModel& model, const world::Cell& cell, const WorkspaceBox& box) {
+  std::map<std::string, Eigen::Isometry3d> mounts;
+  for (const robot::ArmModel& a : model.arms) mounts[a.name] = a.mount;
+  for (const world::Arm& a : cell.arms)
+    if (mounts.contains(a.id)) mounts[a.id] = robot::to_eigen(a.base);
+  return [&model, mounts, box](const std::string& arm, const robot::Joints& q) -> std::optional<std::string> {
     const robot::ArmModel* a = model.arm(arm);
     if (a == nullptr) return fmt::format("the robot model has no arm '{}'", arm);
-    const Eigen::Vector3d tcp = (a->mount * a->chain_frames(q)[7] * a->flange_to_tcp).translation();
+    const Eigen::Vector3d tcp = (mounts.at(arm) * a->chain_frames(q)[7] * a->flange_to_tcp).translation();
     const world::Vec3 p{tcp.x(), tcp.y(), tcp.z()};
     if (box.contains(p)) return std::nullopt;
     return fmt::format(

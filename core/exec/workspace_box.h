@@ -24,7 +24,10 @@ struct WorkspaceBox {
 [[nodiscard]] WorkspaceBox cell_workspace(const world::Cell& cell, double margin = 0.30, double height = 1.20);
 
 // The gate's check: the arm's tool centre point at q (forward kinematics of `model`, which
-// must outlive the check) inside `box`; the reason when not, or for an arm the model lacks.
-[[nodiscard]] WorkspaceCheck workspace_check(const robot::RobotModel& model, const WorkspaceBox& box);
+// must outlive the check, on the arm's base where `cell` puts it — as the motion planner
+// does — else the model's mount) inside `box`; the reason when not, or for an arm the
+// model lacks.
+[[nodiscard]] WorkspaceCheck workspace_check(const robot::RobotModel& model, const world::Cell& cell,
+                                             const WorkspaceBox& box);
 
 }  // namespace nesy::exec

@@ -477,8 +477,8 @@ bool Pipeline::dispatch() {
 
 bool Pipeline::execute_on_ur() {
   const PipelineSettings::UrCell& cell = *in_.settings.ur_cell;
+  // Nothing below appends attempts (the dispatch logs only), so `a` stays valid.
   session::Attempt& a = begin(Stage::Dispatch);
-  const std::size_t index = a.number - 1;  // replanning never runs here: the reference stays, but by index anyway
   std::string target = "target: UR controllers";
   for (const auto& [arm, endpoint] : cell.arms)
     target += fmt::format(" {}={}:{} (RTDE {})", arm, endpoint.host, endpoint.script_port, endpoint.rtde_port);
@@ -489,7 +489,8 @@ bool Pipeline::execute_on_ur() {
   const std::size_t steps = order.size();
   std::size_t done = 0;
   exec::UrDispatchSettings settings = cell.dispatch;
-  if (!settings.workspace) settings.workspace = exec::workspace_check(*in_.robot, exec::cell_workspace(world_.cell));
+  if (!settings.workspace)
+    settings.workspace = exec::workspace_check(*in_.robot, world_.cell, exec::cell_workspace(world_.cell));
   exec::UrDispatcher dispatcher(cell.arms, settings);
   const exec::DispatchResult result =
       dispatcher.dispatch(trace, &cancel_, [this, steps, &done](const exec::DispatchLogEntry& entry) {
@@ -504,7 +505,6 @@ bool Pipeline::execute_on_ur() {
         if (entry.kind == Kind::Confirmed)
           progress(Stage::Dispatch, static_cast<double>(++done) / static_cast<double>(steps), entry.text);
       });
-  session::Attempt& attempt = session_.attempts[index];
   // The world as far as the arms got: after the last primitive whose every motion and
   // gripper event was confirmed (on the trace's clock: none of its steps after the first
   // unconfirmed one).
@@ -512,16 +512,21 @@ bool Pipeline::execute_on_ur() {
   world::World reached = world_;
   for (const exec::PrimitiveStep& step : trace.steps)
     if (step.end_time <= unconfirmed && !step.failure_code) reached = step.world_after;
-  world_ = reached;
-  session_.final_world = world_;
+  // Refused at the gate or never connected: nothing was sent, the session was not executed.
+  const bool sent = std::any_of(cell.arms.begin(), cell.arms.end(),
+                                [&result](const auto& arm) { return !result.scripts_sent(arm.first).empty(); });
+  if (result.ok || sent) {
+    world_ = reached;
+    session_.final_world = world_;
+  }
   session_.goal_reached = result.ok && goal_satisfied(world_);
-  attempt.artifact += fmt::format("{} of {} steps confirmed\n", result.steps_confirmed, steps);
-  if (result.ok) return finish(attempt);
+  a.artifact += fmt::format("{} of {} steps confirmed\n", result.steps_confirmed, steps);
+  if (result.ok) return finish(a);
   const bool cancelled = result.fault == exec::DispatchFault::Cancelled;
   for (const auto& [arm, observed] : result.arms)
     if (const auto q = result.last_joints(arm))
       log("state", fmt::format("{} arm last seen at [{:.4f}]", arm, fmt::join(*q, ", ")), arm);
-  return finish(attempt, cancelled ? std::string(kCancelledCode) : result.code, result.message);
+  return finish(a, cancelled ? std::string(kCancelledCode) : result.code, result.message);
 }
 
 // ---- policy -------------------------------------------------------------------------
@@ -592,7 +597,9 @@ std::string Pipeline::run_stages(Execute execute_mode, const std::string& approv
   session_.final_world = *dry_run_world_;
   session_.goal_reached = goal_satisfied(*dry_run_world_);
   if (execute_mode == Execute::None) return end("success", {});
-  if (!approve(approved_by) || !dispatch()) return failed();
+  // Execute::Simulated is the simulated cell whatever the settings say: a run approves its
+  // own dry run, and only an operator's approval may move the real arms (dispatch()).
+  if (!approve(approved_by) || !(in_.settings.ur_cell ? execute() : dispatch())) return failed();
   return end(session_.goal_reached ? "success" : "failure", session_.goal_reached ? "" : "exec.goal-not-reached");
 }
 
@@ -780,6 +787,7 @@ world::Issues Pipeline::set_section_position(const std::string& section, double 
   world_.cell = world::with_section_moved(std::move(world_.cell), section, x, y);
   in_.scene.world.cell = world_.cell;
   session_.scene.world.cell = world_.cell;
+  if (session_.final_world) session_.final_world->cell = world_.cell;  // a reopen starts from it
   if (perception_) {
     perception_->atoms = perception::perceive_atoms(perception_->detections, world_.cell, &world_);
     change += perception_->summary();

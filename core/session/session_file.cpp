@@ -437,18 +437,20 @@ std::string write_session(const Session& s) {
     for (const DetectionRecord& d : *s.edited_detections) {
       OrderedJson box3d;
       if (d.box3d_pose)
-        box3d =
-            OrderedJson{{"position", {d.box3d_pose->position.x, d.box3d_pose->position.y, d.box3d_pose->position.z}},
-                        {"orientation",
-                         {d.box3d_pose->orientation.x, d.box3d_pose->orientation.y, d.box3d_pose->orientation.z,
-                          d.box3d_pose->orientation.w}},
-                        {"size", {d.box3d_size.x, d.box3d_size.y, d.box3d_size.z}}};
-      root["edited_detections"].push_back(OrderedJson{{"label", d.label},
-                                                      {"colour", d.colour},
-                                                      {"letter", d.letter},
-                                                      {"score", finite(d.score)},
-                                                      {"box", {d.box[0], d.box[1], d.box[2], d.box[3]}},
-                                                      {"box3d", box3d}});
+        box3d = OrderedJson{
+            {"position",
+             {finite(d.box3d_pose->position.x), finite(d.box3d_pose->position.y), finite(d.box3d_pose->position.z)}},
+            {"orientation",
+             {finite(d.box3d_pose->orientation.x), finite(d.box3d_pose->orientation.y),
+              finite(d.box3d_pose->orientation.z), finite(d.box3d_pose->orientation.w)}},
+            {"size", {finite(d.box3d_size.x), finite(d.box3d_size.y), finite(d.box3d_size.z)}}};
+      root["edited_detections"].push_back(
+          OrderedJson{{"label", d.label},
+                      {"colour", d.colour},
+                      {"letter", d.letter},
+                      {"score", finite(d.score)},
+                      {"box", {finite(d.box[0]), finite(d.box[1]), finite(d.box[2]), finite(d.box[3])}},
+                      {"box3d", box3d}});
     }
   }
   root["description"] = s.description;

@@ -149,7 +149,8 @@ class TestPipelineUrDispatch : public QObject {
     const auto p = demo_on(nullptr, false);
     QVERIFY(p != nullptr);
     const robot::RobotModel& model = *test::shared_robot_model();
-    const exec::WorkspaceCheck check = exec::workspace_check(model, exec::cell_workspace(p->world().cell));
+    const exec::WorkspaceCheck check =
+        exec::workspace_check(model, p->world().cell, exec::cell_workspace(p->world().cell));
     for (const exec::TimedSegment& seg : p->dry_run_trace()->segments)
       for (const robot::Joints& q : seg.motion.waypoints) {
         const auto why = check(seg.arm, q);
@@ -167,8 +168,8 @@ class TestPipelineUrDispatch : public QObject {
     QVERIFY(check("middle", robot::Joints{}).has_value());
   }
 
-  // Nothing is sent without an approved dry run, nor after the trajectories changed since
-  // the approval.
+  // Nothing is sent without an approved dry run, nor after an edit changed what was
+  // approved (Pipeline::approval_hash also covers every trajectory's waypoints).
   void nothingGoesOutUnapproved() {
     const auto probe = demo_on(nullptr, false);
     QVERIFY(probe != nullptr);
@@ -182,7 +183,8 @@ class TestPipelineUrDispatch : public QObject {
     // The same dry run again gives the same trajectories: still approved.
     QVERIFY(p->dry_run());
     QVERIFY(p->dispatch_approved());
-    // A section recalibrated by 2 cm: planned and dry-run again, the trajectories differ.
+    // A section recalibrated by 2 cm withdraws the approval (an edit before the dry run);
+    // planned and dry-run again, the new trajectories were never approved.
     const world::TableSection& t1 = *p->world().cell.section("t1");
     QVERIFY(p->set_section_position("t1", t1.pose.position.x - 0.02, t1.pose.position.y).empty());
     QVERIFY(p->check() && p->plan() && p->check_code() && p->dry_run());
@@ -190,6 +192,7 @@ class TestPipelineUrDispatch : public QObject {
     QVERIFY(!p->dispatch());
     QCOMPARE(p->session().attempts.back().failure, std::string(pipeline::kNotApproved));
     QCOMPARE(cell.scripts(), std::size_t{0});
+    QVERIFY(!p->session().final_world.has_value());  // nothing was executed
   }
 };
 

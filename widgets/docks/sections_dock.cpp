@@ -96,6 +96,8 @@ void SectionsDock::setWorld(const world::World& world) {
 }
 
 void SectionsDock::setEditable(bool editable) {
+  // An editor opened before a stage started may still commit mid-stage: the owner sets the
+  // world back then (OperatorController::moveSection while busy).
   editable_ = editable;
   filling_ = true;
   for (int row = 0; row < table_->rowCount(); ++row)
