@@ -551,10 +551,15 @@ void OperatorController::showPerception() {
   CameraDock* dock = window_.cameraDock();
   dock->liveFeed()->setWorld(p.world());
   // Made on the worker (PipelineController::capturedImages): here they are only assigned.
+  // A section move re-derives the atoms on the UI thread without a job: the same frame's
+  // images, the new atoms. So the latest perceive attempt decides, not the images' own.
   const std::shared_ptr<const CapturedImages> images = controller_.capturedImages();
   const auto& seen = p.perception();
-  if (!images || !seen || images->perceiveAttempt == shownPerception_) return;
-  shownPerception_ = images->perceiveAttempt;
+  int latest = 0;
+  for (const session::Attempt& a : p.session().attempts)
+    if (a.stage == "perceive") latest = a.number;
+  if (!images || !seen || latest == shownPerception_) return;
+  shownPerception_ = latest;
   dock->setCapturedImages(*images, seen->atoms);
 }
 
