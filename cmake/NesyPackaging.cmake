@@ -81,8 +81,9 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(_nesy_depends "libcurl4 (>= 7.88), libssl3")
 if(NESY_BUILD_GUI)
   string(APPEND _nesy_depends ", libqt6svg6")
-  set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "fonts-nanum")  # the Korean user interface
-  set(CPACK_DEBIAN_PACKAGE_SUGGESTS "qt6-translations-l10n")  # Qt's own dialog strings in Korean
+  # The Korean user interface: its font, and Qt's own strings in Korean (the unsaved-changes
+  # box's Save/Discard/Cancel, the file dialogs, the editors' context menus).
+  set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "fonts-nanum, qt6-translations-l10n")
 endif()
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "${_nesy_depends}")
 set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION ON)

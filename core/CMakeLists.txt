@@ -26,6 +26,15 @@ add_library(nesyplan_core STATIC
   llm/prompt_values.cpp
   llm/replay_backend.cpp
   llm/sim_describe.cpp
+  llm/sim_goal_english.cpp
+  llm/sim_goal_grammar.cpp
+  llm/sim_goal_lexicon.cpp
+  llm/sim_goal_placements.cpp
+  llm/sim_goal_places.cpp
+  llm/sim_goal_reader.cpp
+  llm/sim_goal_things.cpp
+  llm/sim_goal_typos.cpp
+  llm/sim_goal_words.cpp
   llm/sim_problem.cpp
   llm/sim_program.cpp
   llm/simulated_backend.cpp
@@ -77,6 +86,7 @@ add_library(nesyplan_core STATIC
   pipeline/pipeline.cpp
   pipeline/pipeline_parts.cpp
   pipeline/pipeline_resume.cpp
+  pipeline/plan_timeline.cpp
   pipeline/problem_check.cpp
   pipeline/replan_benchmark.cpp
   pipeline/run_summary.cpp

@@ -20,8 +20,12 @@ packages=(
   dpkg-dev file desktop-file-utils shared-mime-info
   # headless GUI runs and screenshots
   xvfb xauth
-  # Korean UI text (the operator window ships a Korean translation)
-  fonts-nanum
+  # Korean UI text (the operator window ships a Korean translation): the font, and Qt's own
+  # translations (qtbase_ko.qm: standard buttons, file dialogs), which nesyplan-operator --lang ko
+  # and the GUI suites that walk in Korean load
+  fonts-nanum qt6-translations-l10n
+  # the English word list the simulated LLM's typo tolerance is checked against (tst_llm_sim_goals)
+  wamerican
 )
 
 missing=()

@@ -69,6 +69,7 @@ nesy_add_qtest(tst_script_translator LABELS integration SOURCES script/tst_scrip
 nesy_add_qtest(tst_script_cli LABELS integration SOURCES script/tst_script_cli.cpp)
 add_dependencies(tst_script_cli nesyplan)
 nesy_add_qtest(tst_llm_sim LABELS unit SOURCES llm/tst_llm_sim.cpp)
+nesy_add_qtest(tst_llm_sim_goals LABELS unit SOURCES llm/tst_llm_sim_goals.cpp)
 nesy_add_qtest(tst_perception_http LABELS integration SOURCES perception/tst_perception_http.cpp
                LIBS nesy_http_test_server opencv_imgcodecs opencv_imgproc)
 nesy_add_qtest(tst_perception_sources LABELS unit SOURCES perception/tst_perception_sources.cpp

@@ -90,6 +90,9 @@ expect executed '^goal reached: yes'
 
 echo "screenshots: rendering"
 shot scene-opened --lang en --scene "$scene"
+# The compact layout a 1280x720 screen gets: every dock and the status bar on screen.
+shot scene-opened-1280x720 --lang en --scene "$scene" --screenshot-size 1280x720
+shot executed-1280x720 --lang en --session "$tmp/executed.nesy" --screenshot-size 1280x720
 shot check-failed --lang en --session "$tmp/check-failed.nesy"
 shot dry-run --lang en --session "$tmp/dry-run.nesy"
 shot executed --lang en --session "$tmp/executed.nesy"

@@ -2,6 +2,49 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="ko_KR" sourcelanguage="en">
 <context>
+    <name>Stage</name>
+    <message>
+        <source>perceive</source>
+        <translation>인식</translation>
+    </message>
+    <message>
+        <source>describe</source>
+        <translation>설명</translation>
+    </message>
+    <message>
+        <source>formulate</source>
+        <translation>정식화</translation>
+    </message>
+    <message>
+        <source>check</source>
+        <translation>검사</translation>
+    </message>
+    <message>
+        <source>plan</source>
+        <translation>계획</translation>
+    </message>
+    <message>
+        <source>translate</source>
+        <translation>변환</translation>
+    </message>
+    <message>
+        <source>check-code</source>
+        <translation>코드 검사</translation>
+    </message>
+    <message>
+        <source>dry-run</source>
+        <translation>모의 실행</translation>
+    </message>
+    <message>
+        <source>approve</source>
+        <translation>승인</translation>
+    </message>
+    <message>
+        <source>dispatch</source>
+        <translation>전송</translation>
+    </message>
+</context>
+<context>
     <name>nesy::widgets::ActionBar</name>
     <message>
         <source>Action bar</source>
@@ -420,6 +463,10 @@
         <source>The next replan of %1 sends this feedback:</source>
         <translation>다음 %1 재계획이 보낼 피드백:</translation>
     </message>
+    <message>
+        <source>operator</source>
+        <translation>운영자</translation>
+    </message>
 </context>
 <context>
     <name>nesy::widgets::CameraDock</name>
@@ -669,6 +716,22 @@ The live picture shows: %2.</source>
         <source>Click a diagnostic (or press Enter on it) to go to its place in the text</source>
         <translation>진단을 클릭하거나 선택 후 Enter를 누르면 텍스트의 해당 위치로 이동합니다</translation>
     </message>
+    <message>
+        <source>Diagnostics: %1</source>
+        <translation>진단: %1</translation>
+    </message>
+    <message>
+        <source>error</source>
+        <translation>오류</translation>
+    </message>
+    <message>
+        <source>warning</source>
+        <translation>경고</translation>
+    </message>
+    <message>
+        <source>note</source>
+        <translation>참고</translation>
+    </message>
 </context>
 <context>
     <name>nesy::widgets::DomainDock</name>
@@ -704,16 +767,16 @@ The live picture shows: %2.</source>
         <translation>예: 빨간 블록을 초록 블록 위에 쌓기</translation>
     </message>
     <message>
-        <source>What the arms should achieve, in plain words. Return submits it; Up and Down walk the goals given before.</source>
-        <translation>로봇 팔이 이루어야 할 목표를 평범한 말로 적으십시오. Enter 키로 제출하고, Up/Down 키로 이전에 입력한 목표를 오갑니다.</translation>
-    </message>
-    <message>
         <source>E&amp;xamples</source>
         <translation>예시(&amp;X)</translation>
     </message>
     <message>
         <source>Goals this scene&apos;s task catalogue knows (the paper&apos;s demonstrations)</source>
         <translation>이 장면의 작업 목록에 있는 목표 (논문의 시연 예)</translation>
+    </message>
+    <message>
+        <source>What the arms should achieve, in plain words. Enter submits it and runs the next stage (Describe, then Formulate); Up and Down walk the goals given before.</source>
+        <translation>로봇 팔이 이루어야 할 목표를 평범한 말로 적으십시오. Enter 키로 제출하면 다음 단계(설명, 그다음 정식화)가 실행되고, Up/Down 키로 이전에 입력한 목표를 오갑니다.</translation>
     </message>
 </context>
 <context>
@@ -829,10 +892,6 @@ The live picture shows: %2.</source>
         <translation>%1 단계 완료.</translation>
     </message>
     <message>
-        <source>%1 failed: %2 %3</source>
-        <translation>%1 단계 실패: %2 %3</translation>
-    </message>
-    <message>
         <source>The program does what the plan says; dry-run clean.</source>
         <translation>프로그램이 계획대로 동작합니다. 모의 실행에 문제가 없습니다.</translation>
     </message>
@@ -883,6 +942,62 @@ The live picture shows: %2.</source>
     <message>
         <source>%1 arm at %2:%3 (RTDE %4)</source>
         <translation>%2:%3의 %1 팔 (RTDE %4)</translation>
+    </message>
+    <message>
+        <source>Playback stopped (a dry run&apos;s replay: no arm moved).</source>
+        <translation>재생을 멈췄습니다 (모의 실행의 재생이며, 로봇 팔은 움직이지 않았습니다).</translation>
+    </message>
+    <message>
+        <source>Dispatch done: the goal is reached.</source>
+        <translation>전송 완료: 목표에 도달했습니다.</translation>
+    </message>
+    <message>
+        <source>Dispatch done, but the goal does not hold in the cell.</source>
+        <translation>전송은 끝났지만 셀에서 목표가 이루어지지 않았습니다.</translation>
+    </message>
+    <message>
+        <source>%1 could not run.</source>
+        <translation>%1 단계를 실행하지 못했습니다.</translation>
+    </message>
+    <message>
+        <source>%1 stopped by the operator.</source>
+        <translation>운영자가 %1 단계를 정지했습니다.</translation>
+    </message>
+    <message>
+        <source>%1 stopped by the operator: %2</source>
+        <translation>운영자가 %1 단계를 정지했습니다: %2</translation>
+    </message>
+    <message>
+        <source>%1 failed (%2).</source>
+        <translation>%1 단계 실패 (%2).</translation>
+    </message>
+    <message>
+        <source>%1 failed (%2): %3</source>
+        <translation>%1 단계 실패 (%2): %3</translation>
+    </message>
+    <message>
+        <source>left arm</source>
+        <translation>왼팔</translation>
+    </message>
+    <message>
+        <source>right arm</source>
+        <translation>오른팔</translation>
+    </message>
+    <message>
+        <source>plan (arms chosen at the dry run)</source>
+        <translation>계획 (팔은 모의 실행에서 정해짐)</translation>
+    </message>
+    <message>
+        <source>program</source>
+        <translation>프로그램</translation>
+    </message>
+    <message>
+        <source>problem PDDL</source>
+        <translation>문제 PDDL</translation>
+    </message>
+    <message>
+        <source>The camera took this before the last dispatch moved the cell: it is not the cell now. Describe to look again before planning.</source>
+        <translation>이 영상은 마지막 전송으로 셀이 바뀌기 전에 찍은 것이라 지금의 셀이 아닙니다. 계획하기 전에 설명을 실행해 다시 살펴보십시오.</translation>
     </message>
 </context>
 <context>
@@ -1115,6 +1230,12 @@ The live picture shows: %2.</source>
         <source>%n warning(s)</source>
         <translation>
             <numerusform>경고 %n개</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n note(s)</source>
+        <translation>
+            <numerusform>참고 %n개</numerusform>
         </translation>
     </message>
 </context>
@@ -1376,6 +1497,10 @@ The live picture shows: %2.</source>
     <message>
         <source>Autosave failed: %1</source>
         <translation>자동 저장 실패: %1</translation>
+    </message>
+    <message>
+        <source>Edits typed into the editors are not applied, and the session is not saved. Apply the edits and save the session first?</source>
+        <translation>편집기에 입력한 내용이 적용되지 않았고 세션도 저장되지 않았습니다. 먼저 편집 내용을 적용하고 세션을 저장하시겠습니까?</translation>
     </message>
 </context>
 <context>

@@ -11,6 +11,7 @@ add_library(nesyplan_widgets STATIC
   operator_edits.cpp operator_edits.h
   operator_settings.cpp operator_settings.h
   operator_status_bar.cpp operator_status_bar.h
+  stage_names.cpp stage_names.h
   pddl_live_checker.cpp pddl_live_checker.h
   pipeline_controller.cpp pipeline_controller.h
   progress_panel.cpp progress_panel.h
@@ -30,6 +31,7 @@ add_library(nesyplan_widgets STATIC
   models/attempts_model.cpp models/attempts_model.h
   views/attempt_detail_view.cpp views/attempt_detail_view.h
   views/camera_frame_view.cpp views/camera_frame_view.h
+  views/elided_label.h
   views/camera_source_dialog.cpp views/camera_source_dialog.h
   views/code_font.cpp views/code_font.h
   views/perceived_atoms_view.cpp views/perceived_atoms_view.h

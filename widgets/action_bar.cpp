@@ -43,6 +43,11 @@ ActionBar::ActionBar(const ActionRegistry& registry, QWidget* parent) : QToolBar
   addAction(stop);
   stopButton_ = qobject_cast<QToolButton*>(widgetForAction(stop));
   Q_ASSERT(stopButton_ != nullptr);
+  // QToolBar makes its buttons NoFocus; the operator walks the stages with Tab too (Space
+  // presses the focused one). Disabled stages are skipped by Tab, so the walk lands on the
+  // stages that can run now, and on STOP.
+  for (QAction* action : actions())
+    if (auto* button = qobject_cast<QToolButton*>(widgetForAction(action))) button->setFocusPolicy(Qt::TabFocus);
   stopButton_->setObjectName(QStringLiteral("stopButton"));
   stopButton_->setMinimumWidth(96);
   stopButton_->setStyleSheet(
@@ -50,6 +55,13 @@ ActionBar::ActionBar(const ActionRegistry& registry, QWidget* parent) : QToolBar
                      " border: 1px solid #8e0000; border-radius: 4px; padding: 4px 14px; }"
                      "QToolButton#stopButton:hover { background-color: #d32f2f; }"
                      "QToolButton#stopButton:pressed { background-color: #8e0000; }"));
+}
+
+QList<QToolButton*> ActionBar::buttons() const {
+  QList<QToolButton*> result;
+  for (QAction* action : actions())
+    if (auto* button = qobject_cast<QToolButton*>(widgetForAction(action))) result.append(button);
+  return result;
 }
 
 }  // namespace nesy::widgets

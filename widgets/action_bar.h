@@ -18,6 +18,9 @@ class ActionBar : public QToolBar {
   explicit ActionBar(const ActionRegistry& registry, QWidget* parent = nullptr);
 
   [[nodiscard]] QToolButton* stopButton() const { return stopButton_; }
+  // The bar's buttons, left to right (the stages, Replan, Edit, STOP): the window's tab order
+  // walks them in this order.
+  [[nodiscard]] QList<QToolButton*> buttons() const;
   // As wide as all its buttons: the window cannot get so narrow that STOP moves into the
   // toolbar's overflow menu.
   [[nodiscard]] QSize minimumSizeHint() const override { return sizeHint(); }

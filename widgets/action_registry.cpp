@@ -28,12 +28,29 @@ QIcon stopIcon() {
   return icon;
 }
 
+QString withShortcut(const QString& text, const QKeySequence& key) {
+  return QStringLiteral("%1 (%2)").arg(text, key.toString(QKeySequence::NativeText));
+}
+
 }  // namespace
+
+QKeySequence ActionRegistry::stageShortcut(ActionId id) {
+  // Ctrl+1 … Ctrl+7 in the order the bar walks: no text editor or line edit uses Ctrl+digit,
+  // so they work wherever the focus is in the window (docs/operator-window.md "Keyboard").
+  for (std::size_t i = 0; i < kStageOrder.size(); ++i)
+    if (kStageOrder.at(i) == id) return QKeySequence(Qt::CTRL | static_cast<Qt::Key>(Qt::Key_1 + static_cast<int>(i)));
+  return {};
+}
 
 ActionRegistry::ActionRegistry(QObject* parent) : QObject(parent) {
   const QString notYet = tr("Not available yet: arrives with the pipeline.");
   const auto stage = [&](ActionId id, const char* name, const QString& text, const QString& what) {
-    QAction* a = create(id, name, text, what + QStringLiteral("\n") + notYet);
+    // The stage's shortcut is said on the tooltip's first line, which is also the status
+    // tip (the operator controller keeps that line as the tooltip once the stage is wired).
+    const QKeySequence key = stageShortcut(id);
+    const QString said = key.isEmpty() ? what : withShortcut(what, key);
+    QAction* a = create(id, name, text, said + QStringLiteral("\n") + notYet);
+    if (!key.isEmpty()) a->setShortcut(key);
     a->setEnabled(false);
     return a;
   };
@@ -68,13 +85,17 @@ ActionRegistry::ActionRegistry(QObject* parent) : QObject(parent) {
       ->setShortcut(QKeySequence::Open);
   create(ActionId::Save, "saveAction", tr("&Save Session"), tr("Save the session: every artifact and attempt"))
       ->setShortcut(QKeySequence::Save);
+  // Spelt out: QKeySequence::SaveAs is empty on platforms without a desktop theme (plain X11,
+  // offscreen), which left Save As without a key.
   create(ActionId::SaveAs, "saveAsAction", tr("Save Session &As…"), tr("Save the session under a new name"))
-      ->setShortcut(QKeySequence::SaveAs);
+      ->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
   for (const ActionId id : {ActionId::New, ActionId::Open, ActionId::Save, ActionId::SaveAs})
     action(id)->setEnabled(false);  // until a session is loaded into the window
 
   QAction* quit = create(ActionId::Quit, "quitAction", tr("&Quit"), tr("Quit NeSyPlan"));
-  quit->setShortcut(QKeySequence::Quit);
+  // Spelt out: the platform's standard Quit key is empty outside KDE and GNOME (openbox, the
+  // offscreen platform), as Save As's is.
+  quit->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Q));
   quit->setMenuRole(QAction::QuitRole);
 
   create(ActionId::Undo, "undoAction", tr("&Undo"), tr("Undo your last edit"))->setShortcut(QKeySequence::Undo);

@@ -5,6 +5,7 @@
 #include <array>
 
 class QAction;
+class QKeySequence;
 
 namespace nesy::widgets {
 
@@ -47,6 +48,8 @@ class ActionRegistry : public QObject {
 
   [[nodiscard]] QAction* action(ActionId id) const;
   [[nodiscard]] QList<QAction*> stageActions() const;
+  // A stage's key: Ctrl+1 (Describe) … Ctrl+7 (Dispatch); empty for the other actions.
+  [[nodiscard]] static QKeySequence stageShortcut(ActionId id);
 
  private:
   QAction* create(ActionId id, const char* objectName, const QString& text, const QString& toolTip);

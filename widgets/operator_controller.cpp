@@ -14,6 +14,7 @@
 #include <utility>
 
 #include "pddl/writer.h"
+#include "pipeline/plan_timeline.h"
 #include "pipeline/run_summary.h"
 #include "widgets/action_registry.h"
 #include "widgets/captured_images.h"
@@ -32,6 +33,7 @@
 #include "widgets/operator_status_bar.h"
 #include "widgets/pipeline_controller.h"
 #include "widgets/progress_panel.h"
+#include "widgets/stage_names.h"
 #include "widgets/views/camera_frame_view.h"
 #include "widgets/views/code_editor.h"
 #include "widgets/views/plan_timeline_view.h"
@@ -51,11 +53,6 @@ constexpr std::array<std::pair<ActionId, Stage>, 7> kStageActions{{{ActionId::De
                                                                    {ActionId::DryRun, Stage::DryRun},
                                                                    {ActionId::Approve, Stage::Approve},
                                                                    {ActionId::Dispatch, Stage::Dispatch}}};
-
-QString stageName(Stage stage) {
-  return QString::fromUtf8(pipeline::to_string(stage).data(),
-                           static_cast<qsizetype>(pipeline::to_string(stage).size()));
-}
 
 bool isCheck(const std::string& stage) {
   return stage == "check" || stage == "check-code" || stage == "dry-run";
@@ -83,10 +80,16 @@ OperatorController::OperatorController(MainWindow& window, PipelineController& c
     controller_.setGoal(window_.goalDock()->lineEdit()->text());
     if (!controller_.replan()) window_.operatorStatusBar()->showMessage(tr("Nothing to replan."));
   });
+  // STOP stops whatever moves: the running stage (the arms, in a dispatch) and the 3D
+  // view's playback of the dry run.
   connect(registry.action(ActionId::Stop), &QAction::triggered, this, [this] {
+    const bool playing = window_.sceneView()->playing();
+    if (playing) window_.sceneView()->pause();
     if (controller_.isBusy()) {
       controller_.cancel();
       window_.operatorStatusBar()->showMessage(tr("Stopping: the running stage stops at its next check."));
+    } else if (playing) {
+      window_.operatorStatusBar()->showMessage(tr("Playback stopped (a dry run's replay: no arm moved)."));
     } else {
       window_.operatorStatusBar()->showMessage(tr("Stop: nothing is running."));
     }
@@ -97,6 +100,15 @@ OperatorController::OperatorController(MainWindow& window, PipelineController& c
     updateActions();
   });
   connect(window_.goalDock(), &GoalDock::goalSubmitted, this, &OperatorController::commitGoal);
+  // Enter in the goal field goes on with the goal: a look first when there is no current
+  // one (none yet, or a dispatch moved the cell since), else Formulate.
+  connect(window_.goalDock(), &GoalDock::nextStageRequested, this, [this] {
+    if (controller_.isBusy()) return;
+    const pipeline::Pipeline& p = controller_.pipeline();
+    const bool described = !p.look_stale() && (!p.session().description.empty() || descriptionEdited());
+    const ActionId id = described ? ActionId::Formulate : ActionId::Describe;
+    if (window_.actionRegistry().action(id)->isEnabled()) runAction(described ? Stage::Formulate : Stage::Describe);
+  });
   connect(registry.action(ActionId::Edit), &QAction::triggered, this, [this] {
     if (!applyEdits()) window_.operatorStatusBar()->showMessage(tr("No edits to apply."));
   });
@@ -114,11 +126,16 @@ OperatorController::OperatorController(MainWindow& window, PipelineController& c
     connect(editor, &QPlainTextEdit::textChanged, this, &OperatorController::updateActions);
 
   connect(&controller_, &PipelineController::stageStarted, this, [this](Stage stage, int round) {
-    window_.operatorStatusBar()->showMessage(round > 0 ? tr("Running %1 (replan %2)…").arg(stageName(stage)).arg(round)
-                                                       : tr("Running %1…").arg(stageName(stage)));
-    window_.operatorStatusBar()->progressPanel()->start(stageName(stage));
+    // An operator's edit records an attempt on the UI thread, and its "started" arrives
+    // queued after it: only a stage the worker runs is shown as running.
+    if (!controller_.isBusy()) return;
+    window_.operatorStatusBar()->showMessage(round > 0
+                                                 ? tr("Running %1 (replan %2)…").arg(stageDisplayName(stage)).arg(round)
+                                                 : tr("Running %1…").arg(stageDisplayName(stage)));
+    window_.operatorStatusBar()->progressPanel()->start(stageDisplayName(stage));
   });
   connect(&controller_, &PipelineController::progress, this, [this](Stage stage, double fraction, const QString& text) {
+    if (!controller_.isBusy()) return;
     // The panel shows it (the status bar's message keeps "Running …").
     window_.operatorStatusBar()->progressPanel()->setProgress(fraction, text);
     // The running action, while the program runs in the dry run or on the cell: the
@@ -132,6 +149,7 @@ OperatorController::OperatorController(MainWindow& window, PipelineController& c
   connect(&controller_, &PipelineController::stageFinished, this, [this](Stage, const session::Attempt& attempt) {
     if (isCheck(attempt.stage)) showDiagnostics(attempt);
   });
+  connect(window_.problemPddlDock(), &ProblemPddlDock::findingsChanged, this, &OperatorController::showProblemFindings);
   connect(window_.diagnosticsDock(), &DiagnosticsDock::diagnosticActivated, this, [this](int line, int column) {
     QDockWidget* dock = diagnosticsInProblem_ ? static_cast<QDockWidget*>(window_.problemPddlDock())
                                               : static_cast<QDockWidget*>(window_.programDock());
@@ -165,10 +183,19 @@ OperatorController::OperatorController(MainWindow& window, PipelineController& c
     window_.operatorStatusBar()->showMessage(tr("Internal error: %1").arg(message));
   });
 
-  // A resumed session brings its goal; else the dock's text is the goal.
-  if (!controller_.goal().isEmpty()) window_.goalDock()->lineEdit()->setText(controller_.goal());
-  controller_.setGoal(window_.goalDock()->lineEdit()->text());
+  // A new controller is a new session (New, Open, a changed setting): every dock shows its
+  // session and nothing of the one before — the goal, the editors, the camera, the checks.
+  window_.goalDock()->lineEdit()->setText(controller_.goal());
   committedGoal_ = controller_.goal();
+  const session::Session& s = controller_.pipeline().session();
+  shownDescription_ = QString::fromStdString(s.description);
+  shownProblem_ = QString::fromStdString(s.problem);
+  shownProgram_ = QString::fromStdString(s.program);
+  window_.sceneDescriptionDock()->editor()->setPlainText(shownDescription_);
+  window_.problemPddlDock()->editor()->setPlainText(shownProblem_);
+  window_.programDock()->editor()->setPlainText(shownProgram_);
+  window_.programDock()->clearResults();
+  window_.cameraDock()->clearCaptured();
   refreshFromSession();
   updateActions();
 }
@@ -202,8 +229,10 @@ bool OperatorController::confirmApproval() {
   box.setObjectName(QStringLiteral("approvalSummary"));
   box.setInformativeText(summary);
   QPushButton* go = box.addButton(tr("Approve"), QMessageBox::AcceptRole);
-  box.addButton(QMessageBox::Cancel);
-  box.setDefaultButton(go);
+  // Enter must not approve: the safe button is the default (as Dispatch's).
+  QPushButton* cancel = box.addButton(QMessageBox::Cancel);
+  box.setDefaultButton(cancel);
+  box.setEscapeButton(cancel);
   box.exec();
   return box.clickedButton() == go;
 }
@@ -261,6 +290,11 @@ bool OperatorController::applyEdits() {
   return applied;
 }
 
+bool OperatorController::hasUnappliedEdits() const {
+  const QString goal = window_.goalDock()->lineEdit()->text().trimmed();
+  return descriptionEdited() || problemEdited() || programEdited() || (!goal.isEmpty() && goal != committedGoal_);
+}
+
 bool OperatorController::descriptionEdited() const {
   const QString text = window_.sceneDescriptionDock()->editor()->toPlainText();
   return text != shownDescription_ && !text.trimmed().isEmpty();
@@ -287,9 +321,13 @@ void OperatorController::updateActions() {
       // An edited artifact, or one applied but not checked yet (an Edit, an undo, a
       // revert), is checked first; one that failed its check waits for a fix.
       const pipeline::Pipeline& p = controller_.pipeline();
-      if (stage == Stage::Plan) enabled = enabled || problemEdited() || notCheckedYet(Stage::Check);
+      // After a dispatch moved the cell nothing is planned until the camera looks again.
+      const bool fresh = !p.look_stale();
+      if (stage == Stage::Formulate) enabled = enabled && fresh;
+      if (stage == Stage::Plan) enabled = enabled || (fresh && (problemEdited() || notCheckedYet(Stage::Check)));
       if (stage == Stage::DryRun)
-        enabled = enabled || ((programEdited() || notCheckedYet(Stage::CheckCode)) && p.current_plan().has_value());
+        enabled =
+            enabled || (fresh && (programEdited() || notCheckedYet(Stage::CheckCode)) && p.current_plan().has_value());
     }
     registry.action(id)->setEnabled(enabled);
   }
@@ -350,27 +388,41 @@ void OperatorController::runAction(Stage stage) {
   } else {
     started = controller_.runStage(stage);
   }
-  if (!started) window_.operatorStatusBar()->showMessage(tr("Cannot run %1 now.").arg(stageName(stage)));
+  if (!started) window_.operatorStatusBar()->showMessage(tr("Cannot run %1 now.").arg(stageDisplayName(stage)));
 }
 
 void OperatorController::onStageDone(Stage stage, bool ok) {
   if (controller_.isBusy()) return;  // a slot before this one started the next job
+  // The timeline lit the running step; nothing runs now.
+  window_.planTimelineDock()->view()->setHighlightedStep(-1);
   refreshFromSession();
-  const auto& attempts = controller_.pipeline().session().attempts;
-  if (ok) {
-    window_.operatorStatusBar()->showMessage(tr("%1 done.").arg(stageName(stage)));
-  } else if (!attempts.empty()) {
-    // The stage's own attempt: a dispatch that replanned after a fault is followed by the
-    // replan's attempts, but what the operator must read first is the fault.
-    const std::string name(pipeline::to_string(stage));
-    const auto own = std::find_if(attempts.rbegin(), attempts.rend(),
-                                  [&name](const session::Attempt& a) { return a.stage == name; });
-    const session::Attempt& last = own != attempts.rend() ? *own : attempts.back();
-    window_.operatorStatusBar()->showMessage(tr("%1 failed: %2 %3")
-                                                 .arg(QString::fromStdString(last.stage),
-                                                      QString::fromStdString(last.failure),
-                                                      QString::fromStdString(last.failure_message)));
+  window_.operatorStatusBar()->showMessage(outcomeMessage(stage, ok));
+}
+
+QString OperatorController::outcomeMessage(Stage stage, bool ok) const {
+  const pipeline::Pipeline& p = controller_.pipeline();
+  const auto& attempts = p.session().attempts;
+  if (ok && stage == Stage::Dispatch) {
+    return p.session().goal_reached ? tr("Dispatch done: the goal is reached.")
+                                    : tr("Dispatch done, but the goal does not hold in the cell.");
   }
+  if (ok) return tr("%1 done.").arg(stageDisplayName(stage));
+  // The job's first failure (by when it began): a check after formulate, the fault of a
+  // dispatch that then replanned. It carries the reason; a stage without one says its code.
+  const session::Attempt* failed = nullptr;
+  for (std::size_t i = controller_.jobFirstAttempt(); i < attempts.size() && failed == nullptr; ++i)
+    if (!attempts[i].failure.empty()) failed = &attempts[i];
+  if (failed == nullptr) return tr("%1 could not run.").arg(stageDisplayName(stage));
+  QString reason = QString::fromStdString(failed->failure_message);
+  if (reason.isEmpty() && !failed->diagnostics.empty())
+    reason = QString::fromStdString(failed->diagnostics.front().message);
+  const QString code = QString::fromStdString(failed->failure);
+  const QString name = stageDisplayName(failed->stage);
+  if (failed->failure == pipeline::kCancelledCode)
+    return reason.isEmpty() ? tr("%1 stopped by the operator.").arg(name)
+                            : tr("%1 stopped by the operator: %2").arg(name, reason);
+  if (reason.isEmpty()) return tr("%1 failed (%2).").arg(name, code);
+  return tr("%1 failed (%2): %3").arg(name, code, reason);
 }
 
 void OperatorController::setEditorText(QPlainTextEdit* editor, QString& shown, const std::string& text) {
@@ -398,7 +450,7 @@ void OperatorController::refreshFromSession() {
   attempts->setAttempts(s.attempts);
   // What the next Replan will send, editable before it goes.
   if (const std::optional<Stage> loop = controller_.replanStage()) {
-    attempts->setPendingFeedback(stageName(*loop), controller_.pendingFeedback(*loop));
+    attempts->setPendingFeedback(stageDisplayName(*loop), controller_.pendingFeedback(*loop));
   } else {
     attempts->clearPendingFeedback();
   }
@@ -413,54 +465,72 @@ void OperatorController::refreshFromSession() {
   showPerception();
   showScene();
 
-  window_.diagnosticsDock()->setDiagnostics({});
+  // The last check's findings; without one, the problem editor's own (its live check).
+  diagnosticsInProblem_ = true;
+  window_.problemPddlDock()->setCheckDiagnostics({});
   for (auto it = s.attempts.rbegin(); it != s.attempts.rend(); ++it) {
     if (isCheck(it->stage)) {
       showDiagnostics(*it);
       break;
     }
   }
+  showProblemFindings();
   updateStatusBar();
   updateActions();
 }
 
 void OperatorController::showPlan() {
-  // The plan on the planner's two-arm schedule; without one (a plan too long to schedule),
-  // every step on the left lane in order.
+  // Which arm does a step is decided when the program runs, so only a dry run can place a
+  // step on an arm's lane: there, each step sits on the lane of the arm that executes it,
+  // at its times in the dry run (seconds); a dispatched one stays, as what the arms did.
+  // Before one, the plan is shown in order on one lane that says the arms are not chosen.
   const pipeline::Pipeline& p = controller_.pipeline();
+  PlanTimelineView* view = window_.planTimelineDock()->view();
   QList<PlanTimelineView::Action> actions;
-  int makespan = 0;
-  if (const auto& plan = p.current_plan()) {
-    const auto text = [&plan](std::size_t step) {
-      return step < plan->steps.size() ? QString::fromStdString(pddl::to_pddl(plan->steps[step])) : QString();
-    };
-    if (const auto& schedule = p.schedule()) {
-      for (int lane = 0; lane < 2; ++lane)
-        for (const planner::ScheduledStep& step : schedule->lanes[static_cast<std::size_t>(lane)])
-          actions.push_back({lane, step.start, step.end, text(step.step), static_cast<int>(step.step)});
-      makespan = schedule->makespan;
-    } else {
-      for (std::size_t i = 0; i < plan->steps.size(); ++i)
-        actions.push_back({0, static_cast<int>(i), static_cast<int>(i) + 1, text(i), static_cast<int>(i)});
-    }
+  const auto& plan = p.current_plan();
+  if (!plan) {
+    view->setLanes({tr("left arm"), tr("right arm")});
+    view->setActions({}, 0);
+    return;
   }
-  window_.planTimelineDock()->view()->setActions(std::move(actions), makespan);
+  const auto text = [&plan](std::size_t step) {
+    return step < plan->steps.size() ? QString::fromStdString(pddl::to_pddl(plan->steps[step])) : QString();
+  };
+  // A dispatched dry run stays on the lanes: it is what the arms did.
+  const auto& trace = p.dry_run_trace();
+  if (trace) {
+    view->setLanes({tr("left arm"), tr("right arm")});
+    double makespan = 0;
+    for (const pipeline::TimelineStep& t : pipeline::executed_timeline(*plan, *trace)) {
+      actions.push_back({t.arm == "right" ? 1 : 0, t.start, t.end, text(t.plan_step), static_cast<int>(t.plan_step)});
+      makespan = std::max(makespan, t.end);
+    }
+    view->setActions(std::move(actions), makespan);
+    return;
+  }
+  view->setLanes({tr("plan (arms chosen at the dry run)")});
+  for (std::size_t i = 0; i < plan->steps.size(); ++i)
+    actions.push_back({0, static_cast<double>(i), static_cast<double>(i + 1), text(i), static_cast<int>(i)});
+  view->setActions(std::move(actions), static_cast<double>(plan->steps.size()));
 }
 
 void OperatorController::showDiagnostics(const session::Attempt& attempt) {
-  window_.diagnosticsDock()->setDiagnostics(attempt.diagnostics);
-  // Underlined where they are: the problem's findings in the PDDL editor, the program's in
-  // the program view (with the line a dry run stopped at).
+  // The Diagnostics dock lists the findings of the artifact checked last (its title says
+  // which); for the problem they are the editor's own list (ProblemPddlDock::findings), so
+  // the list, the editor's underlines and its footer count are one thing.
   const bool problem = attempt.stage == "check";
   diagnosticsInProblem_ = problem;
-  CodeEditor* editor = problem ? window_.problemPddlDock()->codeEditor() : window_.programDock()->codeEditor();
+  if (problem) {
+    window_.problemPddlDock()->setCheckDiagnostics(attempt.diagnostics);
+    showProblemFindings();
+    return;
+  }
+  window_.diagnosticsDock()->setSubject(tr("program"));
+  window_.diagnosticsDock()->setDiagnostics(attempt.diagnostics);
+  CodeEditor* editor = window_.programDock()->codeEditor();
   QList<CodeEditor::Mark> marks;
   for (const session::Diagnostic& d : attempt.diagnostics)
     if (d.line > 0) marks.append(CodeEditor::markFromDiagnostic(d, editor->toPlainText()));
-  if (problem) {
-    window_.problemPddlDock()->setCheckMarks(marks);
-    return;
-  }
   ProgramDock* program = window_.programDock();
   if (attempt.stage == "check-code") {
     program->setStaticCheck(marks);
@@ -477,6 +547,12 @@ void OperatorController::showDiagnostics(const session::Attempt& attempt) {
     program->setFailingLine(attempt.failure.empty() || marks.isEmpty() ? 0 : marks.constFirst().line);
     editor->setMarks(marks);
   }
+}
+
+void OperatorController::showProblemFindings() {
+  if (!diagnosticsInProblem_) return;
+  window_.diagnosticsDock()->setSubject(tr("problem PDDL"));
+  window_.diagnosticsDock()->setDiagnostics(window_.problemPddlDock()->findings());
 }
 
 void OperatorController::appendAttempt(const session::Attempt& a) {
@@ -567,33 +643,35 @@ void OperatorController::showPerception() {
   int latest = 0;
   for (const session::Attempt& a : p.session().attempts)
     if (a.stage == "perceive") latest = a.number;
+  dock->setStale(p.look_stale() ? tr("The camera took this before the last dispatch moved the cell: it is not "
+                                     "the cell now. Describe to look again before planning.")
+                                : QString());
   if (!images || !seen || latest == shownPerception_) return;
   shownPerception_ = latest;
   dock->setCapturedImages(*images, seen->atoms);
 }
 
 void OperatorController::showScene() {
-  // The 3D view: the cell at rest, or the dry run to play back until the program ran.
+  // The 3D view shows the cell as the pipeline knows it now, or the dry run that waits to be
+  // approved and dispatched (played from that cell). A dispatched dry run is history: its
+  // trajectories start where the arms no longer stand, so the view shows the cell after it.
   const pipeline::Pipeline& p = controller_.pipeline();
   SceneView3d* view = window_.sceneView();
   int latest = 0;
   for (const session::Attempt& a : p.session().attempts)
     if (a.stage == "dry-run") latest = a.number;
-  const bool executed = p.session().final_world.has_value();
   const auto& trace = p.dry_run_trace();
-  // A moved section moves what stands on it: the 3D view is redrawn.
-  const bool cellMoved = p.world().cell != shownWorld_.cell;
-  if (p.world() != shownWorld_) {
-    shownWorld_ = p.world();
-    window_.sectionsDock()->setWorld(p.world());
-  }
-  if (!cellMoved && latest == shownTrace_ && executed == shownExecuted_ &&
-      (trace.has_value() && !executed) == view->hasTrace())
-    return;
+  const bool showTrace = trace.has_value() && !p.trace_dispatched();
+  if (p.world() != shownWorld_) window_.sectionsDock()->setWorld(p.world());
+  // Compared with what the view holds, not with what was last sent: nothing it shows can
+  // drift from the pipeline's world.
+  const bool same = showTrace ? view->hasTrace() && latest == shownTrace_ && view->world() == p.world()
+                              : !view->hasTrace() && view->world() == p.world();
+  shownWorld_ = p.world();
+  if (same) return;
   shownTrace_ = latest;
-  shownExecuted_ = executed;
   motionSteps_.clear();
-  if (trace && !executed) {
+  if (showTrace) {
     for (std::size_t i = 0; i < trace->steps.size(); ++i)
       if (trace->steps[i].primitive == "pick_up_object" || trace->steps[i].primitive == "place_object")
         motionSteps_.push_back(static_cast<int>(i));

@@ -36,6 +36,8 @@ class OperatorController : public QObject {
   [[nodiscard]] bool descriptionEdited() const;
   [[nodiscard]] bool problemEdited() const;
   [[nodiscard]] bool programEdited() const;
+  // Any of the three, or a goal typed and not yet submitted: work the window alone holds.
+  [[nodiscard]] bool hasUnappliedEdits() const;
 
   // Enables and disables the actions from the controller's state and the docks' texts.
   void updateActions();
@@ -54,8 +56,11 @@ class OperatorController : public QObject {
  private:
   void runAction(pipeline::Stage stage);
   void onStageDone(pipeline::Stage stage, bool ok);
+  // What the status bar says when the operator's step `stage` is over.
+  [[nodiscard]] QString outcomeMessage(pipeline::Stage stage, bool ok) const;
   void refreshFromSession();
   void showDiagnostics(const session::Attempt& attempt);
+  void showProblemFindings();
   void showPlan();
   void appendAttempt(const session::Attempt& attempt);
   void updateStatusBar();

@@ -22,6 +22,10 @@ OperatorStatusBar::OperatorStatusBar(QWidget* parent) : QStatusBar(parent) {
   planner_->setText(tr("Planner: A* + LM-cut"));
   setTokens(0);
   latency_->setText(tr("Last call: —"));
+  // A status tip's end clears the message: what the window said comes back.
+  connect(this, &QStatusBar::messageChanged, this, [this](const QString& shown) {
+    if (shown.isEmpty() && !said_.isEmpty()) QStatusBar::showMessage(said_);
+  });
   showMessage(tr("Ready"));
 }
 
@@ -47,6 +51,11 @@ QLabel* OperatorStatusBar::addField(const char* objectName) {
   label->setContentsMargins(8, 0, 8, 0);
   addPermanentWidget(label);
   return label;
+}
+
+void OperatorStatusBar::showMessage(const QString& text, int timeout) {
+  said_ = timeout > 0 ? QString() : text;  // a timed message is not kept
+  QStatusBar::showMessage(text, timeout);
 }
 
 }  // namespace nesy::widgets

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QStatusBar>
+#include <QString>
 
 class QLabel;
 
@@ -22,6 +23,11 @@ class OperatorStatusBar : public QStatusBar {
   void setTokens(qint64 tokens);
   void setLastCallSeconds(double seconds);
 
+  // What the window says happened. It stays: a status tip (the mouse over an action)
+  // covers it only while the mouse is there. Hides QStatusBar::showMessage, which Qt's own
+  // status tips keep using.
+  void showMessage(const QString& text, int timeout = 0);
+
   [[nodiscard]] QLabel* backendLabel() const { return backend_; }
   [[nodiscard]] QLabel* plannerLabel() const { return planner_; }
   [[nodiscard]] QLabel* tokensLabel() const { return tokens_; }
@@ -37,6 +43,7 @@ class OperatorStatusBar : public QStatusBar {
   QLabel* planner_ = nullptr;
   QLabel* tokens_ = nullptr;
   QLabel* latency_ = nullptr;
+  QString said_;
 };
 
 }  // namespace nesy::widgets

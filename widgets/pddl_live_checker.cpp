@@ -34,6 +34,10 @@ int PddlLiveChecker::debounceInterval() const {
   return debounce_->interval();
 }
 
+bool PddlLiveChecker::isPending() const {
+  return running_ > 0 || debounce_->isActive();
+}
+
 void PddlLiveChecker::setEnabled(bool enabled) {
   enabled_ = enabled;
   if (!enabled_) debounce_->stop();

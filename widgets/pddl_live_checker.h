@@ -49,6 +49,8 @@ class PddlLiveChecker : public QObject {
   void checkNow();
 
   [[nodiscard]] bool isChecking() const { return running_ > 0; }
+  // A check is due or running for the current text (its findings may still change).
+  [[nodiscard]] bool isPending() const;
   [[nodiscard]] const Result& lastResult() const { return last_; }
   // Results that arrived after the text had changed again, and were dropped.
   [[nodiscard]] int staleResultsDropped() const { return dropped_; }

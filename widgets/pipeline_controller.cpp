@@ -137,6 +137,7 @@ bool PipelineController::submit(Stage stage, Job job, bool takesGoal) {
   // After a Stop the session goes on: the next job starts with the flag cleared.
   pipeline_->clear_cancel();
   Job first = takesGoal ? prepareGoal() : Job();
+  jobFirstAttempt_ = pipeline_->session().attempts.size();
   busy_ = true;
   emit busyChanged(true);
   pipeline::Pipeline* p = pipeline_.get();
@@ -281,30 +282,9 @@ void PipelineController::cancel() {
 
 bool PipelineController::canRun(Stage stage) const {
   if (busy_) return false;
-  const pipeline::Pipeline& p = *pipeline_;
-  const session::Session& s = p.session();
-  switch (stage) {
-    case Stage::Perceive:
-    case Stage::Describe:
-      return true;
-    case Stage::Formulate:
-      return !s.description.empty() && !goal_.empty();
-    case Stage::Check:
-      return !s.problem.empty();
-    case Stage::Plan:
-      return p.problem_checked();
-    case Stage::Translate:
-      return p.current_plan().has_value();
-    case Stage::CheckCode:
-      return !s.program.empty();
-    case Stage::DryRun:
-      return p.current_plan().has_value() && p.program_checked();
-    case Stage::Approve:
-      return p.dry_run_trace().has_value();
-    case Stage::Dispatch:
-      return p.dispatch_approved();
-  }
-  return false;
+  // Formulate reads the goal typed in the window, applied when the step starts.
+  if (stage == Stage::Formulate && goal_.empty()) return false;
+  return pipeline_->can_run(stage);
 }
 
 std::optional<Stage> PipelineController::replanStage() const {

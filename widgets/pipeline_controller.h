@@ -80,11 +80,15 @@ class PipelineController : public QObject {
   void setGoal(const QString& goal);
   [[nodiscard]] QString goal() const { return QString::fromStdString(goal_); }
 
-  // Whether runStage(stage) would start: not busy, and the artifact the stage consumes exists.
+  // Whether runStage(stage) would start: not busy, and the pipeline says the stage has its
+  // inputs (Pipeline::can_run: a stale look after a dispatch, a spent dry run…).
   [[nodiscard]] bool canRun(pipeline::Stage stage) const;
   // The stage replan() would run, if the last attempt failed in a way the LLM can fix.
   [[nodiscard]] std::optional<pipeline::Stage> replanStage() const;
   [[nodiscard]] bool isBusy() const { return busy_; }
+  // The index of the first attempt the last job recorded (its attempts are
+  // session().attempts[jobFirstAttempt()…]).
+  [[nodiscard]] std::size_t jobFirstAttempt() const { return jobFirstAttempt_; }
   // UI thread, while !isBusy() only.
   [[nodiscard]] const pipeline::Pipeline& pipeline() const { return *pipeline_; }
   // The camera dock's images of the current perception, made on the worker when a job
@@ -126,6 +130,7 @@ class PipelineController : public QObject {
   std::unique_ptr<pipeline::Pipeline> pipeline_;
   std::string goal_;
   bool busy_ = false;
+  std::size_t jobFirstAttempt_ = 0;
   std::shared_ptr<const CapturedImages> images_;
   QThreadPool pool_;  // one thread: stages run one at a time, in order
 };

@@ -183,14 +183,20 @@ bool SessionDocument::write(const QString& path, QString& error) {
 }
 
 bool SessionDocument::maybeSave() {
-  if (!modified_) return true;
+  // Text typed into an editor and not applied is work too: it would go with the window.
+  const bool unapplied = wiring_ && wiring_->hasUnappliedEdits();
+  if (!modified_ && !unapplied) return true;
   QMessageBox box(QMessageBox::Question, tr("Unsaved Session"),
-                  tr("The session has changes that are not saved. Save them first?"), QMessageBox::NoButton, &window_);
+                  unapplied ? tr("Edits typed into the editors are not applied, and the session is not saved. "
+                                 "Apply the edits and save the session first?")
+                            : tr("The session has changes that are not saved. Save them first?"),
+                  QMessageBox::NoButton, &window_);
   box.setObjectName(QStringLiteral("unsavedChangesBox"));
   box.setStandardButtons(QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
   box.setDefaultButton(QMessageBox::Save);
   switch (box.exec()) {
     case QMessageBox::Save:
+      if (unapplied) wiring_->applyEdits();
       return save();
     case QMessageBox::Discard:
       discardRecovery();

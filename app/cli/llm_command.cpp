@@ -191,7 +191,7 @@ Command add_llm_command(CLI::App& app) {
   sub->add_option("--purpose", o->purpose, "sim with --scene: the pipeline stage to answer (describe, formulate)")
       ->capture_default_str()
       ->check(CLI::IsMember({"describe", "formulate"}));
-  sub->add_option("--goal", o->goal, "sim, formulate: the operator's goal, one of the scene's phrasings");
+  sub->add_option("--goal", o->goal, "sim, formulate: the operator's goal (a scene phrasing or its goal language)");
   sub->add_option("--seed", o->seed, "sim: the seed of its fault injection")->capture_default_str();
   sub->footer(
       "The API key is read from the environment variable named by --api-key-env, never from the\n"

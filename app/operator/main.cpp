@@ -3,8 +3,8 @@
 #include <QApplication>
 #include <QFileInfo>
 #include <QIcon>
-#include <QLibraryInfo>
 #include <QMessageBox>
+#include <QScreen>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QTranslator>
@@ -65,6 +65,22 @@ void waitUntilIdle(const nesy::widgets::SessionDocument& document) {
   QCoreApplication::processEvents();
 }
 
+// No layout remembered: 1600x1000 where the screen has room for it (and the window's frame),
+// else the whole screen — maximized, in the arrangement for that size (1280x720, 1366x768).
+void showAtFirstStart(nesy::widgets::MainWindow& window) {
+  const QSize preferred(1600, 1000);
+  const QScreen* screen = window.screen();
+  const QSize room = screen != nullptr ? screen->availableGeometry().size() : preferred;
+  const bool fits = room.width() >= preferred.width() + 40 && room.height() >= preferred.height() + 80;
+  const QSize size = fits ? preferred : preferred.boundedTo(room);
+  window.arrangeFor(size);
+  if (fits) {
+    window.show();
+  } else {
+    window.showMaximized();
+  }
+}
+
 }  // namespace
 
 int main(int argc, char* argv[]) {
@@ -96,10 +112,7 @@ int main(int argc, char* argv[]) {
   QTranslator translator;
   if (nesy::widgets::loadTranslation(translator, locale)) QCoreApplication::installTranslator(&translator);
   QTranslator qtTranslator;  // Qt's own strings (context menus, standard buttons), when installed
-  if (qtTranslator.load(locale, QStringLiteral("qtbase"), QStringLiteral("_"),
-                        QLibraryInfo::path(QLibraryInfo::TranslationsPath))) {
-    QCoreApplication::installTranslator(&qtTranslator);
-  }
+  if (nesy::widgets::loadQtTranslation(qtTranslator, locale)) QCoreApplication::installTranslator(&qtTranslator);
 
   nesy::widgets::MainWindow window;
   window.setScenePath(options.scenePath);
@@ -139,8 +152,10 @@ int main(int argc, char* argv[]) {
   }
 
   if (!options.screenshotPath.isEmpty()) {
-    // The default layout, not the user's remembered one: screenshots are reproducible.
-    const QString error = nesy::app::saveScreenshot(window, QSize(1600, 1000), options.screenshotPath);
+    // The default layout, not the user's remembered one: screenshots are reproducible. The
+    // arrangement the window takes at that size (compact below 1440x880).
+    window.arrangeFor(options.screenshotSize);
+    const QString error = nesy::app::saveScreenshot(window, options.screenshotSize, options.screenshotPath);
     if (!error.isEmpty()) {
       std::fprintf(stderr, "nesyplan-operator: %s\n", error.toLocal8Bit().constData());
       return 1;
@@ -148,12 +163,16 @@ int main(int argc, char* argv[]) {
     return 0;
   }
 
-  window.restoreLayout(settings);
+  const bool restored = window.restoreLayout(settings);
   // The live feed's remembered real camera (not for screenshots, above: they show the scene).
   window.cameraDock()->restoreLiveSource(settings);
   QObject::connect(&app, &QCoreApplication::aboutToQuit, &window,
                    [&window, &settings] { window.saveLayout(settings); });
-  window.show();
+  if (restored) {
+    window.show();
+  } else {
+    showAtFirstStart(window);
+  }
   if (const QString recovery = document.pendingRecovery(); !recovery.isEmpty()) {
     const auto answer = QMessageBox::question(
         &window, QCoreApplication::translate("nesyplan-operator", "Recover Session"),

@@ -37,15 +37,21 @@ ParsedOptions parseOperatorOptions(const QStringList& arguments) {
                                  QStringLiteral("file"));
   const QCommandLineOption session(QStringLiteral("session"), QStringLiteral("Open the session file <file>."),
                                    QStringLiteral("file"));
-  const QCommandLineOption screenshot(QStringLiteral("screenshot"),
-                                      QStringLiteral("Render the window at 1600x1000 into the PNG <file> and exit."),
-                                      QStringLiteral("file"));
+  const QCommandLineOption screenshot(
+      QStringLiteral("screenshot"),
+      QStringLiteral("Render the window (at 1600x1000, or --screenshot-size) into the PNG <file> and exit."),
+      QStringLiteral("file"));
+  const QCommandLineOption screenshotSize(
+      QStringLiteral("screenshot-size"),
+      QStringLiteral("The window's size for --screenshot, e.g. 1280x720 (the arrangement for that size; it fails "
+                     "when the window cannot be made that small)."),
+      QStringLiteral("WxH"));
   const QCommandLineOption lang(QStringLiteral("lang"),
                                 QStringLiteral("User interface language: ko or en (default: the system's)."),
                                 QStringLiteral("language"));
   QCommandLineOption shieldedSession(kShieldedSession, QString(), QStringLiteral("file"));
   shieldedSession.setFlags(QCommandLineOption::HiddenFromHelp);
-  parser.addOptions({scene, session, screenshot, lang, shieldedSession});
+  parser.addOptions({scene, session, screenshot, screenshotSize, lang, shieldedSession});
   parser.addPositionalArgument(QStringLiteral("file"),
                                QStringLiteral("A session (*.nesy) or a scene (*.scene.json) to open."),
                                QStringLiteral("[file]"));
@@ -121,6 +127,18 @@ ParsedOptions parseOperatorOptions(const QStringList& arguments) {
     }
   }
   options.screenshotPath = parser.value(screenshot);
+  if (parser.isSet(screenshotSize)) {
+    if (!parser.isSet(screenshot)) return usageError(QStringLiteral("--screenshot-size needs --screenshot"));
+    const QStringList parts = parser.value(screenshotSize).toLower().split(QLatin1Char('x'));
+    bool wide = false, high = false;
+    const int w = parts.size() == 2 ? parts[0].toInt(&wide) : 0;
+    const int h = parts.size() == 2 ? parts[1].toInt(&high) : 0;
+    if (!wide || !high || w < 320 || h < 240 || w > 8192 || h > 8192) {
+      return usageError(QStringLiteral("--screenshot-size wants WIDTHxHEIGHT between 320x240 and 8192x8192, not '%1'")
+                            .arg(parser.value(screenshotSize)));
+    }
+    options.screenshotSize = QSize(w, h);
+  }
 
   ParsedOptions result;
   result.options = options;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QLocale>
+#include <QSize>
 #include <QString>
 #include <QStringList>
 #include <optional>
@@ -9,14 +10,15 @@
 
 namespace nesy::app {
 
-// What `nesyplan-operator [--scene F | --session F] [--screenshot OUT.png] [--lang ko|en]`
-// asked for (DESIGN.md §5).
+// What `nesyplan-operator [--scene F | --session F] [--screenshot OUT.png [--screenshot-size WxH]]
+// [--lang ko|en]` asked for (README, "Command line").
 struct OperatorOptions {
   QString scenePath;
   QString sessionPath;
   QString screenshotPath;
-  QLocale locale;             // the system locale unless --lang forced one
-  bool localeForced = false;  // --lang given: it wins over the Settings dialog's language
+  QSize screenshotSize{1600, 1000};  // the window's size for --screenshot
+  QLocale locale;                    // the system locale unless --lang forced one
+  bool localeForced = false;         // --lang given: it wins over the Settings dialog's language
 };
 
 // Either options to run with, or text to print and an exit code: 0 for --help/--version

@@ -15,6 +15,15 @@ QString saveScreenshot(QWidget& window, const QSize& size, const QString& path) 
     QCoreApplication::sendPostedEvents();
     QCoreApplication::processEvents();
   }
+  // The picture proves the window works at `size`: a window whose minimum size is larger
+  // would be grabbed larger, with what the screen would cut off.
+  if (window.size() != size) {
+    return QStringLiteral("the window cannot be made %1x%2: it is %3x%4 (its minimum size)")
+        .arg(size.width())
+        .arg(size.height())
+        .arg(window.width())
+        .arg(window.height());
+  }
   const QPixmap pixmap = window.grab();
   if (pixmap.isNull()) return QStringLiteral("could not grab the window");
 

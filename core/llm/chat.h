@@ -62,6 +62,9 @@ struct Response {
 inline constexpr const char* kTransportError = "llm.transport";  // network, HTTP status, timeout, cap
 inline constexpr const char* kFormatError = "llm.format";        // a reply we cannot read
 inline constexpr const char* kCancelled = "llm.cancelled";
+// The simulated backend could not read the operator's goal against the scene: the message
+// says which words and gives phrasings it does read. Re-asking would get the same answer.
+inline constexpr const char* kNotUnderstood = "llm.not-understood";
 
 struct Error {
   std::string code;     // one of the constants above

@@ -6,9 +6,11 @@
 #include <stdexcept>
 
 #include "llm/sim_describe.h"
+#include "llm/sim_goal_reader.h"
 #include "llm/sim_problem.h"
 #include "llm/sim_program.h"
 #include "llm/simulation_context.h"
+#include "world/phrasing.h"
 
 namespace nesy::llm {
 
@@ -17,6 +19,7 @@ namespace {
 struct Answer {
   std::string text;
   std::optional<FaultKind> fault;
+  std::string not_understood = {};  // the goal did not read: kNotUnderstood with this message, no reply
 };
 
 std::string normalised(std::string_view s) {
@@ -30,19 +33,38 @@ std::string normalised(std::string_view s) {
   return out;
 }
 
-std::string refusal(const SimulationContext& context) {
-  if (context.tasks.empty()) {
-    return "The simulated LLM (not a language model) has no tasks for this scene, so it cannot formulate any goal. "
-           "Use a real model (--llm http).\n";
-  }
-  std::string out =
-      "The simulated LLM (not a language model) understands only the goal phrasings of its scenarios, "
-      "and \"" +
-      context.goal_text + "\" is not one of them. It understands:\n";
+// Goals it reads, to say beside what it did not understand: the scene's tasks' first
+// phrasings, or for a scene without tasks a pick-and-place and a stack of its own blocks.
+std::vector<std::string> example_goals(const SimulationContext& context) {
+  std::vector<std::string> out;
   for (const world::Task& t : context.tasks) {
-    for (const std::string& p : t.phrasings) out += "- " + p + "\n";
+    if (!t.phrasings.empty() && out.size() < 3) out.push_back(t.phrasings.front());
   }
-  return out + "Type one of these, or use a real model (--llm http).\n";
+  const world::World& w = context.world;
+  if (!out.empty() || w.blocks.empty()) return out;
+  const std::vector<std::string> into = world::phrase_goal(
+      w, world::TaskKind::PickPlace, {{{w.blocks.front().id, world::Support::table(w.cell.basket.id)}}});
+  if (!into.empty()) out.push_back(into.front());
+  const std::vector<std::string> free = w.free_sections();
+  if (w.blocks.size() >= 2 && !free.empty()) {
+    const std::vector<std::string> stack =
+        world::phrase_goal(w, world::TaskKind::Stack,
+                           {{{w.blocks[0].id, world::Support::table(free.back())},
+                             {w.blocks[1].id, world::Support::block(w.blocks[0].id)}}});
+    if (!stack.empty()) out.push_back(stack.front());
+  }
+  return out;
+}
+
+// One line: what it could not read, and goals it does read.
+std::string not_understood(const SimulationContext& context, const std::string& problem) {
+  std::string out = "the simulated LLM did not understand the goal: " + problem;
+  const std::vector<std::string> examples = example_goals(context);
+  for (std::size_t i = 0; i < examples.size(); ++i) {
+    out += i == 0 ? ". It reads goals such as \"" : i + 1 == examples.size() ? "\" or \"" : "\", \"";
+    out += examples[i];
+  }
+  return examples.empty() ? out : out + "\"";
 }
 
 // The analysis a fix answer gives: what was wrong with the answer it fixes.
@@ -82,15 +104,29 @@ std::optional<FaultKind> kept_fault(const SimulationContext& context, FaultStage
 // formulate (fix = false) and fix-problem (fix = true).
 Answer answer_problem(const SimulationContext& context, bool fix, const SimulatedConfig& config,
                       world::SeededRandom& random) {
+  // A scene's own phrasing first, so catalogued goals (and the seeded benchmarks) read
+  // exactly as they always have; then the goal language. A goal it cannot read draws no
+  // random number: the answers after it stay those of the same seed.
   const world::Task* task = match_task(context.tasks, context.goal_text);
-  if (task == nullptr) return Answer{refusal(context), std::nullopt};
+  GoalReading reading;
+  if (task == nullptr) {
+    reading = read_goal(context.world, context.goal_text);
+    if (!reading.ok()) return Answer{{}, std::nullopt, not_understood(context, reading.problem)};
+  }
+  const world::StructuredGoal& goal = task != nullptr ? task->goal : *reading.goal;
   const std::optional<FaultKind> fault =
       fix ? kept_fault(context, FaultStage::Problem, config.repair_probability, random)
           : config.rates.draw(FaultStage::Problem, random.real());
   const SimulatedText problem = simulated_problem(
-      context.world, task->goal, world::ProblemOptions{context.problem_name, context.domain_name}, fault, random);
+      context.world, goal, world::ProblemOptions{context.problem_name, context.domain_name}, fault, random);
   const std::string block = "```pddl\n" + problem.text + "```\n";
-  if (!fix) return Answer{"Here is the problem file for \"" + context.goal_text + "\":\n\n" + block, problem.fault};
+  // Slips it read through are said, so the operator sees the goal it took them for.
+  std::string slips;
+  for (const std::string& c : reading.corrections) slips += (slips.empty() ? " (I read " : " and ") + c;
+  if (!slips.empty()) slips += ")";
+  if (!fix)
+    return Answer{"Here is the problem file for \"" + context.goal_text + "\"" + slips + ":\n\n" + block,
+                  problem.fault};
   return Answer{
       "Let me analyse the planner output step by step.\n"
       "1. The problem file did not get through the checker and the planner.\n"
@@ -178,6 +214,11 @@ Result SimulatedBackend::complete(const Request& request) {
     return failure("no answer for purpose '" + purpose +
                    "' (it answers describe, formulate, translate, fix-problem and fix-program)");
 
+  if (!answer.not_understood.empty()) {
+    Result r;
+    r.error = Error{kNotUnderstood, std::move(answer.not_understood), 0, 1};
+    return r;
+  }
   Response response;
   response.text = std::move(answer.text);
   response.finish_reason = "stop";

@@ -2,7 +2,9 @@
 
 // The simulated backend ("sim", DESIGN.md §3): answers the pipeline's five prompts from
 // the SimulationContext handed beside them — never from the prompt's prose — and injects
-// the paper's failure kinds at seeded, configurable rates. On a fix-* request it repairs
+// the paper's failure kinds at seeded, configurable rates. The operator's goal is one of
+// the scene's phrasings or read in the goal language (llm/sim_goal_reader.h); one it cannot
+// read is a kNotUnderstood error naming the words. On a fix-* request it repairs
 // the fault it injected with a configurable probability. Every answer is marked simulated
 // and records its fault. Same seed and same request sequence → same answers.
 // docs/llm-simulator.md describes the behaviour and the defaults.
@@ -48,7 +50,9 @@ class SimulatedBackend final : public Backend {
 };
 
 // The task whose phrasing the operator typed. Case, runs of spaces and a trailing '.' or
-// '!' do not matter; anything else does (the simulator does not guess).
+// '!' do not matter; anything else does. The simulator tries this first and reads any
+// other goal with read_goal (llm/sim_goal_reader.h); a goal neither gives is answered with
+// kNotUnderstood, never with a guess.
 [[nodiscard]] const world::Task* match_task(const std::vector<world::Task>& tasks, std::string_view goal_text);
 
 // The simulator's token estimate: a quarter of the characters, rounded up (OpenAI's rule

@@ -16,6 +16,7 @@
 #include "llm/fingerprint.h"
 #include "llm/prompt_template.h"
 #include "llm/prompt_values.h"
+#include "llm/sim_goal_reader.h"
 #include "llm/simulated_backend.h"  // match_task: the scene catalogue's task for a goal
 #include "llm/simulation_context.h"
 #include "pddl/diagnostic.h"
@@ -55,7 +56,7 @@ std::string trimmed(std::string_view text) {
 // Failures no re-prompt can fix: the loop ends with them.
 bool ends_loop(const std::string& failure) {
   return failure == kCancelledCode || failure == kStuck || failure == llm::kTransportError ||
-         failure.starts_with("pipeline.") || failure == "planner.error";
+         failure == llm::kNotUnderstood || failure.starts_with("pipeline.") || failure == "planner.error";
 }
 
 // The sandbox's budgets for a run that plans motions as it goes: the wall-clock bound is
@@ -73,6 +74,7 @@ Pipeline::Pipeline(PipelineInput input) : in_(std::move(input)), started_(std::c
   session_.goal = in_.goal;
   session_.settings = in_.recorded;
   world_ = in_.scene.world;
+  read_operator_goal();
   domain_source_ = {"blocksworld.pddl", read_resource("domains/blocksworld.pddl")};
   // The settings' controller addresses, and for arms they leave out the scene file's.
   if (in_.settings.ur_cell) add_scene_controllers(*in_.settings.ur_cell, world_.cell);
@@ -115,6 +117,49 @@ bool Pipeline::finish(session::Attempt& a, const std::string& failure, const std
 bool Pipeline::missing(Stage stage, const std::string& what) {
   session::Attempt& a = begin(stage);
   return finish(a, "pipeline.input", fmt::format("{}: {}", to_string(stage), what));
+}
+
+bool Pipeline::stale(Stage stage) {
+  session::Attempt& a = begin(stage);
+  return finish(a, kStaleLook,
+                fmt::format("{}: the cell has changed since the camera last looked (a dispatch moved it); describe "
+                            "the scene again to plan from where the blocks are now",
+                            to_string(stage)));
+}
+
+void Pipeline::after_moving_dispatch() {
+  // The trace stays for what was done (the 3D view, the session), but it is spent; the
+  // problem and plan stay readable, but no stage may build on them until the camera looks.
+  for (session::Approval& ap : session_.approvals) ap.valid = false;
+  trace_dispatched_ = true;
+  look_stale_ = true;
+}
+
+bool Pipeline::can_run(Stage stage) const {
+  switch (stage) {
+    case Stage::Perceive:
+    case Stage::Describe:
+      return true;
+    case Stage::Formulate:
+      // The goal is the caller's to have: the operator window applies the typed one as the
+      // step starts (formulate itself refuses an empty goal).
+      return !look_stale_ && !session_.description.empty();
+    case Stage::Check:
+      return !look_stale_ && !session_.problem.empty();
+    case Stage::Plan:
+      return !look_stale_ && problem_checked();
+    case Stage::Translate:
+      return !look_stale_ && plan_.has_value();
+    case Stage::CheckCode:
+      return !session_.program.empty();
+    case Stage::DryRun:
+      return !look_stale_ && plan_.has_value() && program_checked_;
+    case Stage::Approve:
+      return trace_.has_value() && !trace_dispatched_;
+    case Stage::Dispatch:
+      return dispatch_approved();
+  }
+  return false;
 }
 
 void Pipeline::progress(Stage stage, double fraction, const std::string& text) {
@@ -173,6 +218,7 @@ bool Pipeline::perceive() {
     return finish(a, "perception.failed", e.what());
   }
   session_.frame_png = encode_png(perception_->frame);
+  look_stale_ = false;
   session_.edited_detections.reset();  // a new look: the operator's edits were of the last one
   a.artifact = perception_->summary();
   for (const std::string& note : perception_->atoms.notes)
@@ -195,6 +241,7 @@ bool Pipeline::describe() {
 }
 
 bool Pipeline::formulate() {
+  if (look_stale_) return stale(Stage::Formulate);
   if (session_.description.empty()) return missing(Stage::Formulate, "no scene description; run describe first");
   if (session_.goal.empty()) return missing(Stage::Formulate, "no goal");
   LoopTurn turn{Stage::Formulate,
@@ -279,19 +326,21 @@ bool Pipeline::take_turn(Loop& loop, const LoopTurn& turn) {
 }
 
 bool Pipeline::check() {
+  if (look_stale_) return stale(Stage::Check);
   if (session_.problem.empty()) return missing(Stage::Check, "no problem; run formulate first");
   session::Attempt& a = begin(Stage::Check, std::max(0, problem_loop_.round));
   ProblemCheckInput input;
   input.domain = &domain_source_;
   input.problem_text = session_.problem;
   if (in_.settings.perception_check && perception_) input.perceived = &perception_->atoms;
-  const world::Task* task = in_.settings.goal_check ? llm::match_task(in_.scene.tasks, session_.goal) : nullptr;
-  if (task != nullptr) input.expected_goal = &task->goal;
+  const OperatorGoal* expected = in_.settings.goal_check && operator_goal_ ? &*operator_goal_ : nullptr;
+  if (expected != nullptr) input.expected_goal = &expected->goal;
   ProblemCheck result = check_problem(input);
   a.diagnostics = result.diagnostics;
-  a.artifact = fmt::format("{} diagnostics; perception cross-check {}; goal cross-check {}", result.diagnostics.size(),
-                           input.perceived ? "on" : "off",
-                           task ? "against task '" + task->id + "'" : std::string("off (goal not in the catalogue)"));
+  a.artifact = fmt::format(
+      "{} diagnostics; perception cross-check {}; goal cross-check {}", result.diagnostics.size(),
+      input.perceived ? "on" : "off",
+      expected ? "against " + expected->source : std::string("off (the goal is neither catalogued nor read)"));
   problem_.reset();
   if (!result.ok()) {
     problem_loop_.feedback = result.feedback;
@@ -303,6 +352,7 @@ bool Pipeline::check() {
 }
 
 bool Pipeline::plan() {
+  if (look_stale_) return stale(Stage::Plan);
   if (!problem_ || !domain_) return missing(Stage::Plan, "no checked problem; run formulate and check first");
   session::Attempt& a = begin(Stage::Plan, std::max(0, problem_loop_.round));
   planner::SearchLimits limits;
@@ -350,6 +400,7 @@ bool Pipeline::plan() {
 }
 
 bool Pipeline::translate() {
+  if (look_stale_) return stale(Stage::Translate);
   if (!plan_) return missing(Stage::Translate, "no plan; run plan first");
   LoopTurn turn{Stage::Translate,
                 "translate",
@@ -393,10 +444,12 @@ bool Pipeline::check_code() {
 }
 
 bool Pipeline::dry_run() {
+  if (look_stale_) return stale(Stage::DryRun);
   if (!program_checked_ || !plan_ || !problem_)
     return missing(Stage::DryRun, "no checked program; run check-code first");
   session::Attempt& a = begin(Stage::DryRun, std::max(0, program_loop_.round));
   trace_.reset();
+  trace_dispatched_ = false;
   dry_run_world_.reset();
   // The effect first, symbolically: fast, and it names the block that ends up wrong.
   const script::EffectCheck effect = script::check_effect(session_.program, world_, *domain_, *plan_);
@@ -447,6 +500,10 @@ bool Pipeline::dry_run() {
 
 bool Pipeline::approve(const std::string& by) {
   if (!trace_) return missing(Stage::Approve, "no successful dry-run to approve");
+  if (trace_dispatched_)
+    return missing(Stage::Approve,
+                   "this dry run was dispatched already; its trajectories start where the arms no "
+                   "longer stand (describe, plan and dry-run again)");
   session::Attempt& a = begin(Stage::Approve);
   session::Approval approval;
   approval.by = by;
@@ -532,6 +589,10 @@ bool Pipeline::execute_on_ur() {
     // The approval is spent: its trajectories start where the arms no longer stand (a plan
     // that starts and ends at the park poses would otherwise replay on moved blocks).
     for (session::Approval& ap : session_.approvals) ap.valid = false;
+    trace_dispatched_ = true;
+    // After a success the camera must look before anything is planned; after a fault
+    // after_partial_dispatch looks itself (or says to).
+    if (result.ok) look_stale_ = true;
     world_ = seen.world;
     for (const auto& [arm, q] : seen.joints) arm_joints_[arm] = q;
     session_.final_world = world_;
@@ -579,6 +640,7 @@ bool Pipeline::after_partial_dispatch(std::size_t index, const exec::DispatchRes
   // is no longer the cell: neither may be used again.
   if (cancelled || !seen.certain()) {
     invalidate_after(Stage::Perceive);
+    look_stale_ = true;
     const std::string why =
         cancelled ? std::string("the operator stopped the arms")
                   : fmt::format("where the blocks are is not known ({})", fmt::join(seen.uncertain, "; "));
@@ -727,6 +789,8 @@ bool Pipeline::execute() {
       world_ = executor.world();
       session_.final_world = world_;
       session_.goal_reached = goal_satisfied(world_);
+      // The replan looked at the cell again (or said why it could not); what it left — a
+      // new dry run waiting for the operator, or nothing — is current, not spent.
       const session::Attempt& failed = session_.attempts.back();
       const std::string code = failed.failure, why = failed.failure_message;
       return finish(attempt(), code, "replanning from the observed state failed: " + why);
@@ -737,6 +801,11 @@ bool Pipeline::execute() {
   world_ = executor.world();
   session_.final_world = world_;
   session_.goal_reached = goal_satisfied(world_);
+  // Stopped before any arm moved: nothing happened, and the approval still holds.
+  if (!executor.trace().segments.empty()) {
+    for (const world::Arm& arm : world_.cell.arms) arm_joints_[arm.id] = executor.joints(arm.id);
+    after_moving_dispatch();
+  }
   attempt().artifact += dry_run_summary(executor.trace());
   return finish(attempt(), failure, message);
 }
@@ -826,8 +895,20 @@ void Pipeline::set_description(std::string text) {
   invalidate_after(Stage::Describe);
 }
 
+void Pipeline::read_operator_goal() {
+  // The catalogue's task when the goal is one of its phrasings; else the goal language's
+  // reading, taken against the cell as it is when the goal is given ("the block closest to
+  // the basket" names a block now, not after the arms have moved it).
+  operator_goal_.reset();
+  if (const world::Task* task = llm::match_task(in_.scene.tasks, session_.goal))
+    operator_goal_ = OperatorGoal{task->goal, "task '" + task->id + "'"};
+  else if (llm::GoalReading r = llm::read_goal(world_, session_.goal); r.ok())
+    operator_goal_ = OperatorGoal{*r.goal, "the goal as read"};
+}
+
 void Pipeline::set_goal(std::string goal) {
   session_.goal = std::move(goal);
+  read_operator_goal();
   problem_loop_ = {};
   invalidate_after(Stage::Describe);
 }
@@ -916,10 +997,10 @@ std::string Pipeline::approval_hash() const {
 }
 
 bool Pipeline::goal_satisfied(const world::World& w) const {
-  // What the operator meant when the goal is a catalogued task; else the problem's :goal.
+  // What the operator meant (a catalogued task, or the goal as read); else the problem's :goal.
   std::vector<pddl::Atom> wanted;
-  if (const world::Task* task = llm::match_task(in_.scene.tasks, session_.goal))
-    wanted = world::goal_atoms(task->goal);
+  if (operator_goal_)
+    wanted = world::goal_atoms(operator_goal_->goal);
   else if (problem_)
     wanted = goal_atoms_of(problem_->goal);
   if (wanted.empty() || !world::check_world(w).empty()) return false;

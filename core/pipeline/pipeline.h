@@ -49,6 +49,9 @@ namespace nesy::pipeline {
 inline constexpr const char* kStuck = "llm.stuck";
 inline constexpr const char* kCancelledCode = "cancelled";
 inline constexpr const char* kNotApproved = "approve.missing";
+// A stage refused because the camera's last look was before a dispatch moved the cell:
+// what it would read (the perception, the description, the problem's :init) is history.
+inline constexpr const char* kStaleLook = "pipeline.stale-look";
 
 struct PipelineInput {
   world::Scene scene;  // the cell and its blocks as they really are; the tasks catalogue
@@ -97,7 +100,15 @@ class Pipeline {
   // stay set until the stage that sees it has recorded itself cancelled).
   void clear_cancel() { cancel_.store(false); }
 
-  // What the GUI enables its buttons from.
+  // Whether `stage` has its inputs now (the operator window enables its actions from
+  // this): a stage run without them records a pipeline.input or pipeline.stale-look failure.
+  [[nodiscard]] bool can_run(Stage stage) const;
+  // A dispatch moved the cell after the camera's last look: the perception, the description
+  // and everything made from them describe a cell that is gone. Perceive clears it.
+  [[nodiscard]] bool look_stale() const { return look_stale_; }
+  // The current dry run was dispatched: its trajectories start where the arms no longer
+  // stand, so it can be neither approved nor dispatched again.
+  [[nodiscard]] bool trace_dispatched() const { return trace_dispatched_; }
   [[nodiscard]] bool problem_checked() const { return problem_.has_value(); }
   [[nodiscard]] bool program_checked() const { return program_checked_; }
   // A valid approval of exactly what is there now: what dispatch() requires.
@@ -183,6 +194,12 @@ class Pipeline {
   session::Attempt& begin(Stage stage, int round = 0);
   bool finish(session::Attempt& attempt, const std::string& failure = {}, const std::string& message = {});
   bool missing(Stage stage, const std::string& what);
+  // The refusal of a stage that would read the camera's last look after a dispatch moved
+  // the cell (look_stale()).
+  bool stale(Stage stage);
+  // After a dispatch that moved an arm: its approval is spent, its dry run is history, and
+  // the camera must look again before anything is planned from the cell.
+  void after_moving_dispatch();
   void log(const std::string& kind, const std::string& text, const std::string& arm = {});
   void progress(Stage stage, double fraction, const std::string& text);
   std::optional<llm::Response> ask(session::Attempt& attempt, std::vector<llm::Message> messages,
@@ -209,6 +226,8 @@ class Pipeline {
   bool after_partial_dispatch(std::size_t index, const exec::DispatchResult& result,
                               const exec::DispatchObservation& seen);
   void invalidate_after(Stage stage);
+  // operator_goal_ for session_.goal against the cell now.
+  void read_operator_goal();
   void rebuild_loops();
   void derive_after_load();
   void record_edit(Stage stage, const std::string& text);
@@ -238,6 +257,15 @@ class Pipeline {
   std::optional<pddl::Plan> plan_;
   std::optional<planner::TwoArmSchedule> schedule_;
   bool program_checked_ = false;
+  // What the operator asked for, as structure, when the pipeline can tell: the goal check
+  // compares the problem's :goal with it, and "goal reached" is judged by it.
+  struct OperatorGoal {
+    world::StructuredGoal goal;
+    std::string source;  // "task 'stack-rgb'", "the goal as read"
+  };
+  std::optional<OperatorGoal> operator_goal_;
+  bool look_stale_ = false;                    // see look_stale()
+  bool trace_dispatched_ = false;              // see trace_dispatched()
   std::optional<exec::ExecutionTrace> trace_;  // the dry-run's
   std::optional<world::World> dry_run_world_;
   Loop problem_loop_, program_loop_;

@@ -33,11 +33,14 @@ void Pipeline::resume(session::Session saved) {
   in_.scene = session_.scene;
   in_.goal = session_.goal;
   world_ = in_.scene.world;
+  read_operator_goal();
   perception_.reset();
   problem_.reset();
   plan_.reset();
   schedule_.reset();
   program_checked_ = false;
+  look_stale_ = false;
+  trace_dispatched_ = false;
   trace_.reset();
   dry_run_world_.reset();
   open_attempts_.clear();
@@ -48,7 +51,13 @@ void Pipeline::resume(session::Session saved) {
     in_.observer = observer;
     throw;
   }
-  if (session_.final_world) world_ = *session_.final_world;
+  // The cell is where a dispatch left it. Without one it is the scene as it began: a run
+  // without execution records its dry run's end as final_world, which no arm produced.
+  const bool dispatched = std::any_of(session_.attempts.begin(), session_.attempts.end(),
+                                      [](const session::Attempt& a) { return a.stage == "dispatch"; });
+  if (session_.final_world && dispatched) world_ = *session_.final_world;
+  // The look derived above is of the scene as it began; a dispatch moved the cell since.
+  look_stale_ = dispatched && world_ != in_.scene.world;
   // The session's clock goes on from its last event, so new attempts sort after the old.
   double last = 0;
   for (const session::Attempt& a : session_.attempts) last = std::max(last, a.started_at + a.seconds);

@@ -60,6 +60,14 @@ nesy_add_qtest(tst_gui_translations LABELS gui
   LIBS nesyplan_widgets Qt6::Widgets)
 target_compile_definitions(tst_gui_translations PRIVATE NESY_LUPDATE_PATH="$<TARGET_FILE:Qt6::lupdate>")
 
+# Finding 14's bar: in Korean (NeSyPlan's and Qt's qtbase_ko.qm) at 1280x720, the stack demo,
+# the failures' messages and every dialog driven by input events, each step's visible text
+# walked for English words (core's own text, PDDL and names excepted).
+nesy_add_qtest(tst_gui_korean_walk LABELS gui
+  SOURCES tst_gui_korean_walk.cpp
+  LIBS nesyplan_widgets Qt6::Widgets)
+target_include_directories(tst_gui_korean_walk PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+
 # The status bar's progress panel (issue 9, DESIGN.md §6): on its own (percentage, busy bar,
 # elapsed time only while shown, Cancel by mouse and keyboard), then a long planner search in
 # the real window cancelled with the panel's button.
@@ -71,3 +79,23 @@ nesy_add_qtest(tst_gui_ur_dispatch LABELS gui dispatch
   SOURCES tst_gui_ur_dispatch.cpp
   LIBS nesyplan_widgets nesy_fake_ur_controller Qt6::Widgets)
 target_include_directories(tst_gui_ur_dispatch PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+
+# The operator window walked as an operator walks it: only input events on its widgets, the
+# three demonstrations to "goal reached", STOP at every stage then carrying on, edit → live
+# check → Edit → Plan, a second Dispatch, New / Save As / quit / reopen; after every step what
+# is shown is compared with the core's state.
+nesy_add_qtest(tst_gui_acceptance LABELS gui
+  SOURCES tst_gui_acceptance.cpp
+  LIBS nesyplan_widgets Qt6::Widgets)
+target_include_directories(tst_gui_acceptance PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+
+# The window at 1280x720 and 1366x768 (docs/operator-window.md "Small screens"): its minimum
+# size, the status bar inside, every dock usable, the editor's lines, the camera picture's
+# height; the 3D caption over the scene; the camera tags apart; the stage keys, Enter in the
+# goal field and the tab order.
+nesy_add_qtest(tst_gui_layout LABELS gui
+  SOURCES tst_gui_layout.cpp
+  LIBS nesyplan_widgets Qt6::Widgets)
+target_include_directories(tst_gui_layout PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(tst_gui_layout PRIVATE NESY_OPERATOR_PATH="$<TARGET_FILE:nesyplan-operator>")
+add_dependencies(tst_gui_layout nesyplan-operator)

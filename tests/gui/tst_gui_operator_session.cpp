@@ -28,7 +28,9 @@
 
 #include "llm/fault.h"
 #include "llm/simulated_backend.h"
+#include "pipeline/plan_timeline.h"
 #include "session/session_file.h"
+#include "support/gui_station.h"
 #include "support/gui_test_helpers.h"
 #include "support/pipeline_test_helpers.h"
 #include "widgets/action_bar.h"
@@ -112,17 +114,7 @@ void activate(MainWindow& window) {
 // Runs `handle` on the modal dialog named `objectName` once it is up (the caller then
 // opens it with exec()); `seen` tells whether it ever came.
 void whenModal(const QString& objectName, std::function<void(QWidget*)> handle, bool* seen = nullptr) {
-  auto* timer = new QTimer(qApp);
-  timer->setInterval(20);
-  QObject::connect(timer, &QTimer::timeout, timer, [timer, objectName, handle = std::move(handle), seen] {
-    QWidget* modal = QApplication::activeModalWidget();
-    if (modal == nullptr || modal->objectName() != objectName) return;
-    timer->stop();
-    timer->deleteLater();
-    if (seen != nullptr) *seen = true;
-    handle(modal);
-  });
-  timer->start();
+  nesy::test::when_modal(objectName, std::move(handle), seen);
 }
 
 // The real file dialog comes up named, in Qt's own (not the platform's) form; the test
@@ -175,9 +167,10 @@ class TestGuiOperatorSession : public QObject {
       QLineEdit* goal = s.window.goalDock()->lineEdit();
       QTest::mouseClick(goal, Qt::LeftButton);
       QTest::keyClicks(goal, QString::fromLatin1(kGoal));
+      // Enter goes on with the goal: nothing is described yet, so Describe runs.
       QTest::keyClick(goal, Qt::Key_Return);
-
-      s.click(ActionId::Describe);
+      QTRY_VERIFY_WITH_TIMEOUT(!s.controller().isBusy(), kStageTimeoutMs);
+      QCOMPARE(s.session().attempts.back().stage, std::string("describe"));
       QVERIFY(!s.session().description.empty());
       QVERIFY(s.window.isWindowModified());
 
@@ -220,15 +213,22 @@ class TestGuiOperatorSession : public QObject {
       QVERIFY(editor->markSelections().isEmpty());
 
       s.click(ActionId::Plan);
+      // Before a dry run no arm is chosen: the plan in order on one lane that says so.
       const auto& timeline = s.window.planTimelineDock()->view()->actions();
       QCOMPARE(timeline.size(), 8);
-      QSet<int> lanes;
-      for (const auto& a : timeline) lanes.insert(a.lane);
-      QCOMPARE(lanes, (QSet<int>{0, 1}));
+      QCOMPARE(s.window.planTimelineDock()->view()->laneNames().size(), 1);
+      for (const auto& a : timeline) QCOMPARE(a.lane, 0);
 
       s.click(ActionId::Translate);
       s.click(ActionId::DryRun);
       QVERIFY(s.session().attempts.back().failure.empty());
+      // After it, each step on the lane of the arm that executed it in the dry run.
+      QCOMPARE(s.window.planTimelineDock()->view()->laneNames().size(), 2);
+      const auto executed = nesy::pipeline::executed_timeline(*s.controller().pipeline().current_plan(),
+                                                              *s.controller().pipeline().dry_run_trace());
+      QCOMPARE(timeline.size(), static_cast<qsizetype>(executed.size()));
+      for (qsizetype i = 0; i < timeline.size(); ++i)
+        QCOMPARE(timeline[i].lane, executed[static_cast<std::size_t>(i)].arm == "right" ? 1 : 0);
       // Approve shows the summary first (read, then accepted: a failed check inside the
       // handler would leave the dialog open).
       bool summarised = false;
@@ -325,11 +325,18 @@ class TestGuiOperatorSession : public QObject {
     QCOMPARE(r.window.planTimelineDock()->view()->actions().size(), 8);
     QCOMPARE(r.window.windowTitle(), QStringLiteral("NeSyPlan — stack-session.nesy[*]"));
     QVERIFY(!r.window.isWindowModified());
-    // The derived state is back: it can plan, translate and dry-run again; the approval
-    // needs a new dry-run (trajectories are not saved).
-    QVERIFY(r.action(ActionId::Translate)->isEnabled());
-    QVERIFY(r.action(ActionId::DryRun)->isEnabled());
+    // The session was dispatched: its perception is of the cell before, so nothing is
+    // planned until the camera looks again (trajectories are not saved, the approval is
+    // history). After a new look it plans again.
+    QVERIFY(r.window.cameraDock()->isStale());
+    QVERIFY(!r.action(ActionId::Translate)->isEnabled());
+    QVERIFY(!r.action(ActionId::DryRun)->isEnabled());
     QVERIFY(!r.action(ActionId::Dispatch)->isEnabled());
+    QVERIFY(r.action(ActionId::Describe)->isEnabled());
+    QTest::mouseClick(r.button(ActionId::Describe), Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(!r.controller().isBusy(), kStageTimeoutMs);
+    QVERIFY(!r.window.cameraDock()->isStale());
+    QVERIFY(r.action(ActionId::Formulate)->isEnabled());
   }
 
   // Closing with unsaved work asks; Cancel keeps the window, Discard closes it.
@@ -406,10 +413,13 @@ class TestGuiOperatorSession : public QObject {
 
     // The goal: each submitted goal is an edit of its own.
     QLineEdit* goal = s.window.goalDock()->lineEdit();
+    // (Enter also starts the next stage on it: waited for.)
     goal->setText(QStringLiteral("first goal"));
     QTest::keyClick(goal, Qt::Key_Return);
+    QTRY_VERIFY_WITH_TIMEOUT(!s.controller().isBusy(), kStageTimeoutMs);
     goal->setText(QStringLiteral("second goal"));
     QTest::keyClick(goal, Qt::Key_Return);
+    QTRY_VERIFY_WITH_TIMEOUT(!s.controller().isBusy(), kStageTimeoutMs);
     s.action(ActionId::Undo)->trigger();
     QCOMPARE(goal->text(), QStringLiteral("first goal"));
     QCOMPARE(s.controller().goal(), QStringLiteral("first goal"));
@@ -470,8 +480,7 @@ class TestGuiOperatorSession : public QObject {
     table->item(row, nesy::widgets::SectionsDock::XColumn)->setData(Qt::EditRole, 2.0);
     QCOMPARE(s.session().attempts.size(), attempts);
     QVERIFY(dock->messageLabel()->isVisible());
-    QVERIFY2(dock->messageLabel()->text().contains(QStringLiteral("reach")),
-             qPrintable(dock->messageLabel()->text()));
+    QVERIFY2(dock->messageLabel()->text().contains(QStringLiteral("reach")), qPrintable(dock->messageLabel()->text()));
     QCOMPARE(table->item(row, nesy::widgets::SectionsDock::XColumn)->data(Qt::EditRole).toDouble(), x1);
     QCOMPARE(table->item(row, nesy::widgets::SectionsDock::YColumn)->data(Qt::EditRole).toDouble(), y0);
     QCOMPARE(s.controller().pipeline().world().cell.section(section)->pose.position.x, x1);
@@ -593,6 +602,7 @@ class TestGuiOperatorSession : public QObject {
     for (const char* g : {"one", "two", "three"}) {
       goal->setText(QString::fromLatin1(g));
       QTest::keyClick(goal, Qt::Key_Return);
+      QTRY_VERIFY_WITH_TIMEOUT(!s.controller().isBusy(), kStageTimeoutMs);  // Enter started the next stage
     }
     goal->setText(QStringLiteral("draft"));
     QTest::keyClick(goal, Qt::Key_Up);

@@ -24,6 +24,7 @@
 #include "llm/fault.h"
 #include "llm/http_backend.h"
 #include "llm/simulated_backend.h"
+#include "pipeline/plan_timeline.h"
 #include "support/gui_test_helpers.h"
 #include "support/http_test_server.h"
 #include "support/pipeline_test_helpers.h"
@@ -200,7 +201,7 @@ class TestGuiPipeline : public QObject {
     // For looking at it: NESY_GUI_SCREENSHOT=/tmp/walk.png writes what the operator sees now.
     if (const QByteArray out = qgetenv("NESY_GUI_SCREENSHOT"); !out.isEmpty())
       QVERIFY(s.window.grab().save(QString::fromLocal8Bit(out)));
-    // The timeline: the plan's 8 actions on the two arms' lanes, in the schedule's slots.
+    // The timeline: the plan's 8 actions, each on the lane of the arm that did it.
     const auto& timeline = s.window.planTimelineDock()->view()->actions();
     QCOMPARE(timeline.size(), 8);
     QSet<int> lanes;
@@ -210,7 +211,13 @@ class TestGuiPipeline : public QObject {
       texts << a.text;
       QVERIFY(a.end > a.start);
     }
-    QCOMPARE(lanes, (QSet<int>{0, 1}));
+    QCOMPARE(s.window.planTimelineDock()->view()->laneNames().size(), 2);
+    const auto executed = nesy::pipeline::executed_timeline(*s.controller->pipeline().current_plan(),
+                                                            *s.controller->pipeline().dry_run_trace());
+    QCOMPARE(timeline.size(), static_cast<qsizetype>(executed.size()));
+    for (qsizetype i = 0; i < timeline.size(); ++i)
+      QCOMPARE(timeline[i].lane, executed[static_cast<std::size_t>(i)].arm == "right" ? 1 : 0);
+    QCOMPARE(lanes, (QSet<int>{0, 1}));  // the stacking demo uses both arms
     QVERIFY(texts.contains(QStringLiteral("(unstack blue red)")));
     QVERIFY(texts.contains(QStringLiteral("(stack blue green)")));
     // The check was clean: no error in the diagnostics dock.

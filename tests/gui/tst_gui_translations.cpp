@@ -1,42 +1,23 @@
 // The Korean translation is complete against the sources, not only against the file: lupdate
 // runs over the source folders into a temporary copy of translations/nesyplan_ko.ts, and every
-// tr()/translate() string without Korean is listed. Then the compiled translation is loaded
-// and the operator window and the Settings… dialog are walked for visible text still in
+// tr()/translate() string without Korean is listed. Then the compiled translation and Qt's are
+// loaded and the operator window and the Settings… dialog are walked for visible text still in
 // English (actions, menus, docks, tabs, buttons, labels, group boxes, headers, tooltips,
-// placeholders, combo items, spin box suffixes, 3D labels).
-#include <QAbstractButton>
-#include <QAbstractItemModel>
-#include <QAbstractSpinBox>
-#include <QAction>
-#include <QComboBox>
-#include <QDialogButtonBox>
-#include <QDockWidget>
-#include <QDoubleSpinBox>
+// placeholders, combo items, spin box suffixes, 3D labels). tst_gui_korean_walk walks a whole
+// demonstration and its dialogs the same way.
 #include <QFile>
-#include <QGroupBox>
-#include <QHeaderView>
-#include <QLabel>
-#include <QLineEdit>
-#include <QMenu>
-#include <QPlainTextEdit>
 #include <QProcess>
-#include <QPushButton>
 #include <QRegularExpression>
 #include <QSet>
 #include <QSettings>
-#include <QSpinBox>
 #include <QStandardPaths>
-#include <QTabWidget>
-#include <QTableView>
 #include <QTemporaryDir>
 #include <QTest>
-#include <QTextDocumentFragment>
-#include <QTextEdit>
 #include <QTranslator>
-#include <QTreeView>
 #include <QXmlStreamReader>
 
 #include "support/gui_test_helpers.h"
+#include "support/ui_text_walk.h"
 #include "widgets/main_window.h"
 #include "widgets/settings_dialog.h"
 #include "widgets/translation.h"
@@ -130,140 +111,16 @@ QStringList problems(const QList<TsMessage>& messages) {
 
 // ---------------------------------------------------------------- visible text in the window
 
-bool hasHangul(const QString& s) {
-  for (const QChar c : s) {
-    const char16_t u = c.unicode();
-    if ((u >= 0xAC00 && u <= 0xD7A3) || (u >= 0x1100 && u <= 0x11FF) || (u >= 0x3130 && u <= 0x318F)) return true;
-  }
-  return false;
-}
+using nesy::test::Shown;
+using nesy::test::visibleStrings;
 
-// Latin text a Korean interface writes as it is. Kept small on purpose: every entry is a name,
-// not a word (a translated string with Hangul in it may hold any of these anyway).
-//  - PDDL, LLM, URL, HTTP, API: the technical terms, written in Latin letters in Korean too;
-//  - NeSyPlan: the product's name;
-//  - fps: the camera dock's frame-rate unit ("30 fps");
-//  - URLs and file patterns (*.nesy, *.cassette.json);
-//  - image sizes such as 1280x720 (the camera resolution choices);
-//  - absolute file paths (the domain file in the domain dock's tooltip);
-//  - a Korean-style mnemonic, "(&L)": its letter is the key to press.
+// English left in what the window shows: a Latin-letter word that is neither a name (PDDL,
+// LLM, NeSyPlan, fps, …) nor data (a URL, a path, a file pattern, a size); Hangul around it
+// does not excuse it ("formulate 단계 실패:"). The list and the rules: support/ui_text_walk.h.
+// The shipped domain's name is data (the domain dock's summary names it).
 bool untranslated(const QString& shown) {
-  static const QRegularExpression kAllowed(
-      QStringLiteral("\\b(?:PDDL|LLM|URL|HTTP|API|NeSyPlan|fps)\\b|https?://"
-                     "\\S+|\\*\\.[\\w.]+|\\b\\d+x\\d+\\b|(?:^|\\s)/\\S+|\\(&.\\)"));
-  static const QRegularExpression kLatin(QStringLiteral("[A-Za-z]"));
-  if (hasHangul(shown)) return false;
-  QString rest = shown;
-  rest.remove(kAllowed);
-  return rest.contains(kLatin);
-}
-
-struct Shown {
-  QString where;
-  QString text;
-};
-
-QString nameOf(const QObject* o) {
-  return QString::fromLatin1(o->metaObject()->className()) + QLatin1Char('#') + o->objectName();
-}
-
-QString plain(const QString& text) {
-  return Qt::mightBeRichText(text) ? QTextDocumentFragment::fromHtml(text).toPlainText() : text;
-}
-
-// Widgets whose text is not ours to translate:
-//  - Qt's own widgets ("qt_" names) and QDialogButtonBox's standard buttons (OK, Cancel): Qt's
-//    strings, translated by Qt's qtbase_ko.qm, which nesyplan-operator loads when installed;
-//  - core's registry text shown as it is (SettingsDialog): core has no Qt and documents its
-//    planners and their options in English; the dialog shows the planner's doc, an option's name
-//    and doc verbatim.
-bool notOurs(const QObject* o) {
-  if (o->objectName().startsWith(QLatin1String("qt_"))) return true;
-  if (const auto* button = qobject_cast<const QPushButton*>(o)) {
-    if (const auto* box = qobject_cast<const QDialogButtonBox*>(button->parent());
-        box != nullptr && box->standardButton(const_cast<QPushButton*>(button)) != QDialogButtonBox::NoButton)
-      return true;
-  }
-  if (o->objectName() == QLatin1String("plannerDocLabel") || o->property("plannerOption").isValid()) return true;
-  if (const auto* label = qobject_cast<const QLabel*>(o); label != nullptr && label->buddy() != nullptr)
-    return label->buddy()->property("plannerOption").isValid();
-  return false;
-}
-
-void addAction(QList<Shown>& out, const QAction* a) {
-  if (a->isSeparator()) return;
-  const QString n = nameOf(a);
-  out << Shown{n + QStringLiteral(" text"), a->text()} << Shown{n + QStringLiteral(" iconText"), a->iconText()}
-      << Shown{n + QStringLiteral(" toolTip"), a->toolTip()} << Shown{n + QStringLiteral(" statusTip"), a->statusTip()};
-}
-
-void addHeaders(QList<Shown>& out, const QAbstractItemView* view) {
-  const QAbstractItemModel* model = view->model();
-  if (model == nullptr) return;
-  for (int c = 0; c < model->columnCount(); ++c) {
-    for (const int role : {int(Qt::DisplayRole), int(Qt::ToolTipRole)})
-      out << Shown{nameOf(view) + QStringLiteral(" header %1").arg(c),
-                   model->headerData(c, Qt::Horizontal, role).toString()};
-  }
-}
-
-// Everything `root` and its children show as text, now or on hover.
-QList<Shown> visibleStrings(QWidget* root) {
-  QList<Shown> out;
-  QSet<const QAction*> actions;
-  QList<QWidget*> widgets = root->findChildren<QWidget*>();
-  widgets.prepend(root);
-  for (QWidget* w : widgets) {
-    if (notOurs(w)) continue;
-    const QString n = nameOf(w);
-    if (w->isWindow()) out << Shown{n + QStringLiteral(" windowTitle"), w->windowTitle()};
-    out << Shown{n + QStringLiteral(" toolTip"), w->toolTip()}
-        << Shown{n + QStringLiteral(" statusTip"), w->statusTip()};
-    for (const QAction* a : w->actions()) actions.insert(a);
-    if (const auto* dock = qobject_cast<QDockWidget*>(w))
-      out << Shown{n + QStringLiteral(" title"), dock->windowTitle()};
-    if (const auto* menu = qobject_cast<QMenu*>(w)) out << Shown{n + QStringLiteral(" title"), menu->title()};
-    if (const auto* tabs = qobject_cast<QTabWidget*>(w)) {
-      for (int i = 0; i < tabs->count(); ++i)
-        out << Shown{n + QStringLiteral(" tab %1").arg(i), tabs->tabText(i)}
-            << Shown{n + QStringLiteral(" tabToolTip %1").arg(i), tabs->tabToolTip(i)};
-    }
-    if (const auto* button = qobject_cast<QAbstractButton*>(w))
-      out << Shown{n + QStringLiteral(" text"), button->text()};
-    if (const auto* label = qobject_cast<QLabel*>(w)) out << Shown{n + QStringLiteral(" text"), plain(label->text())};
-    if (const auto* group = qobject_cast<QGroupBox*>(w)) out << Shown{n + QStringLiteral(" title"), group->title()};
-    if (const auto* tree = qobject_cast<QTreeView*>(w)) addHeaders(out, tree);
-    if (const auto* table = qobject_cast<QTableView*>(w)) addHeaders(out, table);
-    if (const auto* edit = qobject_cast<QLineEdit*>(w))
-      out << Shown{n + QStringLiteral(" placeholder"), edit->placeholderText()};
-    if (const auto* edit = qobject_cast<QPlainTextEdit*>(w))
-      out << Shown{n + QStringLiteral(" placeholder"), edit->placeholderText()};
-    if (const auto* edit = qobject_cast<QTextEdit*>(w))
-      out << Shown{n + QStringLiteral(" placeholder"), edit->placeholderText()};
-    if (const auto* spin = qobject_cast<QSpinBox*>(w))
-      out << Shown{n + QStringLiteral(" suffix"), spin->suffix()}
-          << Shown{n + QStringLiteral(" prefix"), spin->prefix()};
-    if (const auto* spin = qobject_cast<QDoubleSpinBox*>(w))
-      out << Shown{n + QStringLiteral(" suffix"), spin->suffix()}
-          << Shown{n + QStringLiteral(" prefix"), spin->prefix()};
-    if (const auto* spin = qobject_cast<QAbstractSpinBox*>(w))
-      out << Shown{n + QStringLiteral(" specialValue"), spin->specialValueText()};
-    if (const auto* combo = qobject_cast<QComboBox*>(w)) {
-      for (int i = 0; i < combo->count(); ++i) {
-        // A registry name without a readable label shows as itself (SettingsDialog's fill()):
-        // an identifier, like the planner names. A language is listed under its own name.
-        if (combo->itemText(i) == combo->itemData(i).toString()) continue;
-        if (combo->objectName() == QLatin1String("languageCombo") && combo->itemData(i) == QLatin1String("en"))
-          continue;
-        out << Shown{n + QStringLiteral(" item %1").arg(i), combo->itemText(i)};
-      }
-    }
-  }
-  for (const QAction* a : root->findChildren<QAction*>()) actions.insert(a);
-  for (const QAction* a : actions) {
-    if (!notOurs(a)) addAction(out, a);
-  }
-  return out;
+  static const nesy::test::DataNames data{{QStringLiteral("blocksworld")}, {}};
+  return !nesy::test::englishWords(shown, data).isEmpty();
 }
 
 QStringList untranslatedIn(const QList<Shown>& shown) {
@@ -291,15 +148,23 @@ class TestTranslations : public QObject {
     // The .qm compiled into nesyplan_widgets, loaded the way nesyplan-operator --lang ko does.
     QVERIFY(nesy::widgets::loadTranslation(translator_, QLocale(QLocale::Korean, QLocale::SouthKorea)));
     QVERIFY(QCoreApplication::installTranslator(&translator_));
+    // And Qt's (qtbase_ko.qm, qt6-translations-l10n): the dialogs' standard buttons are walked too.
+    QVERIFY2(nesy::widgets::loadQtTranslation(qtTranslator_, QLocale(QLocale::Korean, QLocale::SouthKorea)),
+             "no qtbase_ko.qm: install qt6-translations-l10n (packaging/install-deps.sh)");
+    QVERIFY(QCoreApplication::installTranslator(&qtTranslator_));
   }
 
-  void cleanupTestCase() { QCoreApplication::removeTranslator(&translator_); }
+  void cleanupTestCase() {
+    QCoreApplication::removeTranslator(&qtTranslator_);
+    QCoreApplication::removeTranslator(&translator_);
+  }
 
   // The checks themselves catch what they are for (else they could pass on anything).
   void checksFlagWhatTheyShould() {
     QVERIFY(untranslated(QStringLiteral("Open Session")));
     QVERIFY(untranslated(QStringLiteral("Diff (+3 −1)")));
     QVERIFY(untranslated(QStringLiteral("LLM backend")));
+    QVERIFY(untranslated(QStringLiteral("formulate 단계 실패:")));  // Hangul does not excuse a word
     QVERIFY(!untranslated(QStringLiteral("세션 열기(&O)…")));
     QVERIFY(!untranslated(QStringLiteral("문제 PDDL")));
     QVERIFY(!untranslated(QStringLiteral("LLM: %1")));
@@ -395,7 +260,7 @@ class TestTranslations : public QObject {
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
     QCoreApplication::processEvents();
-    QList<Shown> shown = visibleStrings(&window);
+    QList<Shown> shown = visibleStrings(&window, kWithQtStrings);
     for (const nesy::widgets::SceneLabel& label : window.sceneView()->frame().labels)
       shown << Shown{QStringLiteral("sceneView label"), label.text};
     QVERIFY(shown.size() > 200);
@@ -412,7 +277,7 @@ class TestTranslations : public QObject {
     QVERIFY(dir.isValid());
     QSettings store(dir.filePath(QStringLiteral("settings.ini")), QSettings::IniFormat);
     nesy::widgets::SettingsDialog dialog(store);
-    const QList<Shown> shown = visibleStrings(&dialog);
+    const QList<Shown> shown = visibleStrings(&dialog, kWithQtStrings);
     QVERIFY(shown.size() > 100);
     QCOMPARE(dialog.windowTitle(), QStringLiteral("설정"));
     const QStringList english = untranslatedIn(shown);
@@ -420,7 +285,10 @@ class TestTranslations : public QObject {
   }
 
  private:
+  // Qt's own widgets and standard buttons too: Qt's Korean is loaded.
+  static constexpr nesy::test::WalkOptions kWithQtStrings{true, false};
   QTranslator translator_;
+  QTranslator qtTranslator_;
 };
 
 QTEST_MAIN(TestTranslations)

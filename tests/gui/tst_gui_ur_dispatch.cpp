@@ -185,9 +185,11 @@ struct Station {
   void runToDryRun() {
     QLineEdit* goal = window.goalDock()->lineEdit();
     goal->setText(QString::fromLatin1(kGoal));
+    // Enter goes on with the goal: Describe, nothing being described yet.
     QTest::keyClick(goal, Qt::Key_Return);
-    for (const ActionId id :
-         {ActionId::Describe, ActionId::Formulate, ActionId::Plan, ActionId::Translate, ActionId::DryRun}) {
+    QTRY_VERIFY_WITH_TIMEOUT(!controller().isBusy(), 300000);
+    QCOMPARE(session().attempts.back().stage, std::string("describe"));
+    for (const ActionId id : {ActionId::Formulate, ActionId::Plan, ActionId::Translate, ActionId::DryRun}) {
       click(id);
       if (QTest::currentTestFailed()) return;
       QVERIFY2(session().attempts.back().failure.empty(), session().attempts.back().failure_message.c_str());
@@ -360,7 +362,7 @@ class TestGuiUrDispatch : public QObject {
     QVERIFY(row != nullptr);
     QCOMPARE(row->text(AttemptsDock::StageColumn), QStringLiteral("dispatch"));
     QCOMPARE(row->text(AttemptsDock::OutcomeColumn), QStringLiteral("ok"));
-    QCOMPARE(s.status(), QStringLiteral("dispatch done."));
+    QCOMPARE(s.status(), QStringLiteral("Dispatch done: the goal is reached."));
 
     // The approval is spent: the trajectories start where the arms no longer are, so
     // Dispatch is not offered again, and a dispatch asked for anyway sends nothing.
@@ -498,7 +500,7 @@ class TestGuiUrDispatch : public QObject {
     QVERIFY(resumed.goal_reached);
     QVERIFY(arms.scripts() > received);
     armsEndWhereTheTraceEnds(arms, *s.pipe().dry_run_trace());
-    QCOMPARE(s.status(), QStringLiteral("dispatch done."));
+    QCOMPARE(s.status(), QStringLiteral("Dispatch done: the goal is reached."));
   }
 
   // The operator's STOP (Esc) while the arms move: both are halted at once and sent

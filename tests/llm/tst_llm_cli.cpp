@@ -176,11 +176,19 @@ class TestLlmCli : public QObject {
     QCOMPARE(formulate.exit_code, 0);
     QVERIFY2(contains(formulate.out, "(on-table red t6)") && contains(formulate.out, "\"simulated\":true"),
              formulate.out.c_str());
-    // A goal that is none of the scene's phrasings is refused plainly, listing them.
+    // Any other wording of a goal is read against the scene…
+    const auto free_form = run_process({cli_path(), "llm", "--llm", "sim", "--scene", scene, "--purpose", "formulate",
+                                        "--goal", "please flip the tower upside down", "x"});
+    QCOMPARE(free_form.exit_code, 0);
+    QVERIFY2(contains(free_form.out, "(on-table blue t2)"), free_form.out.c_str());
+    // …and one it cannot read is an error in one line, naming the word and goals it reads.
     const auto unknown = run_process({cli_path(), "llm", "--llm", "sim", "--scene", scene, "--purpose", "formulate",
                                       "--goal", "make a pyramid", "x"});
-    QVERIFY2(contains(unknown.out, "understands only the goal phrasings") && contains(unknown.out, "reverse the tower"),
-             unknown.out.c_str());
+    QCOMPARE(unknown.exit_code, 1);
+    QCOMPARE(line_count(unknown.err), std::size_t{1});
+    QVERIFY2(contains(unknown.err, "llm.not-understood") && contains(unknown.err, "'pyramid'") &&
+                 contains(unknown.err, "reverse the tower"),
+             unknown.err.c_str());
     const auto missing = run_process({cli_path(), "llm", "--llm", "sim", "--scene", "/nonexistent.scene.json", "x"});
     QCOMPARE(missing.exit_code, 1);
     QCOMPARE(line_count(missing.err), std::size_t{1});

@@ -1,7 +1,7 @@
 // The simulated LLM: answers from the ground truth handed beside the prompt, injects each
 // fault kind of DESIGN.md §3 at its configured rate (checked over thousands of seeded
 // answers against a 4-sigma binomial bound), really puts each fault into the text, repairs
-// on request with the configured probability, refuses goals it does not know, and is
+// on request with the configured probability, refuses goals it cannot read, and is
 // deterministic by seed. With every rate at zero, its problems check clean and are solved
 // by the real planner, and its programs are exactly the plan's primitive calls.
 
@@ -428,21 +428,18 @@ class TestLlmSim : public QObject {
     QVERIFY(analyze_reply(a.text).ok());
   }
 
-  void unknownPhrasingGetsThePlainRefusal() {
+  // A goal neither a phrasing nor readable in the goal language (tst_llm_sim_goals reads
+  // the language itself): an llm.not-understood error naming the words, not a reply.
+  void unknownGoalIsNotUnderstood() {
     SimulatedBackend sim(only(FaultKind::DomainName));
     const world::Scene scene = load("stack");
     for (const char* purpose : {"formulate", "fix-problem"}) {
-      const Response a = ask(sim, request(purpose, context(scene, "make the blocks look nice")));
-      QCOMPARE(a.injected_fault, std::string());
-      QVERIFY(a.simulated);
-      QVERIFY2(a.text.rfind("The simulated LLM (not a language model) understands only the goal phrasings of its "
-                            "scenarios, and \"make the blocks look nice\" is not one of them.",
-                            0) == 0,
-               a.text.c_str());
-      for (const world::Task& t : scene.tasks) {
-        for (const std::string& p : t.phrasings) QVERIFY2(a.text.find("- " + p + "\n") != std::string::npos, p.c_str());
-      }
-      QVERIFY(!extract(a.text, Artifact::Problem).ok());  // nothing the pipeline could mistake for a problem
+      const Result r = sim.complete(request(purpose, context(scene, "make the blocks look nice")));
+      QVERIFY(!r.ok());
+      QCOMPARE(r.error.code, std::string(kNotUnderstood));
+      QVERIFY2(r.error.message.find("'look'") != std::string::npos, r.error.message.c_str());
+      for (const world::Task& t : scene.tasks)
+        QVERIFY2(r.error.message.find("\"" + t.phrasings.front() + "\"") != std::string::npos, r.error.message.c_str());
     }
     // Case, spacing and a final full stop are not "guessing".
     QCOMPARE(

@@ -116,7 +116,18 @@ class TestPipeline : public QObject {
     QCOMPARE(static_cast<std::size_t>(count("perception")), p.current_plan()->steps.size());
     QCOMPARE(count("fault"), 0);
     QCOMPARE(s.approvals.size(), std::size_t{1});
-    QVERIFY(s.approvals.front().valid);
+    // Spent by the dispatch it authorised: the dry run cannot be approved or sent again, and
+    // nothing is planned until the camera looks at the changed cell.
+    QVERIFY(!s.approvals.front().valid);
+    QVERIFY(!p.dispatch_approved());
+    QVERIFY(p.trace_dispatched());
+    QVERIFY(p.look_stale());
+    QVERIFY(!p.can_run(pipeline::Stage::Approve) && !p.can_run(pipeline::Stage::Plan));
+    QVERIFY(!p.dispatch());
+    QCOMPARE(p.session().attempts.back().failure, std::string(pipeline::kNotApproved));
+    QVERIFY(!p.plan());
+    QCOMPARE(p.session().attempts.back().failure, std::string(pipeline::kStaleLook));
+    QVERIFY(p.perceive() && !p.look_stale() && p.can_run(pipeline::Stage::Formulate));
     QVERIFY(!s.frame_png.empty());
     for (const session::Attempt& a : s.attempts)
       if (a.stage == "describe" || a.stage == "formulate" || a.stage == "translate") QVERIFY(a.simulated);

@@ -318,9 +318,17 @@ class TestPipelineUrDispatch : public QObject {
                                                        {FaultKind::SlowMotion, "slow-motion"},
                                                        {FaultKind::WrongFinalPosition, "wrong-final-position"},
                                                        {FaultKind::RefuseConnections, "refuse-connections"}};
+    // NESY_FAULT_MATRIX_STRIDE=n runs every n-th segment (and the last) of each fault: the
+    // sanitizer build sets 3 (CMakePresets.json), where a run costs several times a release
+    // one; the release suite runs every segment. The rows run say so.
+    const std::size_t segments = probe_->dry_run_trace()->segments.size();
+    const std::size_t stride = std::max(1, qEnvironmentVariableIntValue("NESY_FAULT_MATRIX_STRIDE"));
+    qInfo("fault matrix: of %zu segments, every %zu-th and the last, for each of %zu faults", segments, stride,
+          std::size(kinds));
     for (const auto& [kind, name] : kinds)
-      for (std::size_t k = 0; k < probe_->dry_run_trace()->segments.size(); ++k)
-        QTest::newRow(QString("%1@%2").arg(name).arg(k).toUtf8().constData()) << kind << static_cast<int>(k);
+      for (std::size_t k = 0; k < segments; ++k)
+        if (k % stride == 0 || k + 1 == segments)
+          QTest::newRow(QString("%1@%2").arg(name).arg(k).toUtf8().constData()) << kind << static_cast<int>(k);
   }
   void everyFaultAtEverySegment() {
     QFETCH(FaultKind, kind);

@@ -431,7 +431,7 @@ class TestRunCli : public QObject {
     // The session's plan is the printed one, in IPC form with its cost.
     QCOMPARE(s.plan, join(printed, "\n") + "\n; cost = " + std::to_string(printed.size()) + " (unit cost)\n");
     QCOMPARE(s.approvals.size(), std::size_t{1});
-    QVERIFY(s.approvals[0].valid);
+    QVERIFY(!s.approvals[0].valid);  // spent by the dispatch it authorised
     QCOMPARE(s.approvals[0].by, std::string("cli --execute sim"));
     QCOMPARE(s.approvals[0].artifact_hash.size(), std::size_t{64});
     QVERIFY(!s.log.empty());
@@ -601,32 +601,34 @@ class TestRunCli : public QObject {
     QVERIFY2(r.process.exit_code == 1 && r.process.signal == 0 && r.out.is_object(),
              describe_process(r.process).c_str());
     QCOMPARE(r.out["outcome"], json("failure"));
-    // The refusal has no problem in it (llm.format); asked again, the same refusal ends the
-    // loop as llm.stuck rather than spend three more requests on it.
-    QCOMPARE(r.out["failure"], json("llm.stuck"));
+    // The simulator says what it could not read (llm.not-understood); asking again would get
+    // the same answer, so formulate ends at once, neither re-asked nor llm.stuck.
+    QCOMPARE(r.out["failure"], json("llm.not-understood"));
     QCOMPARE(r.out["executed"], json(false));
     QCOMPARE(r.out["goal_reached"], json(false));
     QCOMPARE(r.out["plan"], json::array());
     QCOMPARE(r.out["session"], json(session_file));
     const json& attempts = r.out["attempts"];
-    QCOMPARE(attempts.size(), std::size_t{4});  // perceive, describe, formulate, formulate again
-    QCOMPARE(attempts[2]["failure"], json("llm.format"));
+    QCOMPARE(attempts.size(), std::size_t{3});  // perceive, describe, formulate
     QCOMPARE(attempts.back()["stage"], json("formulate"));
-    QCOMPARE(attempts.back()["failure"], json("llm.stuck"));
+    QCOMPARE(attempts.back()["failure"], json("llm.not-understood"));
+    QVERIFY2(contains(attempts.back()["message"].get<std::string>(), "'pyramid'"), attempts.back().dump().c_str());
     for (const json& a : attempts) QVERIFY2(a["stage"] != "check" && a["stage"] != "dispatch", a.dump().c_str());
 
     const session::SessionLoad load = session::load_session(session_file);
     QVERIFY2(load.ok(), load.error.c_str());
     const session::Session& s = *load.session;
     QCOMPARE(s.outcome, std::string("failure"));
-    QCOMPARE(s.failure, std::string("llm.stuck"));
+    QCOMPARE(s.failure, std::string("llm.not-understood"));
     QVERIFY(!s.goal_reached);
     QCOMPARE(s.goal, std::string("make a pyramid"));
     QCOMPARE(s.attempts.size(), attempts.size());
     QVERIFY(s.approvals.empty());
     QVERIFY(!s.final_world.has_value());
-    // The simulator's refusal is in the session for the operator to read.
-    QVERIFY2(contains(s.attempts.back().reply, "understands only the goal phrasings"), s.attempts.back().reply.c_str());
+    // What it did not read, and goals it does, are in the session for the operator to read.
+    QVERIFY2(contains(s.attempts.back().failure_message, "'pyramid'") &&
+                 contains(s.attempts.back().failure_message, "\"reverse the tower\""),
+             s.attempts.back().failure_message.c_str());
   }
 
   void aBadCameraIsRefused_data() {

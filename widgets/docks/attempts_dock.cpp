@@ -16,6 +16,7 @@
 #include <QTreeWidget>
 #include <QVBoxLayout>
 
+#include "widgets/stage_names.h"
 #include "widgets/views/attempt_detail_view.h"
 #include "widgets/views/code_font.h"
 
@@ -196,7 +197,7 @@ void AttemptsDock::rebuildRows() {
 void AttemptsDock::fillRow(QTreeWidgetItem* item, const session::Attempt& a) const {
   item->setText(NumberColumn, QString::number(a.number));
   item->setData(NumberColumn, Qt::UserRole, a.number);
-  item->setText(StageColumn, QString::fromStdString(a.stage));
+  item->setText(StageColumn, stageDisplayName(a.stage));
   item->setText(RoundColumn, QString::number(a.round));
   item->setToolTip(RoundColumn,
                    a.round > 0 ? tr("Replan %1 of its loop").arg(a.round) : tr("The first try of its loop"));
@@ -236,7 +237,12 @@ void AttemptsDock::fillRow(QTreeWidgetItem* item, const session::Attempt& a) con
   item->setTextAlignment(LatencyColumn, Qt::AlignRight | Qt::AlignVCenter);
 
   QStringList who;
-  if (!a.backend.empty()) who << QString::fromStdString(a.backend);
+  // An operator's edit is recorded with the backend "operator": a person, said in the
+  // interface's language; backends proper ("sim", "http") are names.
+  if (a.backend == "operator")
+    who << tr("operator");
+  else if (!a.backend.empty())
+    who << QString::fromStdString(a.backend);
   if (!a.model.empty()) who << QString::fromStdString(a.model);
   const QString backendAndModel = who.join(QStringLiteral(" · "));
   if (a.simulated) {

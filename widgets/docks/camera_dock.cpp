@@ -17,6 +17,7 @@
 #include "widgets/captured_images.h"
 #include "widgets/live_camera_feed.h"
 #include "widgets/views/camera_source_dialog.h"
+#include "widgets/views/elided_label.h"
 #include "widgets/views/perceived_atoms_view.h"
 #include "widgets/views/placeholder_view.h"
 
@@ -57,6 +58,15 @@ CameraDock::CameraDock(QWidget* parent) : QDockWidget(tr("Camera"), parent) {
   pages_->insertWidget(PlaceholderPage, view_);
   pages_->insertWidget(CapturedPage, frame_);
   pages_->insertWidget(LivePage, live_);
+  // Said above the frame and its atoms when they are history (setStale).
+  staleBanner_ = new QLabel(top);
+  staleBanner_->setObjectName(QStringLiteral("cameraStaleBanner"));
+  staleBanner_->setWordWrap(true);
+  staleBanner_->setAutoFillBackground(true);
+  staleBanner_->setContentsMargins(6, 3, 6, 3);
+  staleBanner_->setStyleSheet(QStringLiteral("QLabel { background: #f6d365; color: #3a2c00; }"));
+  staleBanner_->hide();
+  layout->addWidget(staleBanner_);
   layout->addWidget(pages_, 1);
 
   auto* toggles = new QHBoxLayout;
@@ -83,9 +93,9 @@ CameraDock::CameraDock(QWidget* parent) : QDockWidget(tr("Camera"), parent) {
   sourceMenu_->setObjectName(QStringLiteral("liveSourceMenu"));
   sourceMenu_->setToolTipsVisible(true);
   sourceButton_->setMenu(sourceMenu_);
-  sourceLabel_ = new QLabel(top);
+  sourceLabel_ = new ElidedLabel(top);
   sourceLabel_->setObjectName(QStringLiteral("liveSourceLabel"));
-  // Clipped rather than widening the dock: a file path can be long (the tooltip has it whole).
+  // Elided rather than widening the dock: a file path can be long (the tooltip has it whole).
   sourceLabel_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
   sourceLabel_->setMinimumWidth(0);
   toggles->addWidget(capturedButton_);
@@ -179,6 +189,21 @@ void CameraDock::setCapturedImages(const CapturedImages& images, const perceptio
   frame_->setDepth(images.depth);
   showFrame(shown);
   setAtoms(atoms, images.labels());
+}
+
+void CameraDock::clearCaptured() {
+  frame_->setFrame({}, {});
+  frame_->setDepth({});
+  showFrame(false);
+  atoms_->setAtoms({}, {});
+  setStale({});
+}
+
+void CameraDock::setStale(const QString& why) {
+  stale_ = !why.isEmpty();
+  staleBanner_->setText(why);
+  staleBanner_->setVisible(stale_);
+  atoms_->setEnabled(!stale_);
 }
 
 void CameraDock::setPerception(const pipeline::ScenePerception& perception) {

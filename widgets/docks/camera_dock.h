@@ -64,6 +64,13 @@ class CameraDock : public QDockWidget {
   // The same from what the pipeline perceived, converting its images here: for a caller
   // without a worker; the operator window uses setCapturedImages.
   void setPerception(const pipeline::ScenePerception& perception);
+  // No captured frame, no atoms (a new session).
+  void clearCaptured();
+  // The captured frame and its atoms show a cell that has changed since (a dispatch moved
+  // it): `why` is said above them and the atoms are greyed out. Empty: they are current.
+  void setStale(const QString& why);
+  [[nodiscard]] bool isStale() const { return stale_; }
+  [[nodiscard]] QLabel* staleBanner() const { return staleBanner_; }
 
   void setMode(Mode mode);
   [[nodiscard]] Mode mode() const { return mode_; }
@@ -157,6 +164,8 @@ class CameraDock : public QDockWidget {
   SourceChooser deviceChooser_;
   Mode mode_ = Mode::Captured;
   bool captured_ = false;
+  bool stale_ = false;
+  QLabel* staleBanner_ = nullptr;
   QElapsedTimer fpsShown_;  // the rate label changes twice a second, not per frame
 };
 

@@ -28,17 +28,38 @@ DiagnosticsDock::DiagnosticsDock(QWidget* parent) : QDockWidget(tr("Diagnostics"
 }
 
 void DiagnosticsDock::setDiagnostics(const std::vector<nesy::session::Diagnostic>& diagnostics) {
+  // The same findings again (a live re-check of unchanged text): the rows, and the
+  // operator's selection in them, stay.
+  if (shown_ && diagnostics == *shown_) return;
+  shown_ = diagnostics;
   list_->clear();
   for (const nesy::session::Diagnostic& d : diagnostics) {
     auto* item = new QTreeWidgetItem(list_);
-    item->setText(SeverityColumn, QString::fromStdString(d.severity));
+    item->setText(SeverityColumn, severityText(d.severity));
     item->setText(CodeColumn, QString::fromStdString(d.code));
     item->setText(LocationColumn, d.line > 0 ? QStringLiteral("%1:%2").arg(d.line).arg(d.column) : QStringLiteral("—"));
     item->setText(MessageColumn, QString::fromStdString(d.message));
     item->setData(LocationColumn, LineRole, d.line);
     item->setData(LocationColumn, ColumnRole, d.column);
-    if (!d.hint.empty()) item->setToolTip(MessageColumn, QString::fromStdString(d.hint));
+    // The hint, else the message itself (a long one is cut off in its column).
+    item->setToolTip(MessageColumn, QString::fromStdString(d.hint.empty() ? d.message : d.hint));
+    item->setToolTip(CodeColumn, QString::fromStdString(d.code));
   }
+  // The code and the place are short and must be read whole; the message takes the rest.
+  list_->resizeColumnToContents(CodeColumn);
+  list_->resizeColumnToContents(LocationColumn);
+}
+
+void DiagnosticsDock::setSubject(const QString& subject) {
+  subject_ = subject;
+  setWindowTitle(subject.isEmpty() ? tr("Diagnostics") : tr("Diagnostics: %1").arg(subject));
+}
+
+QString DiagnosticsDock::severityText(const std::string& severity) {
+  if (severity == "error") return tr("error");
+  if (severity == "warning") return tr("warning");
+  if (severity == "note") return tr("note");
+  return QString::fromStdString(severity);
 }
 
 void DiagnosticsDock::activate(QTreeWidgetItem* item) {

@@ -1,6 +1,9 @@
 #pragma once
 
 #include <QDockWidget>
+#include <QString>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "session/session.h"
@@ -27,6 +30,11 @@ class DiagnosticsDock : public QDockWidget {
 
   // Replaces the list with `diagnostics`, in order; the hint is the message's tooltip.
   void setDiagnostics(const std::vector<nesy::session::Diagnostic>& diagnostics);
+  // Whose findings these are ("problem PDDL", "program"), said in the dock's title.
+  void setSubject(const QString& subject);
+  [[nodiscard]] QString subject() const { return subject_; }
+  // "error", "warning", "note" in the interface's language.
+  [[nodiscard]] static QString severityText(const std::string& severity);
 
  signals:
   // An item with a location (line > 0) was clicked or activated.
@@ -36,6 +44,8 @@ class DiagnosticsDock : public QDockWidget {
   void activate(QTreeWidgetItem* item);
 
   QTreeWidget* list_ = nullptr;
+  QString subject_;
+  std::optional<std::vector<nesy::session::Diagnostic>> shown_;
 };
 
 }  // namespace nesy::widgets

@@ -4,6 +4,7 @@
 #include <QLabel>
 #include <QTabWidget>
 #include <QVBoxLayout>
+#include <algorithm>
 
 #include "widgets/docks/domain_dock.h"
 #include "widgets/pddl_live_checker.h"
@@ -46,8 +47,13 @@ ProblemPddlDock::ProblemPddlDock(QWidget* parent) : QDockWidget(tr("Problem PDDL
 
   checker_ = new PddlLiveChecker(editor_, this);
   connect(checker_, &PddlLiveChecker::checkStarted, this, [this] { status_->setText(tr("Checking…")); });
-  connect(checker_, &PddlLiveChecker::checked, this, &ProblemPddlDock::showCheckResult);
+  connect(checker_, &PddlLiveChecker::checked, this, &ProblemPddlDock::onLiveChecked);
   connect(editor_, &QPlainTextEdit::textChanged, this, &ProblemPddlDock::refreshDiff);
+  // An edit drops what was found in the text before it, at once (the live check follows).
+  connect(editor_, &QPlainTextEdit::textChanged, this, [this] {
+    if (editor_->toPlainText() != liveText_ || (!checkDiagnostics_.empty() && editor_->toPlainText() != checkedText_))
+      showFindings();
+  });
 
   QFile domain(DomainDock::defaultDomainPath());
   if (domain.open(QIODevice::ReadOnly | QIODevice::Text)) setDomainText(QString::fromUtf8(domain.readAll()));
@@ -71,31 +77,61 @@ void ProblemPddlDock::refreshDiff() {
                                  : tr("Diff"));
 }
 
-void ProblemPddlDock::setCheckMarks(const QList<CodeEditor::Mark>& marks) {
+void ProblemPddlDock::setCheckDiagnostics(const std::vector<session::Diagnostic>& diagnostics) {
   checkedText_ = editor_->toPlainText();
-  checkMarks_ = marks;
-  editor_->setMarks(marks);
+  checkDiagnostics_ = diagnostics;
+  showFindings();
 }
 
-void ProblemPddlDock::showCheckResult(const QList<CodeEditor::Mark>& marks, int errors, int warnings) {
-  // The pipeline's findings (perception and goal cross-checks the live check cannot make)
-  // stay with the text they were found in; an edit drops them.
-  QList<CodeEditor::Mark> shown = marks;
-  if (!checkMarks_.isEmpty() && editor_->toPlainText() == checkedText_) {
-    for (const CodeEditor::Mark& m : checkMarks_)
-      if (!shown.contains(m)) shown.append(m);
-  } else {
-    checkMarks_.clear();
+void ProblemPddlDock::onLiveChecked() {
+  // The checker drops results for text that changed while it ran, so this is the text now.
+  liveText_ = editor_->toPlainText();
+  liveDiagnostics_ = checker_->lastResult().diagnostics;
+  showFindings();
+  emit liveChecked(checker_->lastResult().errors, checker_->lastResult().warnings);
+}
+
+void ProblemPddlDock::showFindings() {
+  const QString text = editor_->toPlainText();
+  // The pipeline's findings stay with the text they were found in; an edit drops them. The
+  // live check's are for the text it saw: until it reports on an edit, the edit has none.
+  if (!checkDiagnostics_.empty() && text != checkedText_) checkDiagnostics_.clear();
+  findings_ = checkDiagnostics_;
+  if (text == liveText_) {
+    // One finding per place: where the pipeline's check and the live check both report the
+    // same spot (an unknown name, under their own codes), the pipeline's stands.
+    const auto same = [](const session::Diagnostic& a, const session::Diagnostic& b) {
+      return a.line == b.line && a.column == b.column && a.severity == b.severity;
+    };
+    for (const session::Diagnostic& d : liveDiagnostics_)
+      if (std::none_of(findings_.begin(), findings_.end(), [&](const session::Diagnostic& f) { return same(f, d); }))
+        findings_.push_back(d);
   }
-  editor_->setMarks(shown);
-  if (editor_->toPlainText().trimmed().isEmpty())
+  QList<CodeEditor::Mark> marks;
+  int errors = 0, warnings = 0, notes = 0;
+  for (const session::Diagnostic& d : findings_) {
+    session::Diagnostic placed = d;
+    if (placed.line <= 0) placed.line = 1;  // about the whole file: on its first line
+    marks.append(CodeEditor::markFromDiagnostic(placed, text));
+    if (d.severity == "error")
+      ++errors;
+    else if (d.severity == "warning")
+      ++warnings;
+    else
+      ++notes;
+  }
+  editor_->setMarks(marks);
+  if (text.trimmed().isEmpty()) {
     status_->clear();
-  else if (errors == 0 && warnings == 0)
-    status_->setText(tr("No problems found"));
-  else
-    status_->setText(tr("%n error(s)", nullptr, errors) + QStringLiteral(" · ") +
-                     tr("%n warning(s)", nullptr, warnings));
-  emit liveChecked(errors, warnings);
+  } else if (findings_.empty()) {
+    status_->setText(text == liveText_ ? tr("No problems found") : tr("Checking…"));
+  } else {
+    QString counts =
+        tr("%n error(s)", nullptr, errors) + QStringLiteral(" · ") + tr("%n warning(s)", nullptr, warnings);
+    if (notes > 0) counts += QStringLiteral(" · ") + tr("%n note(s)", nullptr, notes);
+    status_->setText(counts);
+  }
+  emit findingsChanged();
 }
 
 }  // namespace nesy::widgets

@@ -9,6 +9,8 @@
 #include <QMouseEvent>
 #include <QPainter>
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 #include "perception/detection.h"
 
@@ -151,6 +153,84 @@ int CameraFrameView::boxAt(QPointF widgetPoint) const {
   return best;
 }
 
+QString CameraFrameView::labelText(const Box& box) {
+  return QStringLiteral("%1 %2").arg(box.label).arg(box.score, 0, 'f', 2);
+}
+
+QList<QRectF> CameraFrameView::placeLabels(const QList<QRectF>& boxes, const QList<QSizeF>& tagSizes,
+                                           const QRectF& bounds) {
+  QList<QRectF> placed;
+  placed.reserve(boxes.size());
+  for (qsizetype i = 0; i < boxes.size(); ++i) {
+    const QRectF box = boxes[i];
+    const QSizeF size = i < tagSizes.size() ? tagSizes[i] : QSizeF();
+    const double w = size.width(), h = std::max(1.0, size.height());
+    // Inside the bounds when the tag fits there.
+    const auto clamp = [&](QPointF p) {
+      if (w <= bounds.width()) p.setX(std::clamp(p.x(), bounds.left(), bounds.right() - w));
+      if (h <= bounds.height()) p.setY(std::clamp(p.y(), bounds.top(), bounds.bottom() - h));
+      return QRectF(p, size);
+    };
+    const QPointF preferred(box.left(), box.top() - h);  // on the box's top edge, left
+    const auto overlap = [&placed](const QRectF& r) {
+      double area = 0;
+      for (const QRectF& other : placed) {
+        const QRectF common = r.intersected(other);
+        if (!common.isEmpty()) area += common.width() * common.height();
+      }
+      return area;
+    };
+    // Candidates round the box, nearest first: its top and bottom edges at its left and
+    // right ends, just inside it, beside it; then rows further up and down, steps along.
+    QList<QPointF> candidates = {preferred,
+                                 {box.right() - w, box.top() - h},
+                                 {box.left(), box.bottom()},
+                                 {box.right() - w, box.bottom()},
+                                 {box.left(), box.top()},
+                                 {box.left(), box.bottom() - h},
+                                 {box.right(), box.top()},
+                                 {box.left() - w, box.top()}};
+    const int rows = static_cast<int>(std::ceil(std::max(bounds.height(), box.height() + 2 * h) / h)) + 1;
+    const int columns = 8;
+    QList<std::pair<double, QPointF>> far;
+    for (int r = -rows; r <= rows; ++r) {
+      for (int c = -columns; c <= columns; ++c) {
+        const QPointF p(box.left() + c * w / 4, box.top() - h + r * h);
+        far.append({std::abs(p.x() - preferred.x()) + 2 * std::abs(p.y() - preferred.y()), p});
+      }
+    }
+    std::stable_sort(far.begin(), far.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& [cost, p] : far) candidates.append(p);
+
+    QRectF best;
+    double bestOverlap = std::numeric_limits<double>::infinity();
+    for (const QPointF& p : candidates) {
+      const QRectF r = clamp(p);
+      const double o = overlap(r);
+      if (o < bestOverlap) {
+        best = r;
+        bestOverlap = o;
+        if (o <= 0) break;
+      }
+    }
+    placed.append(best);
+  }
+  return placed;
+}
+
+QList<QRectF> CameraFrameView::labelRects() const {
+  if (frame_.isNull()) return {};
+  const QTransform toWidget = imageToWidget();
+  const QFontMetrics metrics(font());
+  QList<QRectF> rects;
+  QList<QSizeF> sizes;
+  for (const Box& b : boxes_) {
+    rects.append(toWidget.mapRect(b.rect));
+    sizes.append(QSizeF(metrics.horizontalAdvance(labelText(b)) + 6, metrics.height()));
+  }
+  return placeLabels(rects, sizes, QRectF(rect()));
+}
+
 QImage CameraFrameView::maskOverlay(QSize frameSize, const QList<Box>& boxes) {
   const bool any = std::any_of(boxes.begin(), boxes.end(), [](const Box& b) { return !b.mask.isNull(); });
   if (frameSize.isEmpty() || !any) return {};
@@ -186,29 +266,46 @@ void CameraFrameView::paintEvent(QPaintEvent*) {
   if (masksShown_ && !maskOverlay_.isNull()) painter.drawImage(target, maskOverlay_);
 
   painter.setRenderHint(QPainter::Antialiasing);
-  const QFontMetrics metrics(font());
-  const auto drawBox = [&](int i, bool lit, bool dimmed) {
-    const Box& b = boxes_[i];
-    const QRectF r = toWidget.mapRect(b.rect);
+  // Tags where they do not cover each other; painted after every box, so no box's frame
+  // crosses a tag's text.
+  const QList<QRectF> tags = labelRects();
+  const auto colourOf = [this](bool lit) {
     QColor colour = lit ? kLitColour : kBoxColour;
-    if (dimmed) colour.setAlpha(kDimmedAlpha);
+    if (!lit && !highlighted_.isEmpty()) colour.setAlpha(kDimmedAlpha);
+    return colour;
+  };
+  const auto drawBox = [&](int i, bool lit) {
+    const QRectF r = toWidget.mapRect(boxes_[i].rect);
     if (lit) {  // a dark rim keeps the lit box visible on a bright block
       painter.setPen(QPen(QColor(0, 0, 0, 160), 5));
       painter.drawRect(r);
     }
-    painter.setPen(QPen(colour, lit ? 3 : 1.5));
+    painter.setPen(QPen(colourOf(lit), lit ? 3 : 1.5));
     painter.setBrush(Qt::NoBrush);
     painter.drawRect(r);
-    const QString text = QStringLiteral("%1 %2").arg(b.label).arg(b.score, 0, 'f', 2);
-    const QRectF tag(r.left(), r.top() - metrics.height(), metrics.horizontalAdvance(text) + 6, metrics.height());
-    painter.fillRect(tag, colour);
-    painter.setPen(dimmed ? QColor(0, 0, 0, kDimmedAlpha) : QColor(Qt::black));
-    painter.drawText(tag.adjusted(3, 0, -3, 0), Qt::AlignVCenter | Qt::AlignLeft, text);
   };
-  const bool anyLit = !highlighted_.isEmpty();
+  const auto drawTag = [&](int i, bool lit) {
+    const QRectF r = toWidget.mapRect(boxes_[i].rect);
+    const QRectF tag = tags.value(i);
+    const QColor colour = colourOf(lit);
+    // A tag moved away from its box points back at it.
+    if (!tag.adjusted(-1, -1, 1, 1).intersects(r)) {
+      const QPointF from(std::clamp(r.center().x(), tag.left(), tag.right()),
+                         std::clamp(r.center().y(), tag.top(), tag.bottom()));
+      const QPointF to(std::clamp(from.x(), r.left(), r.right()), std::clamp(from.y(), r.top(), r.bottom()));
+      painter.setPen(QPen(colour, 1));
+      painter.drawLine(from, to);
+    }
+    painter.fillRect(tag, colour);
+    painter.setPen(!lit && !highlighted_.isEmpty() ? QColor(0, 0, 0, kDimmedAlpha) : QColor(Qt::black));
+    painter.drawText(tag.adjusted(3, 0, -3, 0), Qt::AlignVCenter | Qt::AlignLeft, labelText(boxes_[i]));
+  };
   for (int i = 0; i < boxes_.size(); ++i)
-    if (!highlighted_.contains(i)) drawBox(i, false, anyLit);
-  for (const int i : highlighted_) drawBox(i, true, false);  // on top of the others
+    if (!highlighted_.contains(i)) drawBox(i, false);
+  for (const int i : highlighted_) drawBox(i, true);  // on top of the others
+  for (int i = 0; i < boxes_.size(); ++i)
+    if (!highlighted_.contains(i)) drawTag(i, false);
+  for (const int i : highlighted_) drawTag(i, true);
 }
 
 void CameraFrameView::mousePressEvent(QMouseEvent* event) {

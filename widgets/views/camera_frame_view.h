@@ -64,6 +64,17 @@ class CameraFrameView : public QWidget {
   void setHighlighted(QList<int> indices);
   [[nodiscard]] const QList<int>& highlighted() const { return highlighted_; }
 
+  // Where the boxes' "label score" tags go (all in one coordinate system): each next to its
+  // box — above its left corner when that is free, else the nearest free place around it —
+  // inside `bounds` when a tag fits there, and no two tags overlapping (when `bounds` has
+  // room for them all; else the least overlap). Tags are placed in box order. Pure.
+  [[nodiscard]] static QList<QRectF> placeLabels(const QList<QRectF>& boxes, const QList<QSizeF>& tagSizes,
+                                                 const QRectF& bounds);
+  // The tags as painted now, in widget pixels (placeLabels over the boxes in the widget).
+  [[nodiscard]] QList<QRectF> labelRects() const;
+  // A box's tag text ("red block 0.75").
+  [[nodiscard]] static QString labelText(const Box& box);
+
   // Image pixels → widget pixels, the letterbox used for painting and hit-testing alike.
   [[nodiscard]] QTransform imageToWidget() const;
   [[nodiscard]] QRectF boxInWidget(int index) const;

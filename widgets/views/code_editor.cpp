@@ -174,10 +174,13 @@ QTextCursor CodeEditor::rangeCursor(const Mark& m) const {
   int start = std::clamp(m.column - 1, 0, static_cast<int>(text.size()));
   const bool hasEnd = m.endLine > 0 && (m.endLine > m.line || (m.endLine == m.line && m.endColumn > m.column));
   if (hasEnd) {
-    const QTextBlock endBlock = doc->findBlockByNumber(std::clamp(m.endLine, 1, lastLine) - 1);
-    const int endIndex = std::clamp(m.endColumn - 1, 0, static_cast<int>(endBlock.text().size()));
+    // A range over several lines (an unclosed parenthesis runs to the end of the file) is
+    // underlined on its first line only: a whole file wavy-underlined says nothing.
+    const bool oneLine = m.endLine == m.line;
+    const int endIndex =
+        oneLine ? std::clamp(m.endColumn - 1, 0, static_cast<int>(text.size())) : static_cast<int>(text.size());
     cursor.setPosition(block.position() + start);
-    cursor.setPosition(endBlock.position() + endIndex, QTextCursor::KeepAnchor);
+    cursor.setPosition(block.position() + endIndex, QTextCursor::KeepAnchor);
     if (cursor.hasSelection()) return cursor;
   }
   // The token at the column: a parenthesis alone, else up to the next boundary. Past the

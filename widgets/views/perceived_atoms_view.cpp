@@ -15,9 +15,16 @@ PerceivedAtomsView::PerceivedAtomsView(QWidget* parent) : QTreeWidget(parent) {
   setAlternatingRowColors(true);
   setSelectionMode(QAbstractItemView::ExtendedSelection);
   setHeaderLabels({tr("Atom"), tr("Confidence"), tr("Evidence")});
-  header()->setStretchLastSection(true);
-  setColumnWidth(AtomColumn, 150);
-  setColumnWidth(ConfidenceColumn, 80);
+  // Every column as wide as what it holds, so no atom or evidence is cut short in a narrow
+  // dock: what does not fit scrolls sideways (and each cell's tooltip has it whole).
+  // (The atom column is sized from the atoms alone: a note spans the row and would widen it.)
+  header()->setStretchLastSection(false);
+  header()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  header()->setSectionResizeMode(AtomColumn, QHeaderView::Interactive);
+  setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
+  setHorizontalScrollMode(QAbstractItemView::ScrollPerPixel);
+  setTextElideMode(Qt::ElideNone);
+  setColumnWidth(AtomColumn, fontMetrics().horizontalAdvance(QStringLiteral("(on-table blue t6)")) + 16);
   setToolTip(tr("What the camera supports, derived from the detections. Select an atom to light up its boxes."));
   connect(this, &QTreeWidget::itemSelectionChanged, this, [this] {
     QList<int> indices;
@@ -50,6 +57,7 @@ void PerceivedAtomsView::setAtoms(const perception::PerceivedAtoms& atoms, QStri
   for (const perception::PerceivedAtom& a : atoms.atoms) {
     auto* item = new QTreeWidgetItem(this);
     item->setText(AtomColumn, QString::fromStdString(a.text));
+    item->setToolTip(AtomColumn, item->text(AtomColumn));
     item->setText(ConfidenceColumn, QString::number(a.confidence, 'f', 2));
     item->setTextAlignment(ConfidenceColumn, Qt::AlignRight | Qt::AlignVCenter);
     QList<int> indices(a.detections.begin(), a.detections.end());
@@ -65,6 +73,10 @@ void PerceivedAtomsView::setAtoms(const perception::PerceivedAtoms& atoms, QStri
     }
     item->setData(AtomColumn, kDetectionsRole, QVariant::fromValue(indices));
   }
+  int atomWidth = header()->sectionSizeHint(AtomColumn);
+  for (int i = 0; i < atomCount_; ++i)
+    atomWidth = std::max(atomWidth, fontMetrics().horizontalAdvance(topLevelItem(i)->text(AtomColumn)) + 16);
+  setColumnWidth(AtomColumn, atomWidth);
   const QColor grey = palette().color(QPalette::PlaceholderText);
   for (const std::string& note : atoms.notes) {
     auto* item = new QTreeWidgetItem(this);

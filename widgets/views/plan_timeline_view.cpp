@@ -34,10 +34,10 @@ PlanTimelineView::Layout PlanTimelineView::layout() const {
 QRect PlanTimelineView::blockRect(int index) const {
   if (index < 0 || index >= actions_.size() || makespan_ <= 0) return {};
   const Action& a = actions_.at(index);
-  if (a.lane < 0 || a.lane >= lanes_.size()) return {};
+  if (a.lane < 0 || a.lane >= static_cast<int>(lanes_.size())) return {};
   const Layout l = layout();
   const double slot = static_cast<double>(l.tracks.width()) / makespan_;
-  const int top = kMargin + a.lane * (l.laneHeight + 4) + 3;
+  const int top = kMargin + static_cast<int>(a.lane) * (l.laneHeight + 4) + 3;
   return {l.tracks.left() + static_cast<int>(a.start * slot) + 1, top,
           std::max(4, static_cast<int>((a.end - a.start) * slot) - 2), l.laneHeight - 6};
 }
@@ -53,7 +53,13 @@ void PlanTimelineView::mousePressEvent(QMouseEvent* event) {
   QWidget::mousePressEvent(event);
 }
 
-void PlanTimelineView::setActions(QList<Action> actions, int makespan) {
+void PlanTimelineView::setLanes(const QStringList& names) {
+  if (names == lanes_) return;
+  lanes_ = names;
+  update();
+}
+
+void PlanTimelineView::setActions(QList<Action> actions, double makespan) {
   actions_ = std::move(actions);
   makespan_ = makespan;
   for (const Action& a : actions_) makespan_ = std::max(makespan_, a.end);

@@ -7,16 +7,17 @@
 
 namespace nesy::widgets {
 
-// The plan timeline's canvas (DESIGN.md §6): one lane per arm, each plan action a block
-// placed in the step slots of the planner's two-arm schedule.
+// The plan timeline's canvas: one lane per arm, each plan action a block at its times on the
+// lane of the arm that executes it in the dry run (OperatorController::showPlan); before a
+// dry run, one lane with the plan in order.
 class PlanTimelineView : public QWidget {
   Q_OBJECT
 
  public:
   struct Action {
-    int lane = 0;   // 0 left arm, 1 right arm
-    int start = 0;  // step slots
-    int end = 1;
+    int lane = 0;      // index into laneNames(): 0 left arm, 1 right arm
+    double start = 0;  // seconds in the dry run, or step slots before one
+    double end = 1;
     QString text;   // "(unstack blue red)"
     int step = -1;  // its index in the plan
   };
@@ -24,8 +25,10 @@ class PlanTimelineView : public QWidget {
   explicit PlanTimelineView(QWidget* parent = nullptr);
 
   [[nodiscard]] QStringList laneNames() const { return lanes_; }
+  void setLanes(const QStringList& names);
   // An empty list shows the "no plan yet" hint.
-  void setActions(QList<Action> actions, int makespan);
+  void setActions(QList<Action> actions, double makespan);
+  [[nodiscard]] double makespan() const { return makespan_; }
   [[nodiscard]] const QList<Action>& actions() const { return actions_; }
   // The running (or previewed) plan step, drawn highlighted; -1 for none.
   void setHighlightedStep(int step);
@@ -55,7 +58,7 @@ class PlanTimelineView : public QWidget {
   [[nodiscard]] Layout layout() const;
 
   QList<Action> actions_;
-  int makespan_ = 0;
+  double makespan_ = 0;
   int highlighted_ = -1;
 };
 

@@ -9,6 +9,8 @@
 #include <QToolButton>
 #include <cmath>
 
+#include "widgets/views/elided_label.h"
+
 namespace nesy::widgets {
 
 namespace {
@@ -52,7 +54,9 @@ PlaybackBar::PlaybackBar(QWidget* parent) : QWidget(parent) {
   time_->setObjectName(QStringLiteral("timeLabel"));
   time_->setToolTip(tr("Dry-run time: now / total"));
   time_->setMinimumWidth(time_->fontMetrics().horizontalAdvance(QStringLiteral("000.0 s / 000.0 s")));
-  step_ = new QLabel(this);
+  // Elided rather than asking for its text's width: a longer step name must not widen the
+  // 3D view (and squeeze the docks beside it) while the dry run plays.
+  step_ = new ElidedLabel(this, 10);
   step_->setObjectName(QStringLiteral("stepLabel"));
   step_->setToolTip(tr("The robot-program step running at this time"));
   speed_ = new QComboBox(this);

@@ -2,6 +2,7 @@
 
 #include <QMouseEvent>
 #include <QPainter>
+#include <QTextLayout>
 #include <QVBoxLayout>
 #include <QWheelEvent>
 #include <algorithm>
@@ -550,30 +551,111 @@ QString SceneView3d::caption() const {
   return tr("Dry run, step %1 of %2 — %3").arg(step_ + 1).arg(stepCount()).arg(what);
 }
 
+namespace {
+
+// Room between a caption's box and its text.
+constexpr int kCaptionPadX = 8;
+constexpr int kCaptionPadY = 3;
+// Where the captions go inside the frame.
+QRect captionArea(const QRect& area) {
+  return area.adjusted(12, 8, -12, -8);
+}
+
+QFont boldOf(QFont font) {
+  font.setBold(true);
+  return font;
+}
+
+// `text` wrapped at word boundaries into at most `maxLines` lines of `width` pixels, the last
+// one elided when the text needs more.
+QStringList wrapped(const QString& text, const QFont& font, int width, int maxLines) {
+  if (text.isEmpty() || width <= 0) return {};
+  QTextLayout layout(text, font);
+  QTextOption option;
+  option.setWrapMode(QTextOption::WordWrap);
+  layout.setTextOption(option);
+  QStringList lines;
+  layout.beginLayout();
+  for (QTextLine line = layout.createLine(); line.isValid(); line = layout.createLine()) {
+    line.setLineWidth(width);
+    if (lines.size() + 1 == maxLines) {  // the last line takes the rest, elided
+      lines << QFontMetrics(font).elidedText(text.mid(line.textStart()).trimmed(), Qt::ElideRight, width);
+      break;
+    }
+    lines << text.mid(line.textStart(), line.textLength()).trimmed();
+  }
+  layout.endLayout();
+  return lines;
+}
+
+constexpr int kCaptionLines = 2;
+
+}  // namespace
+
+QRect SceneView3d::captionRect(const QRect& area) const {
+  const QFont bold = boldOf(font());
+  const QFontMetrics metrics(bold);
+  const QRect room = captionArea(area);
+  const QStringList lines = wrapped(caption(), bold, room.width() - 2 * kCaptionPadX, kCaptionLines);
+  if (lines.isEmpty()) return {};
+  int width = 0;
+  for (const QString& line : lines) width = std::max(width, metrics.horizontalAdvance(line));
+  return {room.left(), room.top(), width + 2 * kCaptionPadX + 1,
+          static_cast<int>(lines.size()) * metrics.lineSpacing() + 2 * kCaptionPadY};
+}
+
 RenderStats SceneView3d::paintScene(QPainter& painter, const QRect& area, const SceneCamera& camera) const {
   TriangleRenderer renderer = renderer_;
   renderer.setStyle(RenderStyle::forPalette(palette()));
   painter.setFont(font());
   const RenderStats stats = renderer.render(painter, area, camera, frame());
 
-  // What is shown, top left; how to move the camera, bottom left (faint).
+  // The captions are painted after the whole scene, each on a box of its own, so no arm, the
+  // camera or a block shows through the text. What is shown: top left; how to move the
+  // camera: bottom left (faint).
   const RenderStyle& style = renderer.style();
-  const QRect text = area.adjusted(12, 8, -12, -8);
-  QFont bold = font();
-  bold.setBold(true);
-  painter.setFont(bold);
-  painter.setPen(style.labelText);
-  painter.drawText(text, Qt::AlignLeft | Qt::AlignTop,
-                   QFontMetrics(bold).elidedText(caption(), Qt::ElideRight, text.width()));
-  painter.setFont(font());
-  QColor hint = style.labelText;
-  hint.setAlpha(120);
-  painter.setPen(hint);
-  painter.drawText(text, Qt::AlignLeft | Qt::AlignBottom,
-                   tr("Drag: orbit · Shift+drag: pan · Wheel: zoom · Double-click: home view"));
-  if (!geometry_.robotModel()) {
-    painter.drawText(text, Qt::AlignRight | Qt::AlignTop, tr("No robot model loaded"));
+  const QRect room = captionArea(area);
+  painter.save();
+  painter.setClipRect(area);
+  painter.setRenderHint(QPainter::Antialiasing);
+  QColor box = style.labelBackground;
+  box.setAlpha(std::max(box.alpha(), kCaptionBoxAlpha));
+  const auto boxedText = [&](const QRect& rect, const QString& text, const QColor& colour) {
+    painter.setPen(Qt::NoPen);
+    painter.setBrush(box);
+    painter.drawRoundedRect(QRectF(rect), 4, 4);
+    painter.setPen(colour);
+    painter.drawText(rect.adjusted(kCaptionPadX, kCaptionPadY, -kCaptionPadX, -kCaptionPadY),
+                     Qt::AlignLeft | Qt::AlignTop, text);
+  };
+  const QFont bold = boldOf(font());
+  const QRect captionBox = captionRect(area);
+  if (!captionBox.isEmpty()) {
+    painter.setFont(bold);
+    boxedText(captionBox,
+              wrapped(caption(), bold, room.width() - 2 * kCaptionPadX, kCaptionLines).join(QLatin1Char('\n')),
+              style.labelText);
   }
+  painter.setFont(font());
+  const QFontMetrics metrics(font());
+  const QString hint = metrics.elidedText(tr("Drag: orbit · Shift+drag: pan · Wheel: zoom · Double-click: home view"),
+                                          Qt::ElideRight, room.width() - 2 * kCaptionPadX);
+  if (!hint.isEmpty()) {
+    QColor faint = style.labelText;
+    faint.setAlpha(150);
+    const int h = metrics.height() + 2 * kCaptionPadY;
+    boxedText(QRect(room.left(), room.bottom() + 1 - h, metrics.horizontalAdvance(hint) + 2 * kCaptionPadX + 1, h),
+              hint, faint);
+  }
+  if (!geometry_.robotModel()) {
+    const QString missing = tr("No robot model loaded");
+    const int w = metrics.horizontalAdvance(missing) + 2 * kCaptionPadX + 1;
+    const int top = captionBox.isEmpty() || captionBox.right() + 8 < room.right() + 1 - w
+                        ? room.top()
+                        : captionBox.bottom() + 4;  // under the caption when they would meet
+    boxedText(QRect(room.right() + 1 - w, top, w, metrics.height() + 2 * kCaptionPadY), missing, style.labelText);
+  }
+  painter.restore();
   return stats;
 }
 

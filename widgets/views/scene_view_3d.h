@@ -112,6 +112,13 @@ class SceneView3d : public QWidget {
   // The current frame at `size`, with the current camera (tests, screenshots).
   [[nodiscard]] QImage render(QSize size) const;
   [[nodiscard]] const RenderStats& lastStats() const { return stats_; }
+  // Where the caption (what is shown: "Dry run, step 3 of 8 — …") is painted in a frame of
+  // `area`: its box, drawn over the scene after it (opaque to kCaptionBoxAlpha); empty when
+  // there is no caption.
+  [[nodiscard]] QRect captionRect(const QRect& area) const;
+  static constexpr int kCaptionBoxAlpha = 235;
+  // The caption's text (the translation walk reads what is painted).
+  [[nodiscard]] QString caption() const;
 
   // --- what the current frame holds (tests)
   [[nodiscard]] const SceneFrame& frame() const;
@@ -161,7 +168,6 @@ class SceneView3d : public QWidget {
   [[nodiscard]] std::vector<PlacedBlock> blocksAt(double seconds, const std::vector<robot::Joints>& joints) const;
   [[nodiscard]] std::vector<PlacedBlock> currentBlocks(const std::vector<robot::Joints>& joints) const;
   [[nodiscard]] std::vector<ScenePolyline> toolPathLines() const;
-  [[nodiscard]] QString caption() const;
 
   SceneGeometry geometry_;
   TriangleRenderer renderer_;

@@ -1,0 +1,39 @@
+#include "pipeline/plan_timeline.h"
+
+#include <algorithm>
+
+namespace nesy::pipeline {
+
+namespace {
+
+bool is_pick_or_place(const std::string& primitive) {
+  return primitive == "pick_up_object" || primitive == "place_object";
+}
+
+}  // namespace
+
+std::vector<TimelineStep> executed_timeline(const pddl::Plan& plan, const exec::ExecutionTrace& trace) {
+  std::vector<TimelineStep> out;
+  double previous_end = 0;  // a primitive starts where the one before it ended
+  for (std::size_t i = 0; i < trace.steps.size() && out.size() < plan.steps.size(); ++i) {
+    const exec::PrimitiveStep& step = trace.steps[i];
+    const double start = previous_end;
+    const double end = std::max(start, step.end_time);
+    previous_end = std::max(previous_end, step.end_time);
+    if (!is_pick_or_place(step.primitive) || step.failure_code) continue;
+    TimelineStep t;
+    t.plan_step = out.size();
+    t.trace_step = static_cast<int>(i);
+    t.start = start;
+    t.end = end;
+    const bool closing = step.primitive == "pick_up_object";
+    for (const exec::GripperEvent& g : trace.gripper)
+      if (g.closed == closing && g.time >= start - 1e-9 && g.time <= end + 1e-9) t.arm = g.arm;  // the last one
+    if (t.arm.empty() && step.end_segment > step.first_segment && step.end_segment <= trace.segments.size())
+      t.arm = trace.segments[step.end_segment - 1].arm;
+    out.push_back(std::move(t));
+  }
+  return out;
+}
+
+}  // namespace nesy::pipeline
