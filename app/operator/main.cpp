@@ -1,6 +1,7 @@
 // nesyplan-operator: parse the command line, load the translation, show the operator window.
 #include <QAction>
 #include <QApplication>
+#include <QElapsedTimer>
 #include <QFileInfo>
 #include <QIcon>
 #include <QMessageBox>
@@ -22,8 +23,10 @@
 #include "session/session_file.h"
 #include "widgets/action_registry.h"
 #include "widgets/docks/camera_dock.h"
+#include "widgets/docks/problem_pddl_dock.h"
 #include "widgets/main_window.h"
 #include "widgets/operator_settings.h"
+#include "widgets/pddl_live_checker.h"
 #include "widgets/pipeline_controller.h"
 #include "widgets/session_document.h"
 #include "widgets/settings_dialog.h"
@@ -155,6 +158,14 @@ int main(int argc, char* argv[]) {
     // The default layout, not the user's remembered one: screenshots are reproducible. The
     // arrangement the window takes at that size (compact below 1440x880).
     window.arrangeFor(options.screenshotSize);
+    // The problem's live check runs after a debounce: the picture shows what it found, not
+    // "Checking…".
+    nesy::widgets::PddlLiveChecker* live = window.problemPddlDock()->liveChecker();
+    live->checkNow();
+    QElapsedTimer checking;
+    checking.start();
+    while (live->isPending() && checking.elapsed() < 10000)
+      QCoreApplication::processEvents(QEventLoop::AllEvents | QEventLoop::WaitForMoreEvents, 20);
     const QString error = nesy::app::saveScreenshot(window, options.screenshotSize, options.screenshotPath);
     if (!error.isEmpty()) {
       std::fprintf(stderr, "nesyplan-operator: %s\n", error.toLocal8Bit().constData());
