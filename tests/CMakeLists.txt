@@ -86,6 +86,7 @@ add_dependencies(tst_run_cli nesyplan)
 set_tests_properties(tst_run_cli PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QTEST_FUNCTION_TIMEOUT=1200000")
 nesy_add_qtest(tst_pipeline_policy LABELS integration SOURCES pipeline/tst_pipeline_policy.cpp)
 nesy_add_qtest(tst_pipeline_parts LABELS unit SOURCES pipeline/tst_pipeline_parts.cpp)
+nesy_add_qtest(tst_plan_timeline LABELS unit SOURCES pipeline/tst_plan_timeline.cpp)
 nesy_add_qtest(tst_pipeline_resume LABELS integration SOURCES pipeline/tst_pipeline_resume.cpp)
 # The UR dispatch suites (issue 10) talk to a simulated UR controller on 127.0.0.1 (script port + RTDE).
 add_library(nesy_fake_ur_controller STATIC support/fake_ur_controller.cpp)
