@@ -88,6 +88,9 @@ nesy_add_qtest(tst_gui_acceptance LABELS gui
   SOURCES tst_gui_acceptance.cpp
   LIBS nesyplan_widgets Qt6::Widgets)
 target_include_directories(tst_gui_acceptance PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+# Each walk is a whole session: under the sanitizers one takes minutes, past Qt Test's 300 s
+# per function (a hang guard, not an expectation).
+set_tests_properties(tst_gui_acceptance PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QTEST_FUNCTION_TIMEOUT=1200000")
 
 # The window at 1280x720 and 1366x768 (docs/operator-window.md "Small screens"): its minimum
 # size, the status bar inside, every dock usable, the editor's lines, the camera picture's

@@ -95,12 +95,17 @@ struct GuiStation {
 
 // Runs `handle` on the modal dialog named `objectName` once it is up (the caller then
 // opens it, e.g. by a click); `seen` tells whether it ever came.
+// It waits until the keyboard focus is inside the dialog (a slow build shows a dialog before it
+// takes the focus, and keys sent then would go to the window behind it), for at most 5 s.
 inline void when_modal(const QString& objectName, std::function<void(QWidget*)> handle, bool* seen = nullptr) {
   auto* timer = new QTimer(qApp);
   timer->setInterval(20);
-  QObject::connect(timer, &QTimer::timeout, timer, [timer, objectName, handle = std::move(handle), seen] {
+  auto up = std::make_shared<int>(0);  // ticks the dialog has been up without the focus
+  QObject::connect(timer, &QTimer::timeout, timer, [timer, objectName, handle = std::move(handle), seen, up] {
     QWidget* modal = QApplication::activeModalWidget();
     if (modal == nullptr || modal->objectName() != objectName) return;
+    const QWidget* focus = QApplication::focusWidget();
+    if ((focus == nullptr || !modal->isAncestorOf(focus)) && ++*up < 250) return;
     timer->stop();
     timer->deleteLater();
     if (seen != nullptr) *seen = true;
