@@ -235,6 +235,11 @@ SceneLoad parse_scene(std::string_view text, const std::string& file) {
     // nlohmann's message carries the line and column of the bad token.
     load.error = file + ": not valid JSON: " + e.what();
     return load;
+  } catch (const nlohmann::json::exception& e) {
+    // Any other library error while reading, e.g. a number too large for a double (1e999,
+    // out_of_range): a located refusal, never an exception out of the reader.
+    load.error = file + ": not valid JSON: " + e.what();
+    return load;
   }
   try {
     const JsonNode root(doc, "");
@@ -255,6 +260,8 @@ SceneLoad parse_scene(std::string_view text, const std::string& file) {
     read_tasks(root, scene);
     load.scene = std::move(scene);
   } catch (const JsonError& e) {
+    load.error = file + ": " + e.what();
+  } catch (const nlohmann::json::exception& e) {
     load.error = file + ": " + e.what();
   }
   return load;

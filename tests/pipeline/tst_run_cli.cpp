@@ -574,6 +574,11 @@ class TestRunCli : public QObject {
     QTest::newRow("empty file") << "empty.scene.json"
                                 << ""
                                 << "";
+    json huge = json::parse(read_text(scene_path("stack")));
+    std::string huge_text = huge.dump(2);
+    huge_text.replace(huge_text.find("\"version\": 1"), 12, "\"version\": 1e999");
+    QTest::newRow("a number past a double")
+        << "huge.scene.json" << QString::fromStdString(huge_text) << "number overflow";
     QTest::newRow("not a scene") << "other.scene.json"
                                  << R"({"format": "nesyplan-session", "version": 2})"
                                  << "";
