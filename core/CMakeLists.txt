@@ -1,4 +1,4 @@
-# nesyplan_core: the headless library. No Qt here (DESIGN.md §2); everything that computes.
+# nesyplan_core: the headless library. No Qt here (README "Layout"); everything that computes.
 add_library(nesyplan_core STATIC
   about/build_info.cpp
   about/resource_path.cpp

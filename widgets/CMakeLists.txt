@@ -1,4 +1,4 @@
-# nesyplan_widgets: the operator window's views and controllers (DESIGN.md §2). Qt Widgets on
+# nesyplan_widgets: the operator window's views and controllers (README "Layout"). Qt Widgets on
 # top of core's public headers; app/operator only parses arguments and wires it.
 # Headers are included as "widgets/main_window.h", "widgets/docks/camera_dock.h", ...
 add_library(nesyplan_widgets STATIC

@@ -8,7 +8,7 @@ namespace nesy::widgets {
 
 class ActionRegistry;
 
-// The toolbar that walks the operator through the stages (DESIGN.md §6):
+// The toolbar that walks the operator through the stages (docs/operator-window.md):
 // Describe › Formulate › Plan › Translate › Dry-run › Approve › Dispatch | Replan | STOP.
 // It cannot be moved, floated or hidden, so STOP stays on screen.
 class ActionBar : public QToolBar {

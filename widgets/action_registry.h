@@ -10,7 +10,7 @@ class QKeySequence;
 namespace nesy::widgets {
 
 // Every command of the operator window. Stage ids are in the order the action bar walks the
-// operator through them (DESIGN.md §6).
+// operator through them (docs/operator-window.md).
 enum class ActionId {
   Describe,
   Formulate,

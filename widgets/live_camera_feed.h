@@ -28,7 +28,7 @@ namespace nesy::widgets {
 // reading black, stretched over the frame's own range of readings.
 [[nodiscard]] QImage depthImage(const cv::Mat& depth);
 
-// The camera dock's live picture (DESIGN.md §6): frames from a perception::FrameSource at
+// The camera dock's live picture (docs/operator-window.md): frames from a perception::FrameSource at
 // up to `fps` — the simulated D455 rendering the cell (perception::SimulatedSource) or a
 // real one (perception::VideoSource: a file, which loops, or /dev/videoN). The source is read
 // on a worker thread of the feed's own, never on the UI thread (but a video file's first frame,

@@ -27,7 +27,7 @@ class SceneDescriptionDock;
 class SectionsDock;
 class SceneView3d;
 
-// The operator window (DESIGN.md §6): a composition of docks around the central 3D view, the
+// The operator window (docs/operator-window.md): a composition of docks around the central 3D view, the
 // action bar, menus and the status bar. It owns no pipeline logic: controllers (later issues)
 // connect to the registry's actions and fill the docks. Dialogs are raised by the app layer.
 class MainWindow : public QMainWindow {

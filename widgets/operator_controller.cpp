@@ -216,7 +216,7 @@ QString OperatorController::dispatchTarget() const {
 }
 
 bool OperatorController::confirmApproval() {
-  // DESIGN.md §6: one summary — plan, program, dry-run result, which arm does what,
+  // docs/operator-window.md: one summary — plan, program, dry-run result, which arm does what,
   // duration, warnings — before the operator's go locks them.
   const pipeline::Pipeline& p = controller_.pipeline();
   if (!p.current_plan() || !p.dry_run_trace()) return false;

@@ -17,7 +17,7 @@ namespace nesy::widgets {
 class MainWindow;
 class PipelineController;
 
-// Connects the operator window to a PipelineController (DESIGN.md §6), so MainWindow stays
+// Connects the operator window to a PipelineController (docs/operator-window.md), so MainWindow stays
 // free of pipeline logic: the action bar's stage actions start the controller's steps and are
 // enabled only when their input exists; while a step runs every stage action is disabled and
 // STOP cancels it; the docks show the session's artifacts, the last check's diagnostics and

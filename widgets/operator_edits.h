@@ -11,7 +11,7 @@ namespace nesy::widgets {
 
 class PipelineController;
 
-// The operator's edits as undoable commands (DESIGN.md §6 "Undo/redo for operator edits").
+// The operator's edits as undoable commands (docs/operator-window.md "Undo/redo for operator edits").
 // The session's history only grows: undoing an edit applies the text it replaced as a new
 // operator edit, so the attempt history shows both and nothing is lost. Pushing a command
 // applies it (QUndoStack::push calls redo()); `changed` runs after every apply so the

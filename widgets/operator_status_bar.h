@@ -9,7 +9,7 @@ namespace nesy::widgets {
 
 class ProgressPanel;
 
-// The status bar of DESIGN.md §6: LLM backend and model, planner, tokens used, latency of the
+// The status bar of docs/operator-window.md: LLM backend and model, planner, tokens used, latency of the
 // last LLM call. Transient messages (what just happened) show on its left; while a step runs,
 // its progress panel (with Cancel) shows left of the fields.
 class OperatorStatusBar : public QStatusBar {

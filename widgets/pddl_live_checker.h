@@ -15,7 +15,7 @@ class QTimer;
 
 namespace nesy::widgets {
 
-// Re-checks a problem PDDL editor while the operator types (DESIGN.md §6): each edit
+// Re-checks a problem PDDL editor while the operator types (docs/operator-window.md): each edit
 // restarts a debounce timer; when it fires, core's check (pddl::analyze: syntax, names,
 // arities, types, the domain's invariants) runs on the thread pool against the domain text,
 // and the findings come back as editor marks. A result for text that has changed since the

@@ -22,7 +22,7 @@ namespace nesy::widgets {
 
 struct CapturedImages;
 
-// Runs one pipeline::Pipeline for the operator window (DESIGN.md §2, §6): every stage on one
+// Runs one pipeline::Pipeline for the operator window (README "Layout", §6): every stage on one
 // worker thread, one at a time, so the UI thread never waits on the LLM, the planner or the
 // motion planner. The pipeline's observer callbacks arrive here as queued Qt signals carrying
 // copies of the session's plain structs, emitted on the controller's (the UI) thread.

@@ -10,7 +10,7 @@ class QToolButton;
 
 namespace nesy::widgets {
 
-// The status bar's progress indicator for the running step (DESIGN.md §6: "Every long step
+// The status bar's progress indicator for the running step (docs/operator-window.md: "Every long step
 // shows progress and can be cancelled"): the stage's name, what it reports, a bar (a
 // percentage when the stage knows its fraction, a busy bar when it does not), the seconds
 // since the stage started, and a Cancel button. Hidden while idle. It holds no pipeline

@@ -19,7 +19,7 @@ class MainWindow;
 class OperatorController;
 class PipelineController;
 
-// The operator window's session as a document (DESIGN.md §6 "Sessions open and save"):
+// The operator window's session as a document (docs/operator-window.md "Sessions open and save"):
 // New, Open, Save, Save As, Open Recent; the title shows the file and an unsaved mark;
 // closing with unsaved work asks; the session is autosaved to a recovery file that the next
 // start offers when the last one did not end cleanly.

@@ -1,6 +1,6 @@
 #pragma once
 
-// The `nesyplan` subcommands (DESIGN.md §5). Each registers its options on the CLI11
+// The `nesyplan` subcommands (README "Command line"). Each registers its options on the CLI11
 // app and returns the process exit code when run.
 
 #include <CLI/CLI.hpp>

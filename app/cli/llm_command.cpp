@@ -1,4 +1,4 @@
-// `nesyplan llm`: one prompt to a backend, the reply printed (DESIGN.md §5). For checking
+// `nesyplan llm`: one prompt to a backend, the reply printed (README "Command line"). For checking
 // that an endpoint, a key and a model work before a session depends on them, and for
 // recording cassettes by hand.
 

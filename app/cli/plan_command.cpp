@@ -15,7 +15,7 @@
 namespace nesy::cli {
 namespace {
 
-// Exit codes in ranges, as Fast Downward's driver has them (DESIGN.md §5).
+// Exit codes in ranges, as Fast Downward's driver has them (README "Command line").
 constexpr int kExitUnsolvable = 3;
 constexpr int kExitLimit = 4;
 

@@ -1,4 +1,4 @@
-// `nesyplan run` (DESIGN.md §5): the whole pipeline on a scene file — perceive, describe,
+// `nesyplan run` (README "Command line"): the whole pipeline on a scene file — perceive, describe,
 // formulate, check, plan, translate, check code, dry-run, and with --execute sim approve
 // and execute on the simulated cell — printing each attempt, writing the session file.
 
@@ -167,7 +167,7 @@ Command add_run_command(CLI::App& app) {
   sub->add_flag("--open-loop", o->pipeline.open_loop, "do not look at the cell after each primitive while executing");
   sub->footer(
       "Exit status: 0 success, 1 failure or input error, 2 usage. With --llm sim every LLM answer is\n"
-      "simulated (DESIGN.md §3) and labelled so.");
+      "simulated (docs/llm-simulator.md) and labelled so.");
   return [o] { return run(*o); };
 }
 

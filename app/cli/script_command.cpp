@@ -1,5 +1,5 @@
 // `nesyplan script check PROGRAM` and `nesyplan script run PROGRAM [--scene F] [--plan F]`
-// (DESIGN.md §5): a robot program through the sandbox, its errors printed exactly as the
+// (README "Command line"): a robot program through the sandbox, its errors printed exactly as the
 // LLM receives them in the replanning loop.
 
 #include <filesystem>

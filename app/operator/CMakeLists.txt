@@ -1,5 +1,5 @@
 # nesyplan-operator: the operator window. Thin: parse arguments, load the translation, show
-# the window from nesyplan_widgets (DESIGN.md §2, §5).
+# the window from nesyplan_widgets (README "Layout", §5).
 add_executable(nesyplan-operator
   main.cpp
   operator_options.cpp operator_options.h

@@ -1,6 +1,6 @@
 #pragma once
 
-// The simulated executor (DESIGN.md §2 core/exec): the robot-program API against a
+// The simulated executor (README "Layout" core/exec): the robot-program API against a
 // simulated cell. Each primitive is checked symbolically first (the tracker of
 // script/symbolic_backend.h: is there a block at that pose, is it clear, does the place
 // pose fit the stack), then planned as real motions of one arm — OMPL transits and straight

@@ -1,6 +1,6 @@
 #pragma once
 
-// Cassettes (`*.cassette.json`, DESIGN.md §4): recorded LLM exchanges, each a request
+// Cassettes (`*.cassette.json`, docs/llm.md): recorded LLM exchanges, each a request
 // fingerprint (llm/fingerprint.h) with the reply it got, for the replay backend.
 //
 //   {"format": "nesyplan-cassette", "version": 1,

@@ -1,6 +1,6 @@
 #pragma once
 
-// The one interface every LLM backend implements (DESIGN.md §2 core/llm): a chat request
+// The one interface every LLM backend implements (README "Layout" core/llm): a chat request
 // in, a reply or a located error out. Synchronous; callers that must not block (the GUI)
 // call it from a worker thread and cancel through the token.
 
@@ -58,7 +58,7 @@ struct Response {
   std::string injected_fault;  // sim only: the fault kind injected into this answer, "" = none
 };
 
-// Stable error codes (DESIGN.md §1 failure taxonomy).
+// Stable error codes (docs/pipeline.md failure taxonomy).
 inline constexpr const char* kTransportError = "llm.transport";  // network, HTTP status, timeout, cap
 inline constexpr const char* kFormatError = "llm.format";        // a reply we cannot read
 inline constexpr const char* kCancelled = "llm.cancelled";

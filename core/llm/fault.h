@@ -1,6 +1,6 @@
 #pragma once
 
-// The faults the simulated LLM injects (DESIGN.md §3), the paper's observed failure kinds,
+// The faults the simulated LLM injects (docs/llm-simulator.md), the paper's observed failure kinds,
 // with per-kind rates. docs/llm-simulator.md explains each kind, how the paper's Table 1
 // rates are split over them, and what the pipeline should classify each one as.
 
@@ -37,7 +37,7 @@ enum class FaultCategory { Syntax, Semantic, Program };  // Table 1's columns
 [[nodiscard]] FaultStage stage_of(FaultKind kind);
 [[nodiscard]] FaultCategory category_of(FaultKind kind);
 [[nodiscard]] std::string_view to_string(FaultCategory category);  // "syntax", "semantic", "program"
-// The DESIGN.md §1 code the pipeline should give the failure. goal-order reads as a clean,
+// The docs/pipeline.md code the pipeline should give the failure. goal-order reads as a clean,
 // solvable problem; only the goal cross-check against the scene's task catalogue
 // (problem.semantic.goal-mismatch) or the operator's review can see it.
 [[nodiscard]] std::string_view expected_failure(FaultKind kind);

@@ -1,6 +1,6 @@
 #pragma once
 
-// The simulated backend ("sim", DESIGN.md §3): answers the pipeline's five prompts from
+// The simulated backend ("sim", docs/llm-simulator.md): answers the pipeline's five prompts from
 // the SimulationContext handed beside them — never from the prompt's prose — and injects
 // the paper's failure kinds at seeded, configurable rates. The operator's goal is one of
 // the scene's phrasings or read in the goal language (llm/sim_goal_reader.h); one it cannot

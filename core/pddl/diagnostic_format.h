@@ -20,7 +20,7 @@ namespace nesy::pddl {
 [[nodiscard]] std::string_view line_of(std::string_view text, std::uint32_t line);
 
 // {"diagnostics":[{"severity","code","file","line","column","end_line","end_column",
-//   "message","hint","notes":[...]}]} as DESIGN.md §5 specifies.
+//   "message","hint","notes":[...]}]} as README "Command line" specifies.
 [[nodiscard]] std::string diagnostics_to_json(const std::vector<Diagnostic>& diagnostics);
 
 }  // namespace nesy::pddl

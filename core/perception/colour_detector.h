@@ -1,6 +1,6 @@
 #pragma once
 
-// The built-in detector (DESIGN.md §2 core/perception): colour and shape with OpenCV, no
+// The built-in detector (README "Layout" core/perception): colour and shape with OpenCV, no
 // learned model. It knows blocks (5 cm cubes in the colours of colour_table.h, white ones
 // carrying a letter) and the basket, and answers queries in that vocabulary
 // (detector_query.h); anything else detects nothing.

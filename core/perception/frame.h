@@ -1,6 +1,6 @@
 #pragma once
 
-// One camera frame as perception sees it (DESIGN.md §2 core/perception): colour, depth in
+// One camera frame as perception sees it (README "Layout" core/perception): colour, depth in
 // metres, the intrinsics and the camera pose it was taken with. Every frame source fills
 // one; every detector reads one.
 

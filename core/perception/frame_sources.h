@@ -1,6 +1,6 @@
 #pragma once
 
-// Frame sources that see rather than render (DESIGN.md §2 core/perception): still images
+// Frame sources that see rather than render (README "Layout" core/perception): still images
 // with optional depth (what a RealSense recorder or `rs-save-to-disk` leaves on disk) and
 // OpenCV video — a device or a file, colour only, optionally paired with recorded depth.
 // The intrinsics and camera pose are the scene's world::Camera: files carry none, and the

@@ -1,6 +1,6 @@
 #pragma once
 
-// 2D → 3D (DESIGN.md §2 core/perception): a detection's mask and the frame's depth become
+// 2D → 3D (README "Layout" core/perception): a detection's mask and the frame's depth become
 // world points, the points an oriented box standing on the table plane, the box a place in
 // the cell (which section, which block below). Everything here is geometry on what the
 // camera saw; naming blocks is perceived_atoms.h's job.

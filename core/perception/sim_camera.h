@@ -1,6 +1,6 @@
 #pragma once
 
-// The simulated RGB-D camera (DESIGN.md §2 core/perception, issue 7): renders a world from
+// The simulated RGB-D camera (README "Layout" core/perception, issue 7): renders a world from
 // its cell's camera into a Frame, with the rendered ground truth a benchmark scores against.
 // A small z-buffered rasteriser of flat-shaded convex faces — the scene is boxes seen from
 // above, so nothing heavier is needed, and it runs without a GPU or Qt. docs/perception.md

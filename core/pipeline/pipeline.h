@@ -1,6 +1,6 @@
 #pragma once
 
-// The orchestrator (DESIGN.md §1, issue 8): the ten stages over the components, each
+// The orchestrator (docs/pipeline.md, issue 8): the ten stages over the components, each
 // runnable alone (the GUI's buttons) or all in order with the replanning policy (the CLI,
 // the benchmark). Every stage run is one session::Attempt; observers hear of each; the
 // session stays consistent whenever it stops, cancellation included.

@@ -1,7 +1,7 @@
 #pragma once
 
-// Stage 4 (DESIGN.md §1): everything that can be said about an LLM's problem before the
-// planner runs, each finding a located diagnostic with a DESIGN.md §1 failure code:
+// Stage 4 (docs/pipeline.md): everything that can be said about an LLM's problem before the
+// planner runs, each finding a located diagnostic with a docs/pipeline.md failure code:
 //  - syntax (problem.syntax) and names, arities, types, the domain's name
 //    (problem.semantic.unknown-name), from core/pddl's analysis;
 //  - the domain's state invariants (problem.semantic.invariant): each block in exactly one
@@ -46,7 +46,7 @@ struct ProblemCheck {
 
 [[nodiscard]] ProblemCheck check_problem(const ProblemCheckInput& input);
 
-// The DESIGN.md §1 code of a core/pddl diagnostic code.
+// The docs/pipeline.md code of a core/pddl diagnostic code.
 [[nodiscard]] std::string failure_code_of(const std::string& pddl_code);
 
 // The positive atoms of a conjunctive goal (the blocks-world goals LLMs write).

@@ -1,6 +1,6 @@
 #pragma once
 
-// Stage 1 (DESIGN.md §1) on the simulated cell: render what the top-down camera sees of a
+// Stage 1 (docs/pipeline.md) on the simulated cell: render what the top-down camera sees of a
 // world, run the detector on it, and derive the atoms a camera can support — for the
 // perception cross-check before planning and after each primitive when executing
 // (closed loop). The arms are not drawn: the check looks once they are clear of the view

@@ -1,6 +1,6 @@
 #pragma once
 
-// The ten stages of DESIGN.md §1, by name. The names are the `stage` of every attempt in a
+// The ten stages of docs/pipeline.md, by name. The names are the `stage` of every attempt in a
 // session file and in `nesyplan run --json`, so they are stable.
 
 #include <array>

@@ -1,6 +1,6 @@
 #pragma once
 
-// Why a motion could not be planned, with DESIGN.md §1's failure codes; the message names
+// Why a motion could not be planned, with docs/pipeline.md's failure codes; the message names
 // what blocked ("the left arm's goal is in collision: left_tcp_link touches block 'red'").
 
 #include <string>

@@ -1,4 +1,4 @@
-// The builtins of the subset (DESIGN.md §2): print, len, range, abs, min, max, round. Their
+// The builtins of the subset (README "Layout"): print, len, range, abs, min, max, round. Their
 // argument errors follow CPython's wording (script/arity.h), their results CPython's rules
 // (round half to even, min/max over one iterable or several arguments).
 

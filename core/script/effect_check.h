@@ -1,6 +1,6 @@
 #pragma once
 
-// The effect check (DESIGN.md §1 stage 8, symbolic part): run the program against the
+// The effect check (docs/pipeline.md stage 8, symbolic part): run the program against the
 // symbolic tracker from the scene's world, and compare where it leaves each block with
 // the plan's predicted final state. A difference is `code.effect-mismatch`, naming the
 // block, where the program left it and the atom the plan expects:

@@ -39,7 +39,7 @@ std::string ScriptError::failure_code() const {
   if (is_syntax(type_)) return "code.syntax";
   if (from_primitive) return primitive_code;
   // Asking the robot for a primitive it does not have (rw.pick_up, rw.place) is a primitive
-  // failure, as DESIGN.md's taxonomy counts it, not a type error.
+  // failure, as the failure taxonomy (docs/diagnostics.md) counts it, not a type error.
   if (type_ == "AttributeError" && message_.starts_with("module 'rw' has no attribute")) return "code.primitive";
   if (type_ == "NameError" || type_ == "UnboundLocalError") return "code.name";
   return "code.type";

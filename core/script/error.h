@@ -36,7 +36,7 @@ class ScriptError : public std::runtime_error {
   [[nodiscard]] const std::vector<TraceFrame>& traceback() const { return traceback_; }
   // "NameError: name 'x' is not defined (line 3)"
   [[nodiscard]] std::string headline() const;
-  // The DESIGN.md §1 failure code: code.syntax, code.name, code.type, code.primitive, or
+  // The docs/pipeline.md failure code: code.syntax, code.name, code.type, code.primitive, or
   // the motion.* code of a primitive the robot could not move for.
   [[nodiscard]] std::string failure_code() const;
   // Set by the rw API when a primitive raised it (a robot-side failure), with its code.

@@ -1,6 +1,6 @@
 #pragma once
 
-// The check before a program runs (DESIGN.md §1 stage 7): syntax; names that are not
+// The check before a program runs (docs/pipeline.md stage 7): syntax; names that are not
 // defined, or may be used before they are assigned on some path (the paper's most common
 // program failure: a pose used before get_grasp_pose); unknown rw primitives, with a
 // did-you-mean; wrong argument counts for primitives, builtins and the program's own

@@ -1,6 +1,6 @@
 #pragma once
 
-// The deterministic plan → program translator (DESIGN.md §1 stage 6): the program the
+// The deterministic plan → program translator (docs/pipeline.md stage 6): the program the
 // LLM should have written, in the style of the paper's Fig. 5 and 7, with the same rw API.
 // Each pick is detect_object + get_grasp_pose + pick_up_object (a fresh detection, since
 // blocks move); each place copies the target section's predefined pose and raises it by

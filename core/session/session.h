@@ -1,6 +1,6 @@
 #pragma once
 
-// The session's data model (DESIGN.md §2 core/session, §4 "Session"): everything one
+// The session's data model (README "Layout" core/session, §4 "Session"): everything one
 // operator's run produced, as plain structs — the scene, the captured frame, the scene
 // description and goal, every attempt of every stage with its prompt, reply, artifact,
 // diagnostics, failure code, timing and tokens, the artifacts as they stand now, approvals
@@ -32,7 +32,7 @@ struct Diagnostic {
   friend bool operator==(const Diagnostic&, const Diagnostic&) = default;
 };
 
-// One run of one stage (DESIGN.md §1's ten). A replanning round is a new attempt of the
+// One run of one stage (docs/pipeline.md's ten). A replanning round is a new attempt of the
 // stage that is repeated, with the feedback it was given.
 struct Attempt {
   int number = 0;        // 1-based, in the order attempts were made over the session
@@ -44,7 +44,7 @@ struct Attempt {
   std::string reply;     // LLM stages: the whole answer
   std::string artifact;  // what the stage produced: description, problem PDDL, plan (IPC), program, trace summary
   std::vector<Diagnostic> diagnostics;
-  std::string failure;          // a DESIGN.md §1 failure code; "" when the stage succeeded
+  std::string failure;          // a docs/pipeline.md failure code; "" when the stage succeeded
   std::string failure_message;  // one line
   bool cancelled = false;       // stopped by the operator before it finished
   double started_at = 0;        // seconds since the session began

@@ -1,6 +1,6 @@
 #pragma once
 
-// Session files (`*.nesy`, DESIGN.md §4): a Session as JSON with `format` and `version`
+// Session files (`*.nesy`, docs/session.md): a Session as JSON with `format` and `version`
 // first. Format, versions and migration in docs/session.md. Loading reports the first
 // problem as one line "FILE: JSON-PATH: message", like world::parse_scene, never throws,
 // and returns no session for a bad file. Saving is atomic (platform/atomic_write.h).

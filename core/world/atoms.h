@@ -33,7 +33,7 @@ struct AtomsToWorld {
 [[nodiscard]] AtomsToWorld from_atoms(const World& like, const std::vector<pddl::Atom>& atoms);
 
 // Which atoms of `expected` are missing from `actual` and which are extra, as "(on a b)"
-// strings, sorted: the perception-mismatch check of the pipeline (DESIGN.md §1).
+// strings, sorted: the perception-mismatch check of the pipeline (docs/pipeline.md).
 struct AtomDiff {
   std::vector<std::string> missing;
   std::vector<std::string> extra;

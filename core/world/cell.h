@@ -1,6 +1,6 @@
 #pragma once
 
-// The fixed parts of the tabletop cell (DESIGN.md §2 core/world): the table with its six
+// The fixed parts of the tabletop cell (README "Layout" core/world): the table with its six
 // sections t1…t6, the basket, two arms and the top-down camera. Blocks and where they
 // stand are the world state (world/world.h). The layout is in docs/decisions.md.
 

@@ -1,6 +1,6 @@
 #pragma once
 
-// Scene files (`*.scene.json`, DESIGN.md §4): the cell, the objects and where they stand,
+// Scene files (`*.scene.json`, docs/world.md): the cell, the objects and where they stand,
 // and the tasks an operator may ask for (phrasings + structured goal). Format in
 // docs/world.md. Loading reports the first problem as "FILE: JSON-PATH: message".
 

@@ -1,4 +1,4 @@
-# The operator window (DESIGN.md §6), driven under -platform offscreen.
+# The operator window (docs/operator-window.md), driven under -platform offscreen.
 include_directories(${PROJECT_SOURCE_DIR}/tests)  # support/: the suites' shared helpers
 
 nesy_add_qtest(tst_gui_main_window LABELS gui
@@ -68,7 +68,7 @@ nesy_add_qtest(tst_gui_korean_walk LABELS gui
   LIBS nesyplan_widgets Qt6::Widgets)
 target_include_directories(tst_gui_korean_walk PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
-# The status bar's progress panel (issue 9, DESIGN.md §6): on its own (percentage, busy bar,
+# The status bar's progress panel (issue 9, docs/operator-window.md): on its own (percentage, busy bar,
 # elapsed time only while shown, Cancel by mouse and keyboard), then a long planner search in
 # the real window cancelled with the panel's button.
 nesy_add_qtest(tst_gui_progress LABELS gui SOURCES tst_gui_progress.cpp LIBS nesyplan_widgets Qt6::Widgets)

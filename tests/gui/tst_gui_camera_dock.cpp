@@ -1,4 +1,4 @@
-// The camera dock (DESIGN.md §6, issue 9) on a real perception run of the stack scene: the
+// The camera dock (docs/operator-window.md, issue 9) on a real perception run of the stack scene: the
 // boxes are where the letterbox puts them and a click finds the box under it; rename and
 // delete are asked for through the context menu and the keyboard; masks toggle; an atom
 // lights up exactly its detections' boxes; and the live feed renders the scene on its own

@@ -1,4 +1,4 @@
-// The code editors of the operator window (DESIGN.md §6): PDDL and program highlighting,
+// The code editors of the operator window (docs/operator-window.md): PDDL and program highlighting,
 // diagnostic underlines at the exact range with hover text, jump-to-line, the live check
 // while typing (debounced, off the UI thread, stale results dropped), the version diff, and
 // the diagnostics list's jump signal.

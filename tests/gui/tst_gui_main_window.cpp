@@ -1,4 +1,4 @@
-// The operator window skeleton (DESIGN.md §6): docks, action bar, STOP, layout memory, title,
+// The operator window skeleton (docs/operator-window.md): docks, action bar, STOP, layout memory, title,
 // Korean translation, the central 3D placeholder, and the real nesyplan-operator binary.
 #include <QAction>
 #include <QDockWidget>

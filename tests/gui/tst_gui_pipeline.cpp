@@ -1,4 +1,4 @@
-// The operator window over the real pipeline (DESIGN.md §2, §6): the action bar walks the
+// The operator window over the real pipeline (README "Layout", §6): the action bar walks the
 // stack scene from Describe to Dispatch on the simulated LLM, each action enabled only when
 // its input exists; a syntax fault shows in the diagnostics dock and Replan repairs it; and
 // the UI thread keeps serving events while an LLM call or a planner search runs on the

@@ -1,4 +1,4 @@
-// The status bar's progress panel (DESIGN.md §6: "Every long step shows progress and can be
+// The status bar's progress panel (docs/operator-window.md: "Every long step shows progress and can be
 // cancelled"): on its own, hidden while idle, a percentage or a busy bar, the elapsed time
 // ticking only while shown, Cancel by mouse and keyboard; then in the real window over the
 // real pipeline, a long planner search shown in the panel and cancelled with its button.

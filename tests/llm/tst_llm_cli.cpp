@@ -1,4 +1,4 @@
-// `nesyplan llm` as DESIGN.md §5 promises it, run as a process against a real HTTP server
+// `nesyplan llm` as README "Command line" promises it, run as a process against a real HTTP server
 // on 127.0.0.1: the reply and its usage on stdout, errors as one line on stderr with exit 1,
 // cassettes recorded and replayed without the server.
 

@@ -1,5 +1,5 @@
 // The simulated LLM: answers from the ground truth handed beside the prompt, injects each
-// fault kind of DESIGN.md §3 at its configured rate (checked over thousands of seeded
+// fault kind of docs/llm-simulator.md at its configured rate (checked over thousands of seeded
 // answers against a 4-sigma binomial bound), really puts each fault into the text, repairs
 // on request with the configured probability, refuses goals it cannot read, and is
 // deterministic by seed. With every rate at zero, its problems check clean and are solved

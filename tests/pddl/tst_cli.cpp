@@ -1,4 +1,4 @@
-// `nesyplan check` and `nesyplan validate` as DESIGN.md §5 promises them: exit codes,
+// `nesyplan check` and `nesyplan validate` as README "Command line" promises them: exit codes,
 // compiler-style messages, JSON.
 
 #include <QJsonArray>

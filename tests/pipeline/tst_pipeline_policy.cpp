@@ -1009,7 +1009,7 @@ class TestPipelinePolicy : public QObject {
 
   // pddl::closest_name (core/pddl/did_you_mean.cpp) allows one edit per three characters of the
   // whole name, so the simulator's object-name fault (red_block, red-block, redblock for `red`,
-  // DESIGN.md §3) gets no suggestion, and the hint says "declare it in ':objects'", which would
+  // docs/llm-simulator.md) gets no suggestion, and the hint says "declare it in ':objects'", which would
   // make a new, wrong object of it.
   void bug_did_you_mean_for_a_decorated_object_name_data() {
     QTest::addColumn<QString>("name");

@@ -1,4 +1,4 @@
-// `nesyplan run` (DESIGN.md §1 and §5) as a process: the paper's three demonstrations end to
+// `nesyplan run` (docs/pipeline.md and §5) as a process: the paper's three demonstrations end to
 // end, the replanning loop as the JSON and the session file show it, clear errors for bad
 // input, a recorded run replayed over HTTP on 127.0.0.1 giving the same session, and
 // --execute none stopping after the dry-run.
@@ -416,7 +416,7 @@ class TestRunCli : public QObject {
       QVERIFY2(a.injected_fault.empty(), a.injected_fault.c_str());
       QVERIFY2(!a.artifact.empty(), a.stage.c_str());
       if (is_llm_stage(a.stage)) {
-        // Every simulated answer is labelled so (DESIGN.md §3).
+        // Every simulated answer is labelled so (docs/llm-simulator.md).
         QVERIFY(a.simulated);
         QCOMPARE(a.backend, std::string("sim"));
         QVERIFY(!a.prompt.empty() && !a.reply.empty());

@@ -1,4 +1,4 @@
-// `nesyplan plan` as DESIGN.md §5 promises it: exit codes 0 solved, 3 unsolvable,
+// `nesyplan plan` as README "Command line" promises it: exit codes 0 solved, 3 unsolvable,
 // 4 limit, 1 input errors; one JSON object; the plan file; hostile sizes.
 
 #include <QJsonArray>

@@ -1,4 +1,4 @@
-// `nesyplan script check` and `nesyplan script run` (DESIGN.md §5): exit codes, and the
+// `nesyplan script check` and `nesyplan script run` (README "Command line"): exit codes, and the
 // error text exactly as the LLM receives it.
 
 #include <QtTest>

@@ -1,6 +1,6 @@
 #pragma once
 
-// A real HTTP server on 127.0.0.1 for the LLM tests (DESIGN.md §7: never a mocked libcurl).
+// A real HTTP server on 127.0.0.1 for the LLM tests (docs/testing.md: never a mocked libcurl).
 // It binds an ephemeral port, answers each request with the next canned response of its
 // queue (status, headers, body, delay, a body larger or shorter than announced), and keeps
 // every request it received for the test to inspect. cpp-httplib stays inside the .cpp.

@@ -20,7 +20,7 @@ namespace nesy::widgets {
 
 class AttemptDetailView;
 
-// The attempt history (DESIGN.md §6, issue 9): each replanning round — which stage ran,
+// The attempt history (docs/operator-window.md, issue 9): each replanning round — which stage ran,
 // which round of its loop, how it ended (ok, failure code, cancelled, edited by the
 // operator), tokens, latency and who answered — beside the selected attempt in full
 // (AttemptDetailView). Above it, while a replan is pending, the feedback that replan will

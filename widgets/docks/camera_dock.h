@@ -31,7 +31,7 @@ class LiveCameraFeed;
 class PerceivedAtomsView;
 class PlaceholderView;
 
-// The camera dock (DESIGN.md §6, issue 9): the pipeline's captured frame with its detection
+// The camera dock (docs/operator-window.md, issue 9): the pipeline's captured frame with its detection
 // boxes, labels and scores (masks and depth on request), or the live feed; under it the
 // atoms perception derived, each with the detections it rests on — selecting one lights up
 // its boxes. Renaming or deleting a box is only asked for here (detectionRenamed,

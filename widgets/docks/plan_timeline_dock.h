@@ -6,7 +6,7 @@ namespace nesy::widgets {
 
 class PlanTimelineView;
 
-// The plan timeline: one lane per arm, each action a block (DESIGN.md §6).
+// The plan timeline: one lane per arm, each action a block (docs/operator-window.md).
 class PlanTimelineDock : public QDockWidget {
   Q_OBJECT
 

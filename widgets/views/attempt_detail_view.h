@@ -12,7 +12,7 @@ namespace nesy::widgets {
 
 class TextDiffView;
 
-// One attempt of the history in full (DESIGN.md §6 "what failed, what was sent, what came
+// One attempt of the history in full (docs/operator-window.md "what failed, what was sent, what came
 // back, diff between versions"): the prompt, the feedback it carried, the reply, the
 // artifact, the diff of the artifact against its previous version and the diagnostics.
 // Read-only; the attempts dock chooses which attempt and which versions to compare.

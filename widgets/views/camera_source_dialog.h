@@ -8,7 +8,7 @@ class QWidget;
 
 namespace nesy::widgets {
 
-// Choosing the camera dock's live source (DESIGN.md §6, issue 9): the video devices there
+// Choosing the camera dock's live source (docs/operator-window.md, issue 9): the video devices there
 // are, the two questions the dock's Source menu asks, and where the choice is kept between
 // runs. The dock asks through replaceable choosers (CameraDock::setVideoFileChooser,
 // setDevicePathChooser), so tests answer instead of a dialog.

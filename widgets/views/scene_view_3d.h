@@ -46,7 +46,7 @@ class SceneCanvas3d : public QWidget {
   SceneView3d* view_;
 };
 
-// The operator window's central 3D view (DESIGN.md §6, issue 9): both arms with their
+// The operator window's central 3D view (docs/operator-window.md, issue 9): both arms with their
 // grippers, the table with its sections, the blocks with their letters, the basket, the
 // camera and the dry run's tool paths, drawn by a QPainter renderer (triangle_renderer.h), so
 // it renders and grabs under -platform offscreen. Below the viewport, the playback bar.
