@@ -11,6 +11,7 @@ add_executable(nesyplan
   cli/bench_replan.cpp
   cli/llm_command.cpp
   cli/pipeline_options.cpp
+  cli/provider_options.cpp
   cli/run_command.cpp
   cli/script_command.cpp
 )

@@ -17,13 +17,16 @@ add_library(nesyplan_core STATIC
   llm/accounting.cpp
   llm/backend_factory.cpp
   llm/cassette.cpp
+  llm/chat_stream.cpp
   llm/extract.cpp
   llm/fault.cpp
   llm/fingerprint.cpp
   llm/http_backend.cpp
+  llm/image_fit.cpp
   llm/openai_wire.cpp
   llm/prompt_template.cpp
   llm/prompt_values.cpp
+  llm/provider.cpp
   llm/replay_backend.cpp
   llm/sim_describe.cpp
   llm/sim_goal_english.cpp
@@ -38,6 +41,7 @@ add_library(nesyplan_core STATIC
   llm/sim_problem.cpp
   llm/sim_program.cpp
   llm/simulated_backend.cpp
+  llm/wire_parameters.cpp
   pddl/analysis.cpp
   pddl/ast.cpp
   pddl/checker.cpp

@@ -15,6 +15,7 @@
 #include "commands.h"
 #include "llm/backend_factory.h"
 #include "llm/simulation_context.h"
+#include "provider_options.h"
 #include "world/scene_file.h"
 
 namespace nesy::cli {
@@ -23,6 +24,7 @@ namespace {
 struct LlmOptions {
   std::string backend = "http";  // http | replay:FILE | sim
   llm::HttpSettings http;
+  ProviderOptions provider;
   bool model_given = false;
   std::vector<std::string> headers;  // "Name: value"
   std::vector<std::string> query;    // "name=value"
@@ -96,9 +98,21 @@ int run_llm(LlmOptions o) {
   }
   request.messages.push_back(std::move(user));
 
+  if (std::string error = apply_provider_options(o.provider, o.http); !error.empty()) return fail(error);
+  // Streamed, the reply is printed as it arrives (not with --json: one object is printed).
+  bool printed_stream = false;
+  if (o.provider.stream && !o.json) {
+    request.on_stream = [&printed_stream](const llm::StreamDelta& piece) {
+      if (piece.text.empty()) return;
+      std::cout << piece.text << std::flush;
+      printed_stream = true;
+    };
+  }
+
   llm::BackendSpec spec;
   spec.backend = o.backend;
   spec.http = o.http;
+  spec.sim.stream = o.provider.stream;
   spec.model_given = o.model_given;
   spec.sim.seed = o.seed;
   spec.record = o.record;
@@ -124,14 +138,22 @@ int run_llm(LlmOptions o) {
     nlohmann::json out;
     if (result.ok()) {
       const llm::Response& r = *result.response;
+      nlohmann::json usage = {{"prompt_tokens", r.usage.prompt_tokens},
+                              {"completion_tokens", r.usage.completion_tokens},
+                              {"reasoning_tokens", r.usage.reasoning_tokens}};
+      if (!r.usage.reported) usage = nullptr;  // unknown, not zero
       out = {{"ok", true},
              {"text", r.text},
              {"finish_reason", r.finish_reason},
-             {"usage", {{"prompt_tokens", r.usage.prompt_tokens}, {"completion_tokens", r.usage.completion_tokens}}},
+             {"usage", std::move(usage)},
              {"latency_seconds", r.latency_seconds},
              {"model", r.model},
              {"backend", r.backend},
-             {"simulated", r.simulated}};
+             {"simulated", r.simulated},
+             {"streamed", r.streamed},
+             {"notes", r.notes}};
+      if (!r.reasoning.empty()) out["reasoning"] = r.reasoning;
+      if (r.streamed) out["first_token_seconds"] = r.first_token_seconds;
     } else {
       out = {{"ok", false},
              {"error",
@@ -143,12 +165,26 @@ int run_llm(LlmOptions o) {
     std::cout << out.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     return result.ok() ? kExitOk : kExitErrors;
   }
-  if (!result.ok()) return fail(fmt::format("{}: {}", result.error.code, result.error.message));
+  if (printed_stream) std::cout << "\n";
+  if (!result.ok()) {
+    // What streamed before the failure was not an answer.
+    if (printed_stream) std::cerr << "nesyplan llm: the reply above is incomplete\n";
+    return fail(fmt::format("{}: {}", result.error.code, result.error.message));
+  }
 
   const llm::Response& r = *result.response;
-  std::cout << r.text << (r.text.empty() || r.text.back() != '\n' ? "\n" : "");
-  std::cout << fmt::format("-- {} tokens ({} prompt + {} completion), {:.2f} s, {} via {}{}, finish_reason {}\n",
-                           r.usage.total(), r.usage.prompt_tokens, r.usage.completion_tokens, r.latency_seconds,
+  for (const std::string& note : r.notes) std::cerr << "nesyplan llm: note: " << note << "\n";
+  if (!r.streamed || !printed_stream) std::cout << r.text << (r.text.empty() || r.text.back() != '\n' ? "\n" : "");
+  const std::string tokens =
+      r.usage.reported
+          ? fmt::format("{} tokens ({} prompt + {} completion{})", r.usage.total(), r.usage.prompt_tokens,
+                        r.usage.completion_tokens,
+                        r.usage.reasoning_tokens > 0 ? fmt::format(", {} of it reasoning", r.usage.reasoning_tokens)
+                                                     : std::string())
+          : std::string("tokens unknown (the server reported no usage)");
+  const std::string streamed =
+      r.streamed ? fmt::format(", first token after {:.2f} s", r.first_token_seconds) : std::string();
+  std::cout << fmt::format("-- {}, {:.2f} s{}, {} via {}{}, finish_reason {}\n", tokens, r.latency_seconds, streamed,
                            r.model, r.backend, r.simulated ? " (simulated)" : "",
                            r.finish_reason.empty() ? "none" : r.finish_reason);
   if (r.finish_reason == "length")
@@ -163,11 +199,14 @@ Command add_llm_command(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("llm", "Send one prompt to an LLM backend and print the reply");
   sub->add_option("PROMPT", o->prompt, "the user message")->required();
   sub->add_option("--llm", o->backend, "backend: http, replay:FILE.cassette.json or sim")->capture_default_str();
-  sub->add_option("--base-url", o->http.base_url, "endpoint prefix; /chat/completions is appended")
-      ->capture_default_str();
+  o->provider.base_url =
+      sub->add_option("--base-url", o->http.base_url, "endpoint prefix; /chat/completions is appended")
+          ->capture_default_str();
   CLI::Option* model = sub->add_option("--model", o->http.model, "model name")->capture_default_str();
-  sub->add_option("--api-key-env", o->http.api_key_env, "environment variable holding the API key")
-      ->capture_default_str();
+  o->provider.api_key_env =
+      sub->add_option("--api-key-env", o->http.api_key_env, "environment variable holding the API key")
+          ->capture_default_str();
+  add_provider_options(*sub, o->provider);
   sub->add_option("--api-key-header", o->http.api_key_header,
                   "header for the key: Authorization sends 'Bearer KEY', others (Azure: api-key) the bare key")
       ->capture_default_str();

@@ -7,11 +7,14 @@ namespace nesy::cli {
 void add_pipeline_options(CLI::App& app, PipelineOptions& o) {
   app.add_option("--llm", o.llm, "LLM backend: sim (simulated, the default), http, replay:FILE.cassette.json")
       ->capture_default_str();
-  app.add_option("--base-url", o.http.base_url, "http: endpoint prefix; /chat/completions is appended")
-      ->capture_default_str();
+  o.provider.base_url =
+      app.add_option("--base-url", o.http.base_url, "http: endpoint prefix; /chat/completions is appended")
+          ->capture_default_str();
   o.model_option = app.add_option("--model", o.http.model, "http: model name")->capture_default_str();
-  app.add_option("--api-key-env", o.http.api_key_env, "http: environment variable holding the API key")
-      ->capture_default_str();
+  o.provider.api_key_env =
+      app.add_option("--api-key-env", o.http.api_key_env, "http: environment variable holding the API key")
+          ->capture_default_str();
+  add_provider_options(app, o.provider);
   app.add_option("--seed", o.seed, "sim: seed of the fault injection (and of the camera noise)")->capture_default_str();
   app.add_option("--sim-faults", o.sim_faults, "sim: paper (Table 1's rates) or none")
       ->check(CLI::IsMember({"paper", "none"}))
@@ -38,9 +41,15 @@ pipeline::PartsSpec to_parts_spec(const PipelineOptions& o) {
   } else {
     s.llm = o.llm;
   }
-  s.base_url = o.http.base_url;
-  if (o.model_option != nullptr && o.model_option->count() > 0) s.model = o.http.model;
-  s.api_key_env = o.http.api_key_env;
+  llm::HttpSettings http = o.http;
+  (void)apply_provider_options(o.provider, http);  // make_pipeline_parts reports its error
+  s.base_url = http.base_url;
+  if (o.model_option != nullptr && o.model_option->count() > 0) s.model = http.model;
+  s.api_key_env = http.api_key_env;
+  s.provider = http.provider;
+  s.reasoning_effort = http.reasoning_effort;
+  s.image_detail = http.image_detail;
+  s.stream = http.stream;
   s.seed = o.seed;
   s.sim_faults = o.sim_faults;
   s.repair_probability = o.repair_probability;
@@ -55,6 +64,11 @@ pipeline::PartsSpec to_parts_spec(const PipelineOptions& o) {
 
 PipelineParts make_pipeline_parts(const PipelineOptions& o) {
   PipelineParts parts;
+  llm::HttpSettings http = o.http;
+  if (std::string error = apply_provider_options(o.provider, http); !error.empty()) {
+    parts.error = std::move(error);
+    return parts;
+  }
   pipeline::BuiltParts built = pipeline::build_pipeline_parts(to_parts_spec(o));
   if (!built.ok()) {
     // The flag leads where the message names its value; a backend's message stands alone.

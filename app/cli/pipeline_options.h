@@ -13,6 +13,7 @@
 #include "llm/backend_factory.h"
 #include "pipeline/pipeline_parts.h"
 #include "pipeline/pipeline_settings.h"
+#include "provider_options.h"
 #include "robot/robot_model.h"
 #include "session/session.h"
 
@@ -21,6 +22,7 @@ namespace nesy::cli {
 struct PipelineOptions {
   std::string llm = "sim";
   llm::HttpSettings http;
+  ProviderOptions provider;
   CLI::Option* model_option = nullptr;
   std::uint64_t seed = 1;
   std::string sim_faults = "paper";  // paper | none

@@ -58,6 +58,9 @@ const ModelPrice* PriceTable::find(std::string_view model) const {
 
 AttemptCost cost_of(const PriceTable& prices, const Response& response) {
   AttemptCost cost{response.model, response.backend, response.usage, std::nullopt};
+  // Reasoning tokens are output tokens (OpenAI bills them so and counts them in
+  // completion_tokens). Without usage the cost is as unknown as the tokens.
+  if (!response.usage.reported) return cost;
   if (const ModelPrice* p = prices.find(response.model)) {
     cost.usd = (p->input_per_million * response.usage.prompt_tokens +
                 p->output_per_million * response.usage.completion_tokens) /
@@ -76,6 +79,8 @@ Usage Account::total_usage() const {
   for (const AttemptCost& a : attempts_) {
     total.prompt_tokens += a.usage.prompt_tokens;
     total.completion_tokens += a.usage.completion_tokens;
+    total.reasoning_tokens += a.usage.reasoning_tokens;
+    total.reported = total.reported && a.usage.reported;
   }
   return total;
 }
@@ -97,19 +102,32 @@ std::size_t Account::unpriced_attempts() const {
   return n;
 }
 
+std::size_t Account::unreported_attempts() const {
+  std::size_t n = 0;
+  for (const AttemptCost& a : attempts_) n += a.usage.reported ? 0 : 1;
+  return n;
+}
+
 std::string Account::summary() const {
   const Usage u = total_usage();
+  const std::size_t unreported = unreported_attempts();
   std::string out =
-      fmt::format("{} attempt{}, {} tokens ({} in, {} out), ", attempts_.size(), attempts_.size() == 1 ? "" : "s",
+      fmt::format("{} attempt{}, {} tokens ({} in, {} out", attempts_.size(), attempts_.size() == 1 ? "" : "s",
                   format_tokens(u.total()), format_tokens(u.prompt_tokens), format_tokens(u.completion_tokens));
+  if (u.reasoning_tokens > 0) out += fmt::format(", of which {} reasoning", format_tokens(u.reasoning_tokens));
+  out += ")";
+  if (unreported > 0) out += fmt::format(" and {} attempt{} of unknown tokens", unreported, unreported == 1 ? "" : "s");
+  out += ", ";
   if (const auto total = total_usd()) return out + format_usd(total);
   std::set<std::string> unpriced;
   for (const AttemptCost& a : attempts_) {
-    if (!a.usd) unpriced.insert("'" + a.model + "'");
+    if (!a.usd && a.usage.reported) unpriced.insert("'" + a.model + "'");
   }
   std::string models;
   for (const std::string& m : unpriced) models += (models.empty() ? "" : ", ") + m;
-  out += "cost unknown (no price for " + models;
+  out += "cost unknown (";
+  if (!models.empty()) out += "no price for " + models;
+  if (unreported > 0) out += std::string(models.empty() ? "" : "; ") + "no usage reported";
   if (unpriced_attempts() < attempts_.size()) out += "; " + format_usd(priced_usd()) + " for the rest";
   return out + ")";
 }

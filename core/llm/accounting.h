@@ -44,7 +44,7 @@ struct AttemptCost {
   std::string model;
   std::string backend;
   Usage usage;
-  std::optional<double> usd;  // nullopt: no price for the model
+  std::optional<double> usd;  // nullopt: no price for the model, or no usage reported
 };
 
 [[nodiscard]] AttemptCost cost_of(const PriceTable& prices, const Response& response);
@@ -60,10 +60,12 @@ class Account {
   [[nodiscard]] Usage total_usage() const;
   // nullopt as soon as one attempt has no price: a partial sum is not the session's cost.
   [[nodiscard]] std::optional<double> total_usd() const;
-  [[nodiscard]] double priced_usd() const;  // the sum over the attempts that have a price
-  [[nodiscard]] std::size_t unpriced_attempts() const;
-  // "3 attempts, 1,204 tokens (900 in, 304 out), $0.0123" or "..., cost unknown (no
-  // price for 'my-model'; $0.0100 for the rest)".
+  [[nodiscard]] double priced_usd() const;                // the sum over the attempts that have a price
+  [[nodiscard]] std::size_t unpriced_attempts() const;    // no price, or no usage reported
+  [[nodiscard]] std::size_t unreported_attempts() const;  // the server reported no usage
+  // "3 attempts, 1,204 tokens (900 in, 304 out, of which 256 reasoning), $0.0123" or
+  // "..., cost unknown (no price for 'my-model'; $0.0100 for the rest)"; attempts whose
+  // server reported no usage are counted apart ("and 1 attempt of unknown tokens").
   [[nodiscard]] std::string summary() const;
 
  private:

@@ -30,6 +30,11 @@ struct MadeBackend {
 
 [[nodiscard]] MadeBackend make_backend(const BackendSpec& spec);
 
+struct Provider;
+// The preset's key header (Azure's api-key) where the settings keep the default, and its
+// query parameters (Azure's api-version) the settings do not give.
+void apply_provider(HttpSettings& http, const Provider& provider);
+
 // The backend kinds make_backend() knows, as the settings dialog lists them: "sim", "http",
 // "replay" (spelt "replay:FILE" in a BackendSpec).
 [[nodiscard]] const std::vector<std::string>& backend_names();

@@ -15,14 +15,33 @@ namespace {
 using nlohmann::json;
 
 nlohmann::ordered_json response_to_json(const Response& r) {
-  return {{"text", r.text},
-          {"finish_reason", r.finish_reason},
-          {"usage", {{"prompt_tokens", r.usage.prompt_tokens}, {"completion_tokens", r.usage.completion_tokens}}},
-          {"latency_seconds", r.latency_seconds},
-          {"model", r.model},
-          {"backend", r.backend},
-          {"simulated", r.simulated},
-          {"injected_fault", r.injected_fault}};
+  nlohmann::ordered_json usage = {{"prompt_tokens", r.usage.prompt_tokens},
+                                  {"completion_tokens", r.usage.completion_tokens}};
+  if (r.usage.reasoning_tokens > 0) usage["reasoning_tokens"] = r.usage.reasoning_tokens;
+  if (!r.usage.reported) usage["reported"] = false;
+  nlohmann::ordered_json j = {{"text", r.text},
+                              {"finish_reason", r.finish_reason},
+                              {"usage", std::move(usage)},
+                              {"latency_seconds", r.latency_seconds},
+                              {"model", r.model},
+                              {"backend", r.backend},
+                              {"simulated", r.simulated},
+                              {"injected_fault", r.injected_fault}};
+  // Newer fields only where they say something, so older cassettes stay as they were.
+  if (!r.reasoning.empty()) j["reasoning"] = r.reasoning;
+  if (!r.notes.empty()) j["notes"] = r.notes;
+  if (r.streamed) {
+    j["streamed"] = true;
+    j["first_token_seconds"] = r.first_token_seconds;
+    nlohmann::ordered_json pieces = nlohmann::ordered_json::array();
+    for (const StreamDelta& d : r.stream) {
+      nlohmann::ordered_json piece = {{"at_seconds", d.at_seconds}, {"text", d.text}};
+      if (!d.reasoning.empty()) piece["reasoning"] = d.reasoning;
+      pieces.push_back(std::move(piece));
+    }
+    j["stream"] = std::move(pieces);
+  }
+  return j;
 }
 
 // Reads `key` of `object` as T; a missing optional key gives `fallback`, a wrong type throws.
@@ -48,12 +67,28 @@ Response response_from_json(const json& j, const std::string& where) {
   if (const auto usage = j.find("usage"); usage != j.end()) {
     r.usage.prompt_tokens = field<int>(*usage, "prompt_tokens", where + ".usage", 0);
     r.usage.completion_tokens = field<int>(*usage, "completion_tokens", where + ".usage", 0);
+    r.usage.reasoning_tokens = field<int>(*usage, "reasoning_tokens", where + ".usage", 0);
+    r.usage.reported = field<bool>(*usage, "reported", where + ".usage", true);
   }
   r.latency_seconds = field<double>(j, "latency_seconds", where, 0.0);
   r.model = field<std::string>(j, "model", where, "");
   r.backend = field<std::string>(j, "backend", where, "");
   r.simulated = field<bool>(j, "simulated", where, false);
   r.injected_fault = field<std::string>(j, "injected_fault", where, "");
+  r.reasoning = field<std::string>(j, "reasoning", where, "");
+  r.notes = field<std::vector<std::string>>(j, "notes", where, std::vector<std::string>{});
+  r.streamed = field<bool>(j, "streamed", where, false);
+  r.first_token_seconds = field<double>(j, "first_token_seconds", where, 0.0);
+  if (const auto stream = j.find("stream"); stream != j.end()) {
+    if (!stream->is_array()) throw std::runtime_error(where + ": \"stream\" is not a list");
+    for (std::size_t i = 0; i < stream->size(); ++i) {
+      const json& piece = (*stream)[i];
+      const std::string at = fmt::format("{}.stream[{}]", where, i);
+      if (!piece.is_object()) throw std::runtime_error(at + " is not an object");
+      r.stream.push_back({field<double>(piece, "at_seconds", at, 0.0), field<std::string>(piece, "text", at, ""),
+                          field<std::string>(piece, "reasoning", at, "")});
+    }
+  }
   return r;
 }
 

@@ -7,8 +7,14 @@
 //    "exchanges": [{"fingerprint": "<sha256 hex>", "purpose": "formulate",
 //                   "request": {<canonical request: what the fingerprint hashes>},
 //                   "response": {"text", "finish_reason", "usage": {"prompt_tokens",
-//                                "completion_tokens"}, "latency_seconds", "model",
-//                                "backend", "simulated", "injected_fault"}}]}
+//                                "completion_tokens"[, "reasoning_tokens", "reported"]},
+//                                "latency_seconds", "model", "backend", "simulated",
+//                                "injected_fault"[, "reasoning", "notes", "streamed",
+//                                "first_token_seconds", "stream": [{"at_seconds", "text"
+//                                [, "reasoning"]}]]}}]}
+//
+// A streamed exchange keeps its pieces, so a replay streams as the live run did (the
+// optional fields appear only where they say something: older cassettes read unchanged).
 //
 // A cassette holds prompts and replies, never a key or a header: requests are stored in
 // their canonical form, which has no field for either. Written atomically (a temporary file

@@ -9,8 +9,16 @@
 #include <optional>
 #include <thread>
 
+#include <absl/strings/ascii.h>
+#include <absl/strings/match.h>
+#include <absl/strings/str_replace.h>
+
 #include "about/build_info.h"
+#include "llm/chat_stream.h"
+#include "llm/image_fit.h"
 #include "llm/openai_wire.h"
+#include "llm/provider.h"
+#include "llm/wire_parameters.h"
 #include "platform/curl_library.h"
 #include "platform/curl_transfer.h"
 #include "platform/http_error_body.h"
@@ -24,19 +32,6 @@ using Clock = std::chrono::steady_clock;
 // libcurl's functions; complete() has made sure the library is loaded before any use.
 const platform::CurlLibrary& curl_api() {
   return *platform::curl_library();
-}
-
-// What the progress callback learns, beyond the CURLcode.
-struct Cancellation {
-  const std::atomic<bool>* cancel = nullptr;
-  bool cancelled = false;
-};
-
-// libcurl calls this often while data flows and about once a second while it waits.
-int on_progress(void* user, curl_off_t, curl_off_t, curl_off_t, curl_off_t) {
-  auto* c = static_cast<Cancellation*>(user);
-  if (c->cancel != nullptr && c->cancel->load()) c->cancelled = true;
-  return c->cancelled ? 1 : 0;
 }
 
 // The endpoint as curl parses it, and as it may be shown: scheme, host, port and path,
@@ -70,23 +65,30 @@ Endpoint make_endpoint(const HttpSettings& s) {
   return e;
 }
 
-// Request headers. The key goes straight from the environment into the list that curl
-// sends; nothing else sees it.
-platform::CurlHeaders make_headers(const HttpSettings& s, bool& key_missing) {
+// The key's value, read from the environment at each call; "" when unset. Kept only to
+// send it and to blank it out of anything a server says back.
+std::string api_key(const HttpSettings& s) {
+  if (s.api_key_env.empty()) return {};
+  const char* key = std::getenv(s.api_key_env.c_str());
+  return key == nullptr ? std::string() : std::string(key);
+}
+
+// A server may echo the key (in an error about it, in a reply): it never goes further.
+std::string redacted(std::string text, const std::string& key) {
+  if (key.size() >= 4 && absl::StrContains(text, key)) absl::StrReplaceAll({{key, "[API key]"}}, &text);
+  return text;
+}
+
+// Request headers. The key goes from the environment into the list that curl sends.
+platform::CurlHeaders make_headers(const HttpSettings& s, const std::string& key) {
   curl_slist* list = nullptr;
   const auto add = [&list](const std::string& line) { list = curl_api().slist_append(list, line.c_str()); };
   add("Content-Type: application/json");
-  add("Accept: application/json");
+  add("Accept: application/json, text/event-stream");
   add("Expect:");  // no 100-continue round trip before the body
-  key_missing = false;
-  if (!s.api_key_env.empty()) {
-    const char* key = std::getenv(s.api_key_env.c_str());
-    if (key != nullptr && *key != '\0') {
-      const bool bearer = s.api_key_header == "Authorization" || s.api_key_header.empty();
-      add(bearer ? std::string("Authorization: Bearer ") + key : s.api_key_header + ": " + key);
-    } else {
-      key_missing = true;
-    }
+  if (!key.empty()) {
+    const bool bearer = s.api_key_header == "Authorization" || s.api_key_header.empty();
+    add(bearer ? "Authorization: Bearer " + key : s.api_key_header + ": " + key);
   }
   for (const auto& [name, value] : s.extra_headers) add(name + ": " + value);
   return platform::CurlHeaders(list);
@@ -116,9 +118,66 @@ platform::RetryBackoff backoff(const HttpSettings& s) {
   return {s.backoff_base_seconds, s.backoff_cap_seconds, s.retry_after_cap_seconds};
 }
 
+// An error that says the model takes no images (llama.cpp without a projector, a text
+// model behind vLLM or OpenAI): re-asking cannot help, choosing another model can.
+bool refuses_images(long status, const std::string& server) {
+  if (status < 400 || status >= 600 || status == 401 || status == 403 || status == 413 || status == 429) return false;
+  const std::string m = absl::AsciiStrToLower(server);
+  return absl::StrContains(m, "image") || absl::StrContains(m, "vision") || absl::StrContains(m, "multimodal") ||
+         absl::StrContains(m, "mmproj");
+}
+
+// The request as it goes on the wire: its images fitted to the provider's limits.
+struct WireRequest {
+  Request request;
+  std::vector<std::string> notes;
+  std::string error;
+};
+
+WireRequest fit_images(const Request& request, const Provider& provider, const std::string& detail) {
+  WireRequest out;
+  out.request.messages = request.messages;
+  ImageLimits limits{provider.max_image_edge, provider.max_image_bytes};
+  if (detail == "low") limits.max_edge = std::min(limits.max_edge, 512);
+  for (Message& m : out.request.messages) {
+    for (Image& image : m.images) {
+      FittedImage fitted = fit_image(image, limits);
+      if (!fitted.error.empty()) {
+        out.error = fitted.error;
+        return out;
+      }
+      if (!fitted.note.empty()) out.notes.push_back(std::move(fitted.note));
+      image = std::move(fitted.image);
+    }
+  }
+  return out;
+}
+
+bool has_images(const Request& request) {
+  for (const Message& m : request.messages)
+    if (!m.images.empty()) return true;
+  return false;
+}
+
+// Pieces of a streamed reply closer together than this are kept as one (the live preview
+// sees every piece): a cassette then holds about 20 a second, not one per token.
+constexpr double kStreamMergeSeconds = 0.05;
+
 }  // namespace
 
 HttpBackend::HttpBackend(HttpSettings settings) : settings_(std::move(settings)) {}
+
+std::vector<std::string> HttpBackend::learnt(const std::string& model) const {
+  const std::lock_guard lock(mutex_);
+  const auto it = refused_.find(model);
+  return it == refused_.end() ? std::vector<std::string>() : it->second;
+}
+
+void HttpBackend::remember(const std::string& model, const std::string& parameter) {
+  const std::lock_guard lock(mutex_);
+  std::vector<std::string>& refused = refused_[model];
+  if (std::find(refused.begin(), refused.end(), parameter) == refused.end()) refused.push_back(parameter);
+}
 
 Result HttpBackend::complete(const Request& request) {
   const auto start = Clock::now();
@@ -133,26 +192,42 @@ Result HttpBackend::complete(const Request& request) {
   if (platform::curl_library(&load_error) == nullptr) {
     return failure(kTransportError, "the HTTP backend needs libcurl: " + load_error, 0, 0);
   }
+  const Provider* provider = resolve_provider(settings_.provider, settings_.base_url);
+  if (provider == nullptr) {
+    return failure(kTransportError,
+                   fmt::format("unknown provider '{}' (one of: {})", settings_.provider, provider_ids()), 0, 0);
+  }
   const Endpoint endpoint = make_endpoint(settings_);
   if (!endpoint.error.empty()) return failure(kTransportError, endpoint.error, 0, 0);
   const platform::CurlHandle curl(curl_api().easy_init());
   if (!curl) return failure(kTransportError, "cannot initialise libcurl", 0, 0);
-  bool key_missing = false;
-  const platform::CurlHeaders headers = make_headers(settings_, key_missing);
-  const std::string body = wire::chat_request_body(request, settings_.model);
+  const std::string key = api_key(settings_);
+  const platform::CurlHeaders headers = make_headers(settings_, key);
   const std::string user_agent = "nesyplan/" + about::version();
+  const std::string& model = settings_.model;
+
+  WireRequest wire_request = fit_images(request, *provider, settings_.image_detail);
+  if (!wire_request.error.empty()) return failure(kTransportError, wire_request.error, 0, 0);
+  wire_request.request.temperature = request.temperature;
+  wire_request.request.max_tokens = request.max_tokens;
+  wire_request.request.stop = request.stop;
+  wire_request.request.json_mode = request.json_mode;
+  std::vector<std::string> notes = std::move(wire_request.notes);
+
+  WireParameters parameters = initial_parameters(request, settings_, *provider);
+  for (const std::string& parameter : learnt(model)) {
+    std::string unused;
+    (void)adapt(parameters, parameter, model, unused);
+  }
+  std::string body = wire::chat_request_body(wire_request.request, model, parameters);
+  const bool sends_images = has_images(request);
 
   platform::CappedBody reply;
   reply.cap = settings_.max_response_bytes;
-  Cancellation cancellation;
-  cancellation.cancel = request.cancel;
   char curl_message[CURL_ERROR_SIZE] = {};
 
   CURL* h = curl.get();
   platform::set_post_options(h, {endpoint.url.get(), headers.get(), &body, user_agent, curl_message, &reply});
-  curl_api().easy_setopt(h, CURLOPT_NOPROGRESS, 0L);
-  curl_api().easy_setopt(h, CURLOPT_XFERINFOFUNCTION, on_progress);
-  curl_api().easy_setopt(h, CURLOPT_XFERINFODATA, &cancellation);
 
   const std::string& url = endpoint.shown;
   const auto cancelled = [&](int attempts) { return failure(kCancelled, "request cancelled", 0, attempts); };
@@ -161,6 +236,8 @@ Result HttpBackend::complete(const Request& request) {
                    attempts);
   };
 
+  std::vector<std::string> adapted;  // parameters left out during this call, each once
+  int retries = 0;
   for (int attempt = 1;; ++attempt) {
     if (is_cancelled()) return cancelled(attempt - 1);
     const double remaining = has_deadline ? seconds_between(Clock::now(), deadline) : 0;
@@ -169,18 +246,60 @@ Result HttpBackend::complete(const Request& request) {
     reply.reset();
     curl_message[0] = '\0';
 
-    const CURLcode rc = curl_api().easy_perform(h);
+    // A streamed reply is read as it arrives; every piece goes to the caller at once.
+    const auto attempt_start = Clock::now();
+    std::vector<StreamDelta> pieces;
+    double first_token = -1;
+    wire::ChatStreamReader stream([&](const std::string& text, const std::string& reasoning) {
+      const double at = seconds_between(attempt_start, Clock::now());
+      if (first_token < 0) first_token = at;
+      StreamDelta piece{at, redacted(text, key), redacted(reasoning, key)};
+      if (request.on_stream) request.on_stream(piece);
+      if (!pieces.empty() && at - pieces.back().at_seconds < kStreamMergeSeconds) {
+        pieces.back().text += piece.text;
+        pieces.back().reasoning += piece.reasoning;
+      } else {
+        pieces.push_back(std::move(piece));
+      }
+    });
+    bool sniffed = false, is_stream = false;
+    // An event stream starts with a field or a comment; anything else (a JSON error, a
+    // server that ignored `stream`, an HTML page) is read as one body.
+    const auto sniff = [&](bool at_end) {
+      const std::size_t first = reply.body.find_first_not_of(" \t\r\n");
+      if (first == std::string::npos || (!at_end && reply.body.size() - first < 6)) return;
+      const std::string_view head = std::string_view(reply.body).substr(first);
+      sniffed = true;
+      is_stream = head.starts_with(":") || head.starts_with("data:") || head.starts_with("event:") ||
+                  head.starts_with("id:") || head.starts_with("retry:");
+      if (is_stream) (void)stream.feed(reply.body);
+    };
+    reply.on_data = [&](std::string_view bytes) {
+      if (!parameters.stream) return;
+      if (!sniffed) return sniff(false);
+      if (is_stream) (void)stream.feed(bytes);
+    };
+    bool was_cancelled = false;
+    const CURLcode rc = platform::perform(h, request.cancel, was_cancelled);
     long status = 0;
     curl_api().easy_getinfo(h, CURLINFO_RESPONSE_CODE, &status);
 
     Result outcome;
     bool retry = false;
     std::optional<double> retry_after;
-    if (cancellation.cancelled) return cancelled(attempt);
+    if (was_cancelled) return cancelled(attempt);
     if (reply.cap_exceeded || rc == CURLE_FILESIZE_EXCEEDED) {
       return failure(kTransportError,
                      fmt::format("response from {} exceeded {} bytes", url, settings_.max_response_bytes), status,
                      attempt);
+    }
+    if (rc != CURLE_OK && !pieces.empty()) {
+      // Part of the answer was shown: sending again would show another. A broken stream
+      // is a failure, never a shorter answer.
+      return failure(kTransportError,
+                     fmt::format("the stream from {} broke off: {}", url,
+                                 platform::transfer_failure_message(rc, url, curl_message)),
+                     status, attempt);
     }
     if (rc == CURLE_OPERATION_TIMEDOUT && (!has_deadline || Clock::now() + std::chrono::milliseconds(5) < deadline)) {
       // The connect timeout, not the request's: the server may come back.
@@ -192,24 +311,63 @@ Result HttpBackend::complete(const Request& request) {
       outcome = failure(kTransportError, platform::transfer_failure_message(rc, url, curl_message), status, attempt);
       retry = platform::is_retryable_curl_error(rc);
     } else if (status >= 200 && status < 300) {
-      Result parsed = wire::parse_chat_reply(reply.body);
+      if (parameters.stream && !sniffed) sniff(true);
+      Result parsed = is_stream ? stream.finish() : wire::parse_chat_reply(reply.body);
       if (!parsed.ok()) {
-        parsed.error.message = fmt::format("{} (from {})", parsed.error.message, url);
+        parsed.error.message = redacted(fmt::format("{} (from {})", parsed.error.message, url), key);
         parsed.error.http_status = static_cast<int>(status);
         parsed.error.attempts = attempt;
         return parsed;
       }
       Response& response = *parsed.response;
-      if (response.model.empty()) response.model = settings_.model;
+      response.text = redacted(std::move(response.text), key);
+      response.reasoning = redacted(std::move(response.reasoning), key);
+      if (response.text.empty() && response.finish_reason == "length") {
+        return failure(kFormatError,
+                       fmt::format("the model used its whole token limit ({}{}) before answering (from {})",
+                                   parameters.token_limit,
+                                   response.usage.reasoning_tokens > 0
+                                       ? fmt::format(", {} of it reasoning", response.usage.reasoning_tokens)
+                                       : std::string(),
+                                   url),
+                       status, attempt);
+      }
+      if (response.model.empty()) response.model = model;
       response.backend = name();
       response.simulated = false;
       response.latency_seconds = seconds_between(start, Clock::now());
+      if (response.streamed) {
+        response.first_token_seconds = std::max(0.0, first_token);
+        response.stream = std::move(pieces);
+      }
+      response.notes = std::move(notes);
       return parsed;
     } else {
-      const std::string server = platform::server_error_message(reply.body);
+      const platform::ServerError server = platform::server_error(reply.body);
+      const std::string said = redacted(server.message, key);
+      if (const auto refused = refused_parameter(status, reply.body, parameters);
+          refused && std::find(adapted.begin(), adapted.end(), *refused) == adapted.end()) {
+        std::string note;
+        if (adapt(parameters, *refused, model, note)) {
+          // Not a retry: the server told us how to ask. Sent again at once, and
+          // remembered, so the next request of this model asks that way first.
+          adapted.push_back(*refused);
+          remember(model, *refused);
+          notes.push_back(note + (said.empty() ? "" : " (" + said + ")"));
+          body = wire::chat_request_body(wire_request.request, model, parameters);
+          platform::set_post_body(h, &body);
+          continue;
+        }
+      }
       std::string message = fmt::format("HTTP {} from {}", status, url);
-      if (!server.empty()) message += ": " + server;
-      if ((status == 401 || status == 403) && key_missing)
+      if (!said.empty()) message += ": " + said;
+      if (sends_images && refuses_images(status, server.message)) {
+        return failure(
+            kNeedsVision,
+            fmt::format("model '{}' does not take images ({}); choose a vision model for describe", model, message),
+            status, attempt);
+      }
+      if ((status == 401 || status == 403) && key.empty() && !settings_.api_key_env.empty())
         message += fmt::format(" (environment variable {} is not set)", settings_.api_key_env);
       outcome = failure(kTransportError, std::move(message), status, attempt);
       retry = platform::is_retryable_status(status);
@@ -219,12 +377,12 @@ Result HttpBackend::complete(const Request& request) {
     }
 
     if (!retry) return outcome;
-    if (attempt > settings_.max_retries) {
+    if (++retries > settings_.max_retries) {
       outcome.error.message += fmt::format(" ({} attempts)", attempt);
       return outcome;
     }
     const double wait =
-        platform::retry_delay_seconds(backoff(settings_), attempt, platform::retry_jitter(), retry_after);
+        platform::retry_delay_seconds(backoff(settings_), retries, platform::retry_jitter(), retry_after);
     if (has_deadline && Clock::now() + std::chrono::duration<double>(wait) >= deadline) {
       outcome.error.message += fmt::format(" ({} attempts; no time left in the {:g} s timeout for another)", attempt,
                                            request.timeout_seconds);

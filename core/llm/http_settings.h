@@ -19,6 +19,21 @@ struct HttpSettings {
   // deployment URL (https://RESOURCE.openai.azure.com/openai/deployments/DEPLOYMENT).
   std::string base_url = "https://api.openai.com/v1";
   std::string model = "gpt-4o-mini";
+  // The provider's preset (llm/provider.h): which token-limit field to send, whether its
+  // reasoning models take a temperature, its image limits. "" takes the base URL's.
+  std::string provider;
+
+  // Sent as `reasoning_effort` when set (llm::reasoning_efforts()); "" sends none.
+  std::string reasoning_effort;
+  // Added to the token limit for a reasoning model, whose limit counts its reasoning as
+  // well as the answer: without it a hard question can end in an empty reply.
+  int reasoning_token_allowance = 16384;
+  // Server-sent events (`stream: true`, with `stream_options.include_usage`): the reply
+  // is shown as it arrives. A server that answers with one JSON body is read as well.
+  bool stream = true;
+  // The image_url `detail` ("auto", "low", "high"). Images are downscaled to the
+  // provider's limits, and to 512 pixels for "low", before they are encoded.
+  std::string image_detail = "auto";
 
   // The environment variable holding the API key. When it is unset or empty, no key is
   // sent (local servers need none); a 401 then says which variable was missing.

@@ -3,6 +3,7 @@
 #include <absl/strings/escaping.h>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include "pddl/utf8.h"
@@ -13,13 +14,14 @@ namespace {
 
 using nlohmann::json;
 
-json content_of(const Message& message) {
+json content_of(const Message& message, const std::string& detail) {
   if (message.images.empty()) return message.text;
   json parts = json::array();
   if (!message.text.empty()) parts.push_back({{"type", "text"}, {"text", message.text}});
   for (const Image& image : message.images) {
-    const std::string url = "data:" + image.mime_type + ";base64," + absl::Base64Escape(image.bytes);
-    parts.push_back({{"type", "image_url"}, {"image_url", {{"url", url}}}});
+    json url = {{"url", "data:" + image.mime_type + ";base64," + absl::Base64Escape(image.bytes)}};
+    if (!detail.empty()) url["detail"] = detail;
+    parts.push_back({{"type", "image_url"}, {"image_url", std::move(url)}});
   }
   return parts;
 }
@@ -32,7 +34,16 @@ Result format_error(std::string message) {
 
 int token_count(const json& usage, const char* key) {
   const auto it = usage.find(key);
-  return it != usage.end() && it->is_number_integer() ? it->get<int>() : 0;
+  if (it == usage.end() || !it->is_number_integer()) return 0;
+  // A count a server cannot mean (negative, past an int) is not trusted as one.
+  const auto n = it->get<long long>();
+  return n >= 0 && n <= 1'000'000'000 ? static_cast<int>(n) : 0;
+}
+
+Result refused(std::string text) {
+  Result r;
+  r.error = Error{kRefused, "the model refused: " + (text.empty() ? std::string("(no reason given)") : text), 0, 0};
+  return r;
 }
 
 }  // namespace
@@ -49,19 +60,58 @@ const char* role_name(Role role) {
   return "user";
 }
 
-std::string chat_request_body(const Request& request, const std::string& model) {
+std::string chat_request_body(const Request& request, const std::string& model, const WireParameters& p) {
   json messages = json::array();
   for (const Message& m : request.messages)
-    messages.push_back({{"role", role_name(m.role)}, {"content", content_of(m)}});
-  json body = {{"model", model},
-               {"messages", std::move(messages)},
-               {"temperature", request.temperature},
-               {"max_tokens", request.max_tokens}};
+    messages.push_back({{"role", role_name(m.role)}, {"content", content_of(m, p.image_detail)}});
+  json body = {{"model", model}, {"messages", std::move(messages)}};
+  if (p.send_temperature) body["temperature"] = request.temperature;
+  if (p.send_token_limit) body[p.max_completion_tokens ? "max_completion_tokens" : "max_tokens"] = p.token_limit;
+  if (!p.reasoning_effort.empty()) body["reasoning_effort"] = p.reasoning_effort;
   if (!request.stop.empty()) body["stop"] = request.stop;
-  if (request.json_mode) body["response_format"] = {{"type", "json_object"}};
+  if (p.json_mode) body["response_format"] = {{"type", "json_object"}};
+  if (p.stream) {
+    body["stream"] = true;
+    if (p.stream_usage) body["stream_options"] = {{"include_usage", true}};
+  }
   // Invalid UTF-8 in a prompt is replaced rather than thrown on: the prompt came from a
   // file or an operator, and U+FFFD is what a server would have made of it anyway.
   return body.dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
+Usage read_usage(const json& reply) {
+  Usage usage;
+  const auto u = reply.find("usage");
+  if (u == reply.end() || !u->is_object()) {
+    usage.reported = false;
+    return usage;
+  }
+  usage.prompt_tokens = token_count(*u, "prompt_tokens");
+  usage.completion_tokens = token_count(*u, "completion_tokens");
+  if (const auto details = u->find("completion_tokens_details"); details != u->end() && details->is_object())
+    usage.reasoning_tokens = std::min(token_count(*details, "reasoning_tokens"), usage.completion_tokens);
+  return usage;
+}
+
+std::string content_text(const json& content) {
+  if (content.is_string()) return content.get<std::string>();
+  std::string text;
+  if (!content.is_array()) return text;
+  // Some servers answer in content parts, as requests may be sent.
+  for (const json& part : content) {
+    if (!part.is_object()) continue;
+    const auto t = part.find("text");
+    const std::string type = part.value("type", "text");
+    if ((type == "text" || type == "output_text") && t != part.end() && t->is_string()) text += t->get<std::string>();
+  }
+  return text;
+}
+
+std::string reasoning_text(const json& message) {
+  for (const char* key : {"reasoning_content", "reasoning"}) {
+    if (const auto it = message.find(key); it != message.end() && it->is_string()) return it->get<std::string>();
+  }
+  return {};
 }
 
 Result parse_chat_reply(std::string_view body) {
@@ -75,7 +125,11 @@ Result parse_chat_reply(std::string_view body) {
                             ? std::string("reply is empty")
                             : fmt::format("reply is not valid JSON ({} bytes; truncated or not JSON)", body.size()));
   }
-  if (!reply.is_object()) return format_error("reply is not a JSON object");
+  if (!reply.is_object()) {
+    if (const std::string server = platform::server_error_message(body); !server.empty())
+      return format_error("server reported an error: " + server);
+    return format_error("reply is not a JSON object");
+  }
   if (const std::string server = platform::server_error_message(body); !server.empty() && !reply.contains("choices"))
     return format_error("server reported an error: " + server);
 
@@ -89,24 +143,17 @@ Result parse_chat_reply(std::string_view body) {
 
   const auto message = choice.find("message");
   if (message == choice.end() || !message->is_object()) return format_error("reply's first choice has no message");
+  if (const auto refusal = message->find("refusal"); refusal != message->end() && refusal->is_string())
+    return refused(refusal->get<std::string>());
   const auto content = message->find("content");
-  if (content != message->end() && content->is_string()) {
-    response.text = *content;
-  } else if (content != message->end() && content->is_array()) {
-    // Some servers answer in content parts, as requests may be sent.
-    for (const json& part : *content) {
-      if (part.is_object() && part.value("type", "") == "text" && part.contains("text") && part["text"].is_string())
-        response.text += part["text"].get<std::string>();
-    }
+  if (content != message->end() && (content->is_string() || content->is_array())) {
+    response.text = content_text(*content);
   } else {
     return format_error(fmt::format("reply has no message text (finish_reason: {})",
                                     response.finish_reason.empty() ? "none" : response.finish_reason));
   }
-
-  if (const auto usage = reply.find("usage"); usage != reply.end() && usage->is_object()) {
-    response.usage.prompt_tokens = token_count(*usage, "prompt_tokens");
-    response.usage.completion_tokens = token_count(*usage, "completion_tokens");
-  }
+  response.reasoning = reasoning_text(*message);
+  response.usage = read_usage(reply);
   if (const auto m = reply.find("model"); m != reply.end() && m->is_string()) response.model = *m;
 
   Result r;

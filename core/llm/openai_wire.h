@@ -4,10 +4,12 @@
 // transport: the JSON body we send for a Request, and the Response we read from a reply.
 // Kept separate from the curl code so the format is testable and reusable as it is.
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
 
 #include "llm/chat.h"
+#include "llm/wire_parameters.h"
 
 namespace nesy::llm::wire {
 
@@ -15,11 +17,23 @@ namespace nesy::llm::wire {
 
 // The request body. Messages with images become content parts, each image a
 // `data:MIME;base64,...` URL; text-only messages keep plain string content, which every
-// OpenAI-compatible server accepts. `stop` and `response_format` appear only when set.
-[[nodiscard]] std::string chat_request_body(const Request& request, const std::string& model);
+// OpenAI-compatible server accepts. `parameters` says which optional fields appear
+// (the token limit's name, temperature, reasoning_effort, stream, response_format,
+// the images' detail); `stop` appears only when set.
+[[nodiscard]] std::string chat_request_body(const Request& request, const std::string& model,
+                                            const WireParameters& parameters);
 
-// A 2xx reply's body as a Response (text, finish_reason, usage, model), or an llm.format
-// error saying what is wrong with it. Transport fields (latency, backend) are left unset.
+// A 2xx reply's body as a Response (text, finish_reason, usage, model, reasoning), or an
+// error: llm.refused when the model declined (`refusal`), llm.format saying what is wrong
+// with the body otherwise. Transport fields (latency, backend) are left unset.
 [[nodiscard]] Result parse_chat_reply(std::string_view body);
+
+// Usage as a reply (or a stream's last chunk) gives it; reported = false when absent.
+[[nodiscard]] Usage read_usage(const nlohmann::json& reply);
+// A message's or a delta's text: a string, or the text parts of an array; "" otherwise.
+[[nodiscard]] std::string content_text(const nlohmann::json& content);
+// The reasoning beside the answer: `reasoning_content` (vLLM, DeepSeek) or `reasoning`
+// (OpenRouter, Ollama) when it is a string.
+[[nodiscard]] std::string reasoning_text(const nlohmann::json& message);
 
 }  // namespace nesy::llm::wire

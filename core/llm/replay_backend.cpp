@@ -83,6 +83,10 @@ Result ReplayBackend::complete(const Request& request) {
   }
   Result result;
   result.response = it->second[index];
+  // A streamed exchange streams again, piece by piece, at once: the window shows a replay
+  // as it showed the live run, without waiting the recorded time.
+  if (request.on_stream && result.response->streamed)
+    for (const StreamDelta& piece : result.response->stream) request.on_stream(piece);
   result.response->backend = name();
   result.response->latency_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

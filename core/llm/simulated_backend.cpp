@@ -4,6 +4,7 @@
 #include <chrono>
 #include <optional>
 #include <stdexcept>
+#include <thread>
 
 #include "llm/sim_describe.h"
 #include "llm/sim_goal_reader.h"
@@ -230,10 +231,48 @@ Result SimulatedBackend::complete(const Request& request) {
   response.backend = kSimulatedBackend;
   response.simulated = true;
   response.injected_fault = answer.fault ? std::string(to_string(*answer.fault)) : std::string();
+  if (config_.stream && request.on_stream && !stream_answer(request, response, start)) {
+    Result r;
+    r.error = Error{kCancelled, "cancelled", 0, 1};
+    return r;
+  }
   response.latency_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   Result result;
   result.response = std::move(response);
   return result;
+}
+
+bool SimulatedBackend::stream_answer(const Request& request, Response& response,
+                                     std::chrono::steady_clock::time_point start) const {
+  const auto since_start = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  const std::string& text = response.text;
+  const std::size_t piece = static_cast<std::size_t>(std::max(1, config_.stream_piece_chars));
+  std::size_t from = 0;
+  while (from < text.size()) {
+    // The piece ends after the first space past its length (or at the end), so no UTF-8
+    // character is split.
+    std::size_t to = std::min(text.size(), from + piece);
+    while (to < text.size() && text[to - 1] != ' ' && text[to - 1] != '\n') ++to;
+    if (from > 0 && config_.stream_interval_seconds > 0) {
+      const auto until =
+          std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                 std::chrono::duration<double>(config_.stream_interval_seconds));
+      while (std::chrono::steady_clock::now() < until) {
+        if (request.cancel != nullptr && request.cancel->load()) return false;
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      }
+    }
+    if (request.cancel != nullptr && request.cancel->load()) return false;
+    StreamDelta delta{since_start(), text.substr(from, to - from), {}};
+    if (from == 0) response.first_token_seconds = delta.at_seconds;
+    request.on_stream(delta);
+    response.stream.push_back(std::move(delta));
+    from = to;
+  }
+  response.streamed = true;
+  return true;
 }
 
 }  // namespace nesy::llm

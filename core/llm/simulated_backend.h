@@ -9,6 +9,7 @@
 // and records its fault. Same seed and same request sequence → same answers.
 // docs/llm-simulator.md describes the behaviour and the defaults.
 
+#include <chrono>
 #include <cstdint>
 #include <mutex>
 #include <string>
@@ -29,6 +30,12 @@ struct SimulatedConfig {
   // 0.4 ≈ the paper's stacking figures: 8 of 30 first answers failed and 1 was left after
   // up to four replans, (1 - p)^4 ≈ 1/8.
   double repair_probability = 0.4;
+  // Streams each answer to Request::on_stream in pieces of about `stream_piece_chars`
+  // (whole words), `stream_interval_seconds` apart, as a server would; a cancel between
+  // pieces ends the answer. Off, or without on_stream, the answer comes whole.
+  bool stream = false;
+  double stream_interval_seconds = 0;
+  int stream_piece_chars = 16;
 };
 
 inline constexpr const char* kSimulatedModel = "nesyplan-sim";
@@ -44,6 +51,9 @@ class SimulatedBackend final : public Backend {
   [[nodiscard]] std::string name() const override { return kSimulatedBackend; }
 
  private:
+  // Hands the answer to request.on_stream piece by piece; false when cancelled meanwhile.
+  bool stream_answer(const Request& request, Response& response, std::chrono::steady_clock::time_point start) const;
+
   std::mutex mutex_;  // complete() may be called from several worker threads
   SimulatedConfig config_;
   world::SeededRandom random_;

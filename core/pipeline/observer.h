@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "llm/chat.h"
 #include "pipeline/stage.h"
 #include "session/session.h"
 
@@ -22,6 +23,9 @@ class Observer {
   virtual void attempt_recorded(const session::Attempt& /*attempt*/) {}
   virtual void stage_finished(Stage /*stage*/, const session::Attempt& /*attempt*/) {}
   virtual void log(const session::LogEntry& /*entry*/) {}
+  // A piece of the LLM's reply as it streams in, before the attempt is recorded (the
+  // attempt's reply is the whole answer; a stream that breaks off records a failure).
+  virtual void reply_streamed(Stage /*stage*/, const llm::StreamDelta& /*piece*/) {}
 };
 
 }  // namespace nesy::pipeline

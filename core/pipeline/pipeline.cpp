@@ -56,7 +56,8 @@ std::string trimmed(std::string_view text) {
 // Failures no re-prompt can fix: the loop ends with them.
 bool ends_loop(const std::string& failure) {
   return failure == kCancelledCode || failure == kStuck || failure == llm::kTransportError ||
-         failure == llm::kNotUnderstood || failure.starts_with("pipeline.") || failure == "planner.error";
+         failure == llm::kNotUnderstood || failure == llm::kRefused || failure == llm::kNeedsVision ||
+         failure.starts_with("pipeline.") || failure == "planner.error";
 }
 
 // The sandbox's budgets for a run that plans motions as it goes: the wall-clock bound is
@@ -187,8 +188,11 @@ std::optional<llm::Response> Pipeline::ask(session::Attempt& a, std::vector<llm:
   const bool fix = purpose.rfind("fix-", 0) == 0;
   if (fix) context->previous_fault = purpose == "fix-problem" ? problem_loop_.last_fault : program_loop_.last_fault;
   request.simulation = std::move(context);
+  const Stage stage = *parse_stage(a.stage);
+  if (in_.observer != nullptr)
+    request.on_stream = [this, stage](const llm::StreamDelta& piece) { in_.observer->reply_streamed(stage, piece); };
   a.prompt = request.messages.back().text;
-  progress(*parse_stage(a.stage), -1, "asking " + in_.llm->name() + " (" + purpose + ")");
+  progress(stage, -1, "asking " + in_.llm->name() + " (" + purpose + ")");
   const llm::Result result = in_.llm->complete(request);
   if (!result.ok()) {
     a.failure = result.error.code == llm::kCancelled ? std::string(kCancelledCode) : result.error.code;
@@ -200,6 +204,12 @@ std::optional<llm::Response> Pipeline::ask(session::Attempt& a, std::vector<llm:
   a.llm_seconds = r.latency_seconds;
   a.prompt_tokens = r.usage.prompt_tokens;
   a.completion_tokens = r.usage.completion_tokens;
+  a.reasoning_tokens = r.usage.reasoning_tokens;
+  a.tokens_reported = r.usage.reported;
+  a.reasoning = r.reasoning;
+  a.streamed = r.streamed;
+  a.first_token_seconds = r.first_token_seconds;
+  for (const std::string& note : r.notes) log("llm", note);
   a.model = r.model;
   a.backend = r.backend;
   a.simulated = r.simulated;

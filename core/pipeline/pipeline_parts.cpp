@@ -7,6 +7,7 @@
 #include <exception>
 
 #include "llm/fault.h"
+#include "llm/provider.h"
 #include "llm/simulated_backend.h"
 #include "robot/robot_model.h"
 
@@ -165,6 +166,14 @@ std::vector<PartsError> check_parts_spec(const PartsSpec& s) {
     if (!http_url(s.base_url)) errors.push_back({"base_url", "'" + s.base_url + "' is not an http:// or https:// URL"});
     if (s.api_key_env.find('=') != std::string::npos)
       errors.push_back({"api_key_env", "'" + s.api_key_env + "' cannot name an environment variable"});
+    if (!s.provider.empty() && llm::find_provider(s.provider) == nullptr)
+      errors.push_back({"provider", "unknown provider '" + s.provider + "' (" + llm::provider_ids() + ")"});
+    if (!s.reasoning_effort.empty() && !listed(llm::reasoning_efforts(), s.reasoning_effort))
+      errors.push_back({"reasoning_effort", "unknown reasoning effort '" + s.reasoning_effort + "' (" +
+                                                quoted_list(llm::reasoning_efforts()) + ")"});
+    if (!listed(llm::image_details(), s.image_detail))
+      errors.push_back({"image_detail",
+                        "unknown image detail '" + s.image_detail + "' (" + quoted_list(llm::image_details()) + ")"});
   } else if (s.llm == "replay") {
     if (s.cassette.empty()) errors.push_back({"cassette", "no cassette to replay (replay:FILE)"});
     if (!s.record.empty()) errors.push_back({"record", "recording a replay would record the recording"});
@@ -263,6 +272,11 @@ BuiltParts build_pipeline_parts(const PartsSpec& s) {
   if (s.model) b.http.model = *s.model;
   b.model_given = s.model.has_value();
   b.http.api_key_env = s.api_key_env;
+  b.http.provider = s.provider;
+  b.http.reasoning_effort = s.reasoning_effort;
+  b.http.image_detail = s.image_detail;
+  b.http.stream = s.stream;
+  b.sim.stream = s.stream;
   b.sim.seed = s.seed;
   b.sim.repair_probability = s.repair_probability;
   if (s.sim_faults == "none") b.sim.rates = llm::FaultRates();
@@ -318,7 +332,10 @@ BuiltParts build_pipeline_parts(const PartsSpec& s) {
   if (s.llm == "http") {
     r.llm_base_url = s.base_url;
     r.llm_api_key_env = s.api_key_env;  // the variable's name, never its value
+    r.llm_provider = s.provider;
+    r.llm_reasoning_effort = s.reasoning_effort;
   }
+  r.llm_stream = s.stream;
   r.llm_seed = s.seed;
   r.max_replans = s.max_replans;
   r.fallback_translator = s.fallback_translator;

@@ -32,7 +32,11 @@ struct PartsSpec {
   std::string base_url = llm::HttpSettings{}.base_url;  // http
   std::optional<std::string> model;                     // http, replay; nullopt: http's default, a replay's one model
   std::string api_key_env = llm::HttpSettings{}.api_key_env;  // http: the variable's NAME; "" sends no key
-  std::string cassette;                                       // replay: the cassette file
+  std::string provider;                                       // http: llm::providers()'s id; "" the base URL's
+  std::string reasoning_effort;                               // http: llm::reasoning_efforts(); "" sends none
+  std::string image_detail = "auto";                          // http: llm::image_details()
+  bool stream = true;                // http and sim: replies stream into the window as they arrive
+  std::string cassette;              // replay: the cassette file
   std::uint64_t seed = 1;            // sim: the fault injection's seed (and the camera noise's)
   std::string sim_faults = "paper";  // sim: fault_profile_names()
   double repair_probability = 0.4;   // sim: chance a fix removes the fault

@@ -20,7 +20,11 @@ struct Loaded {
          l.resolve(a.slist_free_all, "curl_slist_free_all") && l.resolve(a.free, "curl_free") &&
          l.resolve(a.url, "curl_url") && l.resolve(a.url_cleanup, "curl_url_cleanup") &&
          l.resolve(a.url_set, "curl_url_set") && l.resolve(a.url_get, "curl_url_get") &&
-         l.resolve(a.url_strerror, "curl_url_strerror");
+         l.resolve(a.url_strerror, "curl_url_strerror") && l.resolve(a.multi_init, "curl_multi_init") &&
+         l.resolve(a.multi_add_handle, "curl_multi_add_handle") &&
+         l.resolve(a.multi_remove_handle, "curl_multi_remove_handle") &&
+         l.resolve(a.multi_perform, "curl_multi_perform") && l.resolve(a.multi_poll, "curl_multi_poll") &&
+         l.resolve(a.multi_info_read, "curl_multi_info_read") && l.resolve(a.multi_cleanup, "curl_multi_cleanup");
     // curl_global_init is not thread-safe on every libcurl build; here it runs once,
     // inside a function-local static's initialisation, before any handle exists.
     if (ok) ok = a.global_init(CURL_GLOBAL_DEFAULT) == CURLE_OK;

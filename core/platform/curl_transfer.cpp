@@ -22,6 +22,7 @@ std::size_t on_body(char* data, std::size_t size, std::size_t count, void* user)
     return CURL_WRITEFUNC_ERROR;
   }
   reply->body.append(data, bytes);
+  if (reply->on_data) reply->on_data(std::string_view(data, bytes));
   return bytes;
 }
 
@@ -63,6 +64,47 @@ void set_post_options(CURL* h, const CurlPost& post) {
   api.easy_setopt(h, CURLOPT_WRITEDATA, post.reply);
   // Refuses an announced oversize reply before its body arrives; on_body catches the rest.
   api.easy_setopt(h, CURLOPT_MAXFILESIZE_LARGE, static_cast<curl_off_t>(post.reply->cap));
+}
+
+void set_post_body(CURL* h, const std::string* body) {
+  curl_api().easy_setopt(h, CURLOPT_POSTFIELDS, body->data());
+  curl_api().easy_setopt(h, CURLOPT_POSTFIELDSIZE_LARGE, static_cast<curl_off_t>(body->size()));
+}
+
+CURLcode perform(CURL* h, const std::atomic<bool>* cancel, bool& cancelled) {
+  const CurlLibrary& api = curl_api();
+  cancelled = false;
+  if (cancel == nullptr) return api.easy_perform(h);
+  CURLM* multi = api.multi_init();
+  if (multi == nullptr) return CURLE_OUT_OF_MEMORY;
+  CURLcode result = CURLE_OK;
+  if (api.multi_add_handle(multi, h) != CURLM_OK) {
+    api.multi_cleanup(multi);
+    return CURLE_FAILED_INIT;
+  }
+  for (;;) {
+    int running = 0;
+    if (api.multi_perform(multi, &running) != CURLM_OK) {
+      result = CURLE_FAILED_INIT;
+      break;
+    }
+    if (running == 0) {
+      int left = 0;
+      while (const CURLMsg* message = api.multi_info_read(multi, &left)) {
+        if (message->msg == CURLMSG_DONE) result = message->data.result;
+      }
+      break;
+    }
+    if (cancel->load()) {
+      cancelled = true;
+      result = CURLE_ABORTED_BY_CALLBACK;
+      break;
+    }
+    (void)api.multi_poll(multi, nullptr, 0, 20, nullptr);
+  }
+  api.multi_remove_handle(multi, h);
+  api.multi_cleanup(multi);
+  return result;
 }
 
 bool is_retryable_curl_error(CURLcode rc) {

@@ -8,9 +8,12 @@
 
 #include <curl/curl.h>
 
+#include <atomic>
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <string>
+#include <string_view>
 
 namespace nesy::platform {
 
@@ -30,6 +33,8 @@ struct CappedBody {
   std::string body;
   std::size_t cap = 0;
   bool cap_exceeded = false;
+  // Told of each piece as it arrives, after it is kept (a streamed reply is read live).
+  std::function<void(std::string_view)> on_data;
 
   void reset() {
     body.clear();
@@ -51,6 +56,14 @@ struct CurlPost {
 // Sets `post` on `h`: http and https only, TLS peer and host verified, no signals (timeouts
 // work on worker threads), any compression this libcurl decodes, the reply into `reply`.
 void set_post_options(CURL* h, const CurlPost& post);
+
+// Replaces the body of a POST set up by set_post_options (a request adapted and resent).
+void set_post_body(CURL* h, const std::string* body);
+
+// Runs the transfer. With a `cancel` flag, through the multi interface, looking at the
+// flag at least every 20 ms: a cancel ends the transfer at once (`cancelled` set,
+// CURLE_ABORTED_BY_CALLBACK), also while the server has not yet sent a byte.
+[[nodiscard]] CURLcode perform(CURL* h, const std::atomic<bool>* cancel, bool& cancelled);
 
 // Connection failures that may well pass: refused, reset, dropped mid-reply, HTTP/2 errors.
 [[nodiscard]] bool is_retryable_curl_error(CURLcode rc);

@@ -33,19 +33,46 @@ std::string one_line(std::string_view text, std::size_t max_bytes = 300) {
 
 }  // namespace
 
-std::string server_error_message(std::string_view body) {
-  const json reply = json::parse(body, nullptr, /*allow_exceptions=*/false);
+ServerError server_error(std::string_view body) {
+  json reply = json::parse(body, nullptr, /*allow_exceptions=*/false);
+  if (reply.is_array() && !reply.empty()) reply = reply[0];
   if (!reply.is_object()) return {};
   const auto text_at = [](const json& object, const char* key) -> std::string {
     const auto it = object.find(key);
     return it != object.end() && it->is_string() ? one_line(it->get<std::string>()) : std::string();
   };
+  ServerError out;
   if (const auto error = reply.find("error"); error != reply.end()) {
-    if (error->is_string()) return one_line(error->get<std::string>());
-    if (error->is_object()) return text_at(*error, "message");
+    if (error->is_string()) {
+      out.message = one_line(error->get<std::string>());
+    } else if (error->is_object()) {
+      out.message = text_at(*error, "message");
+      out.param = text_at(*error, "param");
+      out.code = text_at(*error, "code");
+      if (out.code.empty()) out.code = text_at(*error, "type");
+    }
+    return out;
   }
-  if (std::string message = text_at(reply, "message"); !message.empty()) return message;
-  return text_at(reply, "detail");
+  out.message = text_at(reply, "message");
+  if (!out.message.empty()) return out;
+  const auto detail = reply.find("detail");
+  if (detail != reply.end() && detail->is_array() && !detail->empty() && (*detail)[0].is_object()) {
+    // FastAPI / pydantic: [{"loc": ["body", "max_completion_tokens"], "msg": "Extra inputs are not permitted"}]
+    const json& first = (*detail)[0];
+    out.message = text_at(first, "msg");
+    if (const auto loc = first.find("loc");
+        loc != first.end() && loc->is_array() && !loc->empty() && loc->back().is_string()) {
+      out.param = loc->back().get<std::string>();
+      out.message = out.param + ": " + out.message;
+    }
+    return out;
+  }
+  out.message = text_at(reply, "detail");
+  return out;
+}
+
+std::string server_error_message(std::string_view body) {
+  return server_error(body).message;
 }
 
 }  // namespace nesy::platform

@@ -12,6 +12,17 @@ namespace nesy::platform {
 // (OpenAI, Azure, llama.cpp), `{"error":"..."}` (Ollama), `{"message":...}` (vLLM) or
 // `{"detail":...}` (FastAPI). Whitespace runs collapsed, long texts cut at a character
 // boundary. Empty when the body carries none.
+// A JSON list of such objects (Gemini's OpenAI-compatible endpoint) reads as its first.
 [[nodiscard]] std::string server_error_message(std::string_view body);
+
+// The fields of an OpenAI-style error beside its message, for a client that adapts to
+// what a server refuses: `param` and `code` ("unsupported_parameter"), or a FastAPI
+// validation error's field (`detail[0].loc`'s last element). Empty where absent.
+struct ServerError {
+  std::string message;
+  std::string param;
+  std::string code;
+};
+[[nodiscard]] ServerError server_error(std::string_view body);
 
 }  // namespace nesy::platform

@@ -52,7 +52,12 @@ struct Attempt {
   // LLM stages
   double llm_seconds = 0;
   int prompt_tokens = 0;
-  int completion_tokens = 0;
+  int completion_tokens = 0;       // the reasoning tokens included
+  int reasoning_tokens = 0;        // of completion_tokens
+  bool tokens_reported = true;     // false: the server gave no usage; the counts are unknown
+  std::string reasoning;           // the model's reasoning returned beside the reply, never the artifact
+  bool streamed = false;           // the reply arrived as a stream
+  double first_token_seconds = 0;  // streamed: from sending to the first piece
   std::string model;
   std::string backend;              // "sim", "http", "replay"
   bool simulated = false;           // the simulated backend answered: always shown as such
@@ -67,6 +72,9 @@ struct Settings {
   std::string llm_model;
   std::string llm_base_url;
   std::string llm_api_key_env;
+  std::string llm_provider;          // the preset (llm/provider.h), "" the URL's
+  std::string llm_reasoning_effort;  // "" none sent
+  bool llm_stream = false;
   std::uint64_t llm_seed = 1;  // the simulator's
   int max_replans = 4;
   bool fallback_translator = false;

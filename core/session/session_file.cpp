@@ -115,6 +115,11 @@ Attempt read_attempt(const JsonNode& n) {
           "llm_seconds",
           "prompt_tokens",
           "completion_tokens",
+          "reasoning_tokens",
+          "tokens_reported",
+          "reasoning",
+          "streamed",
+          "first_token_seconds",
           "model",
           "backend",
           "simulated",
@@ -137,6 +142,11 @@ Attempt read_attempt(const JsonNode& n) {
   a.llm_seconds = n.at("llm_seconds").number();
   a.prompt_tokens = n.at("prompt_tokens").integer();
   a.completion_tokens = n.at("completion_tokens").integer();
+  a.reasoning_tokens = n.at("reasoning_tokens").integer();
+  a.tokens_reported = read_bool(n.at("tokens_reported"));
+  a.reasoning = n.at("reasoning").string();
+  a.streamed = read_bool(n.at("streamed"));
+  a.first_token_seconds = n.at("first_token_seconds").number();
   a.model = n.at("model").string();
   a.backend = n.at("backend").string();
   a.simulated = read_bool(n.at("simulated"));
@@ -147,13 +157,16 @@ Attempt read_attempt(const JsonNode& n) {
 
 Settings read_settings(const JsonNode& n) {
   // A key such as "llm_api_key" is refused here like any unknown key: none can be loaded.
-  n.only({"llm_backend", "llm_model", "llm_base_url", "llm_api_key_env", "llm_seed", "max_replans",
-          "fallback_translator", "planner", "detector", "execute"});
+  n.only({"llm_backend", "llm_model", "llm_base_url", "llm_api_key_env", "llm_provider", "llm_reasoning_effort",
+          "llm_stream", "llm_seed", "max_replans", "fallback_translator", "planner", "detector", "execute"});
   Settings s;
   s.llm_backend = n.at("llm_backend").string();
   s.llm_model = n.at("llm_model").string();
   s.llm_base_url = n.at("llm_base_url").string();
   s.llm_api_key_env = n.at("llm_api_key_env").string();
+  s.llm_provider = n.at("llm_provider").string();
+  s.llm_reasoning_effort = n.at("llm_reasoning_effort").string();
+  s.llm_stream = read_bool(n.at("llm_stream"));
   s.llm_seed = read_uint64(n.at("llm_seed"));
   s.max_replans = n.at("max_replans").integer();
   s.fallback_translator = read_bool(n.at("fallback_translator"));
@@ -263,10 +276,32 @@ void migrate_v2_to_v3(Json& doc) {
   doc["edited_detections"] = nullptr;
 }
 
+// v3 → v4: streamed replies, reasoning and the provider's settings (a v3 reply came whole,
+// with its usage, from a backend without these settings).
+void migrate_v3_to_v4(Json& doc) {
+  const JsonNode root(doc, "");
+  const std::vector<JsonNode> attempts = root.at("attempts").items();
+  for (std::size_t i = 0; i < attempts.size(); ++i) {
+    if (const auto streamed = attempts[i].find("streamed")) streamed->fail("a version 3 attempt has no 'streamed'");
+    Json& attempt = doc["attempts"][i];
+    attempt["reasoning_tokens"] = 0;
+    attempt["tokens_reported"] = true;
+    attempt["reasoning"] = "";
+    attempt["streamed"] = false;
+    attempt["first_token_seconds"] = 0;
+  }
+  Json& settings = doc["settings"];
+  if (settings.is_object()) {
+    settings["llm_provider"] = "";
+    settings["llm_reasoning_effort"] = "";
+    settings["llm_stream"] = false;
+  }
+}
+
 using Migration = void (*)(Json&);
 // kMigrations[v - kOldestSessionVersion] turns a version v document into version v + 1.
-constexpr std::array<Migration, kSessionVersion - kOldestSessionVersion> kMigrations{migrate_v1_to_v2,
-                                                                                     migrate_v2_to_v3};
+constexpr std::array<Migration, kSessionVersion - kOldestSessionVersion> kMigrations{migrate_v1_to_v2, migrate_v2_to_v3,
+                                                                                     migrate_v3_to_v4};
 
 std::string versions_read() {
   return "this build reads versions " + std::to_string(kOldestSessionVersion) + " to " +
@@ -401,6 +436,11 @@ OrderedJson write_attempt(const Attempt& a) {
   j["llm_seconds"] = finite(a.llm_seconds);
   j["prompt_tokens"] = a.prompt_tokens;
   j["completion_tokens"] = a.completion_tokens;
+  j["reasoning_tokens"] = a.reasoning_tokens;
+  j["tokens_reported"] = a.tokens_reported;
+  j["reasoning"] = a.reasoning;
+  j["streamed"] = a.streamed;
+  j["first_token_seconds"] = finite(a.first_token_seconds);
   j["model"] = a.model;
   j["backend"] = a.backend;
   j["simulated"] = a.simulated;
@@ -414,6 +454,9 @@ OrderedJson write_settings(const Settings& s) {
                      {"llm_model", s.llm_model},
                      {"llm_base_url", s.llm_base_url},
                      {"llm_api_key_env", s.llm_api_key_env},  // the variable's name; its value never
+                     {"llm_provider", s.llm_provider},
+                     {"llm_reasoning_effort", s.llm_reasoning_effort},
+                     {"llm_stream", s.llm_stream},
                      {"llm_seed", s.llm_seed},
                      {"max_replans", s.max_replans},
                      {"fallback_translator", s.fallback_translator},

@@ -14,7 +14,7 @@
 namespace nesy::session {
 
 inline constexpr const char* kSessionFormat = "nesyplan-session";
-inline constexpr int kSessionVersion = 3;  // 3: edited_detections
+inline constexpr int kSessionVersion = 4;  // 3: edited_detections; 4: streaming, reasoning, provider
 // The oldest version this build still reads (migrated in memory on load).
 inline constexpr int kOldestSessionVersion = 1;
 

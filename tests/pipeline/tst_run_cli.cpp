@@ -219,6 +219,9 @@ void clear_what_must_differ(session::Session& s) {
     a.backend.clear();
     a.simulated = false;
     a.injected_fault.clear();
+    // The simulator streams its answers; a canned server may answer each whole.
+    a.streamed = false;
+    a.first_token_seconds = 0;
   }
   s.settings.llm_backend.clear();
   s.settings.llm_model.clear();

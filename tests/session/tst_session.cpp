@@ -84,6 +84,9 @@ Session full_session() {
                         "gpt-4o",
                         "https://api.example.com/v1",
                         "OPENAI_API_KEY",
+                        "openai",
+                        "high",
+                        true,
                         std::numeric_limits<std::uint64_t>::max(),
                         7,
                         true,
@@ -109,6 +112,11 @@ Session full_session() {
   describe.llm_seconds = 12345.678901234567;
   describe.prompt_tokens = 412;
   describe.completion_tokens = 1'000'000;
+  describe.reasoning_tokens = 640;
+  describe.tokens_reported = false;
+  describe.reasoning = "The red block is on t1; \"blue\" sits on it.";
+  describe.streamed = true;
+  describe.first_token_seconds = 0.1 + 0.05;
   describe.model = "gpt-4o-2024-08-06";
   describe.backend = "http";
   describe.simulated = true;
@@ -182,6 +190,32 @@ std::string without(const std::string& text, const std::string& pointer) {
   const nlohmann::ordered_json::json_pointer p(pointer);
   if (!doc.contains(p)) qFatal("no member %s", pointer.c_str());
   doc[p.parent_pointer()].erase(p.back());
+  return doc.dump(2) + "\n";
+}
+
+// A session as version 3 could hold it: none of version 4's streaming, reasoning or
+// provider fields set.
+void without_v4_fields(Session& s) {
+  for (Attempt& a : s.attempts) {
+    a.reasoning_tokens = 0;
+    a.tokens_reported = true;
+    a.reasoning.clear();
+    a.streamed = false;
+    a.first_token_seconds = 0;
+  }
+  s.settings.llm_provider.clear();
+  s.settings.llm_reasoning_effort.clear();
+  s.settings.llm_stream = false;
+}
+
+// A version 4 text as version 3 wrote it: the version, and without version 4's members.
+std::string as_version_3(const std::string& v4) {
+  auto doc = nlohmann::ordered_json::parse(v4);
+  doc["version"] = 3;
+  for (auto& a : doc["attempts"])
+    for (const char* key : {"reasoning_tokens", "tokens_reported", "reasoning", "streamed", "first_token_seconds"})
+      a.erase(key);
+  for (const char* key : {"llm_provider", "llm_reasoning_effort", "llm_stream"}) doc["settings"].erase(key);
   return doc.dump(2) + "\n";
 }
 
@@ -276,6 +310,9 @@ class TestSession : public QObject {
     NESY_SET(s.settings, ds, llm_model);
     NESY_SET(s.settings, ds, llm_base_url);
     NESY_SET(s.settings, ds, llm_api_key_env);
+    NESY_SET(s.settings, ds, llm_provider);
+    NESY_SET(s.settings, ds, llm_reasoning_effort);
+    NESY_SET(s.settings, ds, llm_stream);
     NESY_SET(s.settings, ds, llm_seed);
     NESY_SET(s.settings, ds, max_replans);
     NESY_SET(s.settings, ds, fallback_translator);
@@ -300,6 +337,11 @@ class TestSession : public QObject {
     NESY_SET(a, da, llm_seconds);
     NESY_SET(a, da, prompt_tokens);
     NESY_SET(a, da, completion_tokens);
+    NESY_SET(a, da, reasoning_tokens);
+    NESY_SET(a, da, tokens_reported);
+    NESY_SET(a, da, reasoning);
+    NESY_SET(a, da, streamed);
+    NESY_SET(a, da, first_token_seconds);
     NESY_SET(a, da, model);
     NESY_SET(a, da, backend);
     NESY_SET(a, da, simulated);
@@ -334,7 +376,7 @@ class TestSession : public QObject {
     const SessionLoad l = parse_session(text, "full.nesy");
     QVERIFY2(l.ok(), l.error.c_str());
     QVERIFY(l.error.empty());
-    QCOMPARE(l.version_read, 3);
+    QCOMPARE(l.version_read, 4);
     QVERIFY(!l.migrated);
     QVERIFY(*l.session == s);
     QCOMPARE(l.session->attempts.front().started_at, 0.1 + 0.2);  // bit for bit, not "0.3"
@@ -363,7 +405,7 @@ class TestSession : public QObject {
 
   void writtenLayout() {
     const std::string text = write_session(full_session());
-    QVERIFY(text.starts_with("{\n  \"format\": \"nesyplan-session\",\n  \"version\": 3,\n  \"scene\": {\n"));
+    QVERIFY(text.starts_with("{\n  \"format\": \"nesyplan-session\",\n  \"version\": 4,\n  \"scene\": {\n"));
     QVERIFY(text.ends_with("}\n"));
     const auto doc = nlohmann::ordered_json::parse(text);
     std::vector<std::string> keys;
@@ -396,10 +438,10 @@ class TestSession : public QObject {
     row("no format", without(base, "/format"), "not a NeSyPlan session (no 'format' field)");
     row("not an object", "[1, 2]", "not a NeSyPlan session (a JSON array, not an object)");
     row("format not a string", with(base, "/format", 2), "/format: expected a string, found number");
-    row("newer version", with(base, "/version", 4),
-        "/version: written by a newer NeSyPlan (version 4); this build reads versions 1 to 3");
+    row("newer version", with(base, "/version", 5),
+        "/version: written by a newer NeSyPlan (version 5); this build reads versions 1 to 4");
     row("version 0", with(base, "/version", 0),
-        "/version: version 0 is not a session version; this build reads versions 1 to 3");
+        "/version: version 0 is not a session version; this build reads versions 1 to 4");
     row("version a string", with(base, "/version", "2"), "/version: expected a number, found string");
     row("version a fraction", with(base, "/version", 1.5), "/version: expected a whole number, found 1.5");
     row("no version", without(base, "/version"), "/: missing key 'version'");
@@ -422,11 +464,13 @@ class TestSession : public QObject {
         "/attempts/0/diagnostics/0: missing key 'message'");
     row("a key field", with(base, "/settings/llm_api_key", "sk-x"),
         "/settings/llm_api_key: unknown key 'llm_api_key' (expected one of: llm_backend, llm_model, llm_base_url, "
-        "llm_api_key_env, llm_seed, max_replans, fallback_translator, planner, detector, execute)");
+        "llm_api_key_env, llm_provider, llm_reasoning_effort, llm_stream, llm_seed, max_replans, fallback_translator, "
+        "planner, detector, execute)");
     row("v1 tokens in v2", with(base, "/attempts/0/tokens", 3),
         "/attempts/0/tokens: unknown key 'tokens' (expected one of: number, stage, round, prompt, feedback, reply, "
         "artifact, diagnostics, failure, failure_message, cancelled, started_at, seconds, llm_seconds, "
-        "prompt_tokens, completion_tokens, model, backend, simulated, injected_fault, edited_by_operator)");
+        "prompt_tokens, completion_tokens, reasoning_tokens, tokens_reported, reasoning, streamed, "
+        "first_token_seconds, model, backend, simulated, injected_fault, edited_by_operator)");
     row("damaged scene", edited(base, "\"kind\": \"block\"", "\"kind\": \"blok\""),
         "/scene/objects/1/kind: unknown object kind 'blok' (expected 'block' or 'basket')");
     row("scene of another format", edited(base, "\"nesyplan-scene\"", "\"nesyplan-cassette\""),
@@ -521,14 +565,14 @@ class TestSession : public QObject {
     QCOMPARE(s.final_world->block("red")->on, world::Support::table("basket"));
     QVERIFY(s.goal_reached);
 
-    // Saving writes version 3, which reads back unchanged and unmigrated.
+    // Saving writes version 4, which reads back unchanged and unmigrated.
     const std::string text = write_session(s);
-    QVERIFY(text.find("\"version\": 3,") != std::string::npos);
+    QVERIFY(text.find("\"version\": 4,") != std::string::npos);
     QVERIFY(text.find("\"tokens\"") == std::string::npos);
     QVERIFY(text.find("\"approved\"") == std::string::npos);
-    const SessionLoad again = parse_session(text, "v3.nesy");
+    const SessionLoad again = parse_session(text, "v4.nesy");
     QVERIFY2(again.ok(), again.error.c_str());
-    QCOMPARE(again.version_read, 3);
+    QCOMPARE(again.version_read, 4);
     QVERIFY(!again.migrated);
     QVERIFY(*again.session == s);
 
@@ -557,13 +601,15 @@ class TestSession : public QObject {
   void migratesVersion2() {
     Session s = full_session();
     s.edited_detections.reset();
-    const std::string v3 = write_session(s);
+    without_v4_fields(s);
+    const std::string v3 = as_version_3(write_session(s));
     std::string v2 = without(with(v3, "/version", 2), "/edited_detections");
     const SessionLoad l = parse_session(v2, "v2.nesy");
     QVERIFY2(l.ok(), l.error.c_str());
     QCOMPARE(l.version_read, 2);
     QVERIFY(l.migrated);
     QVERIFY(*l.session == s);
+    QCOMPARE(parse_session(v3, "v3.nesy").error, std::string());
     QCOMPARE(parse_session(with(v3, "/version", 2), "v2.nesy").error,
              std::string("v2.nesy: /edited_detections: a version 2 session has no 'edited_detections'"));
     // A version 3 file's detections are checked like every other member.
@@ -574,14 +620,28 @@ class TestSession : public QObject {
              std::string("d.nesy: /edited_detections/0/box: expected 4 numbers, found 3"));
   }
 
+  // v3 → v4: a version 3 reply came whole, with its usage, and no provider was set.
+  void migratesVersion3() {
+    Session s = full_session();
+    without_v4_fields(s);
+    const std::string v4 = write_session(s);
+    const SessionLoad l = parse_session(as_version_3(v4), "v3.nesy");
+    QVERIFY2(l.ok(), l.error.c_str());
+    QCOMPARE(l.version_read, 3);
+    QVERIFY(l.migrated);
+    QVERIFY(*l.session == s);
+    QCOMPARE(parse_session(with(v4, "/version", 3), "v3.nesy").error,
+             std::string("v3.nesy: /attempts/0/streamed: a version 3 attempt has no 'streamed'"));
+  }
+
   void newerVersionIsRefused() {
     QTemporaryDir dir;
     const std::string path = dir.filePath("future.nesy").toStdString();
-    std::ofstream(path) << with(write_session(full_session()), "/version", 4);
+    std::ofstream(path) << with(write_session(full_session()), "/version", 5);
     const SessionLoad l = load_session(path);
     QVERIFY(!l.ok());
-    QCOMPARE(l.version_read, 4);
-    QCOMPARE(l.error, path + ": /version: written by a newer NeSyPlan (version 4); this build reads versions 1 to 3");
+    QCOMPARE(l.version_read, 5);
+    QCOMPARE(l.error, path + ": /version: written by a newer NeSyPlan (version 5); this build reads versions 1 to 4");
   }
 
   void loadErrors() {
