@@ -60,6 +60,7 @@ nesy_add_qtest(tst_llm_replay LABELS integration SOURCES llm/tst_llm_replay.cpp 
 nesy_add_qtest(tst_llm_cli LABELS integration SOURCES llm/tst_llm_cli.cpp LIBS nesy_http_test_server)
 add_dependencies(tst_llm_cli nesyplan)
 nesy_add_qtest(tst_llm_wire LABELS unit SOURCES llm/tst_llm_wire.cpp)
+nesy_add_qtest(tst_llm_stream LABELS unit SOURCES llm/tst_llm_stream.cpp LIBS opencv_imgcodecs)
 nesy_add_qtest(tst_llm_extract LABELS unit SOURCES llm/tst_llm_extract.cpp)
 nesy_add_qtest(tst_llm_prompts LABELS unit SOURCES llm/tst_llm_prompts.cpp)
 nesy_add_qtest(tst_llm_accounting LABELS unit SOURCES llm/tst_llm_accounting.cpp)
