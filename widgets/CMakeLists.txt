@@ -14,6 +14,7 @@ add_library(nesyplan_widgets STATIC
   stage_names.cpp stage_names.h
   pddl_live_checker.cpp pddl_live_checker.h
   pipeline_controller.cpp pipeline_controller.h
+  reply_stream.cpp reply_stream.h
   progress_panel.cpp progress_panel.h
   session_document.cpp session_document.h
   settings_dialog.cpp settings_dialog.h

@@ -1,6 +1,7 @@
 #include "widgets/pipeline_controller.h"
 
 #include <QMetaObject>
+#include <cstdint>
 #include <exception>
 #include <mutex>
 #include <utility>
@@ -26,13 +27,48 @@ int latestPerceiveAttempt(const pipeline::Pipeline& p) {
 
 // The core observer: called on the worker thread, it copies what it is told and posts it to
 // the controller's thread. Progress is coalesced (the planner reports thousands of times a
-// second): at most one progress event is queued at a time, and it delivers the latest.
+// second): at most one progress event is queued at a time, and it delivers the latest. So is
+// a streamed reply (a server sends a piece per token): the pieces are gathered here, and at
+// most one event is queued, delivering the reply as far as it has come when it is handled.
 class PipelineController::Forwarder final : public pipeline::Observer {
  public:
   explicit Forwarder(PipelineController* controller) : controller_(controller) {}
 
   void stage_started(Stage stage, int round) override {
+    {
+      // A new attempt: its reply starts empty. An event still queued for the last one
+      // delivers nothing (its generation is gone); the attempt's record follows it anyway.
+      const std::lock_guard<std::mutex> lock(mutex_);
+      stream_ = ReplyStream{stage, round, {}, {}, 0, 0, 0};
+      ++streamGeneration_;
+      streamPosted_ = false;
+    }
     post([stage, round](PipelineController* c) { emit c->stageStarted(stage, round); });
+  }
+  void reply_streamed(Stage stage, const llm::StreamDelta& piece) override {
+    std::uint64_t generation = 0;
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      if (stream_.pieces == 0) stream_.first_piece_seconds = piece.at_seconds;
+      stream_.stage = stage;
+      stream_.text += piece.text;
+      stream_.reasoning += piece.reasoning;
+      stream_.last_piece_seconds = piece.at_seconds;
+      ++stream_.pieces;
+      if (streamPosted_) return;
+      streamPosted_ = true;
+      generation = streamGeneration_;
+    }
+    post([this, generation](PipelineController* c) {
+      ReplyStream latest;
+      {
+        const std::lock_guard<std::mutex> lock(mutex_);
+        if (generation != streamGeneration_) return;
+        latest = stream_;
+        streamPosted_ = false;
+      }
+      emit c->replyStreamed(latest);
+    });
   }
   void progress(Stage stage, double fraction, const std::string& text) override {
     {
@@ -83,6 +119,9 @@ class PipelineController::Forwarder final : public pipeline::Observer {
   std::mutex mutex_;
   Progress pending_;
   bool progressPosted_ = false;
+  ReplyStream stream_;
+  std::uint64_t streamGeneration_ = 0;
+  bool streamPosted_ = false;
 };
 
 void PipelineController::registerMetaTypes() {
@@ -90,6 +129,7 @@ void PipelineController::registerMetaTypes() {
   qRegisterMetaType<nesy::session::Attempt>("nesy::session::Attempt");
   qRegisterMetaType<nesy::session::Diagnostic>("nesy::session::Diagnostic");
   qRegisterMetaType<nesy::session::LogEntry>("nesy::session::LogEntry");
+  qRegisterMetaType<nesy::widgets::ReplyStream>("nesy::widgets::ReplyStream");
 }
 
 PipelineController::PipelineController(pipeline::PipelineInput input, QObject* parent)

@@ -12,11 +12,13 @@
 #include "pipeline/pipeline.h"
 #include "pipeline/stage.h"
 #include "session/session.h"
+#include "widgets/reply_stream.h"
 
 Q_DECLARE_METATYPE(nesy::pipeline::Stage)
 Q_DECLARE_METATYPE(nesy::session::Attempt)
 Q_DECLARE_METATYPE(nesy::session::Diagnostic)
 Q_DECLARE_METATYPE(nesy::session::LogEntry)
+Q_DECLARE_METATYPE(nesy::widgets::ReplyStream)
 
 namespace nesy::widgets {
 
@@ -107,6 +109,11 @@ class PipelineController : public QObject {
   void attemptRecorded(const nesy::session::Attempt& attempt);
   void stageFinished(nesy::pipeline::Stage stage, const nesy::session::Attempt& attempt);
   void logEntry(const nesy::session::LogEntry& entry);
+  // The running attempt's reply as it streams in: all of it so far, not the latest piece.
+  // Coalesced like progress: a burst of pieces is one signal with what they added. Each
+  // attempt starts afresh (stageStarted comes first); the attempt's record, not the last
+  // of these, is the answer — a stream that breaks off is recorded as a failure.
+  void replyStreamed(const nesy::widgets::ReplyStream& stream);
   void busyChanged(bool busy);
   // The operator's step started by runStage/replan/… is over; `stage` is the step's
   // (Formulate for formulate + check). pipeline() is readable again.

@@ -41,8 +41,14 @@ class PrintingObserver final : public pipeline::Observer {
   void attempt_recorded(const session::Attempt& a) override {
     std::string what = a.failure.empty() ? "ok" : a.failure;
     std::string tokens;
-    if (a.prompt_tokens + a.completion_tokens > 0)
-      tokens = fmt::format(", {} tokens{}", a.prompt_tokens + a.completion_tokens, a.simulated ? " (simulated)" : "");
+    if (!a.tokens_reported) {
+      tokens = ", tokens unknown";
+    } else if (a.prompt_tokens + a.completion_tokens > 0) {
+      tokens = fmt::format(", {} tokens{}{}", a.prompt_tokens + a.completion_tokens,
+                           a.reasoning_tokens > 0 ? fmt::format(" ({} reasoning)", a.reasoning_tokens) : std::string(),
+                           a.simulated ? " (simulated)" : "");
+    }
+    if (a.streamed && !a.simulated) tokens += fmt::format(", first token {:.2f} s", a.first_token_seconds);
     out_ << fmt::format("#{:<3} {:<10} {:<2} {:<40} {:.2f} s{}\n", a.number, a.stage,
                         a.round > 0 ? fmt::format("r{}", a.round) : std::string(), what, a.seconds, tokens);
     if (!a.failure_message.empty()) out_ << "      " << a.failure_message << "\n";
@@ -117,6 +123,9 @@ int run(const RunOptions& o) {
       if (!a.failure.empty()) j["failure"] = a.failure;
       if (!a.failure_message.empty()) j["message"] = a.failure_message;
       if (a.prompt_tokens + a.completion_tokens > 0) j["tokens"] = a.prompt_tokens + a.completion_tokens;
+      if (!a.tokens_reported) j["tokens"] = nullptr;  // unknown, not zero
+      if (a.reasoning_tokens > 0) j["reasoning_tokens"] = a.reasoning_tokens;
+      if (a.streamed) j["first_token_seconds"] = a.first_token_seconds;
       if (!a.injected_fault.empty()) j["injected_fault"] = a.injected_fault;
       attempts.push_back(std::move(j));
     }

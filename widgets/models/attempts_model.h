@@ -1,10 +1,12 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "session/session.h"
+#include "widgets/reply_stream.h"
 
 namespace nesy::widgets {
 
@@ -39,6 +41,13 @@ class AttemptsModel {
   // nullptr when there is no attempt `number`.
   [[nodiscard]] const session::Attempt* find(int number) const;
 
+  // The running attempt's reply while it streams in (not an attempt yet: none is recorded
+  // until it completes, and then its record replaces this).
+  void setLive(std::optional<ReplyStream> live) { live_ = std::move(live); }
+  [[nodiscard]] const std::optional<ReplyStream>& live() const { return live_; }
+  // The number the running attempt will be recorded under: the one after the last.
+  [[nodiscard]] int liveNumber() const { return attempts_.empty() ? 1 : attempts_.back().number + 1; }
+
   // What the diff tab of attempt `number` compares, by artifact kind rather than by stage:
   // formulate and check share the problem, translate, check-code and dry-run the program.
   // So a failed check shows how the problem it rejected differs from the one before it —
@@ -58,6 +67,7 @@ class AttemptsModel {
 
  private:
   std::vector<session::Attempt> attempts_;
+  std::optional<ReplyStream> live_;
 };
 
 }  // namespace nesy::widgets
