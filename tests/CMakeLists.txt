@@ -59,6 +59,13 @@ nesy_add_qtest(tst_llm_http LABELS integration SOURCES llm/tst_llm_http.cpp LIBS
 nesy_add_qtest(tst_llm_replay LABELS integration SOURCES llm/tst_llm_replay.cpp LIBS nesy_http_test_server)
 nesy_add_qtest(tst_llm_cli LABELS integration SOURCES llm/tst_llm_cli.cpp LIBS nesy_http_test_server)
 add_dependencies(tst_llm_cli nesyplan)
+# A loopback server that behaves as each provider's endpoint (docs/llm.md "Providers").
+add_library(nesy_llm_conformance_server STATIC support/llm_conformance_server.cpp)
+target_link_libraries(nesy_llm_conformance_server PUBLIC nesy_http_test_server
+                      PRIVATE PkgConfig::httplib opencv_core opencv_imgcodecs)
+nesy_set_warnings(nesy_llm_conformance_server)
+nesy_add_qtest(tst_llm_providers LABELS integration SOURCES llm/tst_llm_providers.cpp
+               LIBS nesy_llm_conformance_server opencv_core opencv_imgcodecs opencv_imgproc)
 nesy_add_qtest(tst_llm_wire LABELS unit SOURCES llm/tst_llm_wire.cpp)
 nesy_add_qtest(tst_llm_stream LABELS unit SOURCES llm/tst_llm_stream.cpp LIBS opencv_imgcodecs)
 nesy_add_qtest(tst_llm_extract LABELS unit SOURCES llm/tst_llm_extract.cpp)
@@ -85,6 +92,10 @@ nesy_add_qtest(tst_run_cli LABELS integration SOURCES pipeline/tst_run_cli.cpp L
 add_dependencies(tst_run_cli nesyplan)
 # Dozens of whole runs of the binary: minutes under AddressSanitizer, past Qt Test's 5-minute default.
 set_tests_properties(tst_run_cli PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QTEST_FUNCTION_TIMEOUT=1200000")
+# `nesyplan run` on the stacking demo through the conformance server (issue 23's bar).
+nesy_add_qtest(tst_run_providers LABELS integration SOURCES pipeline/tst_run_providers.cpp
+               LIBS nesy_llm_conformance_server)
+add_dependencies(tst_run_providers nesyplan)
 nesy_add_qtest(tst_pipeline_policy LABELS integration SOURCES pipeline/tst_pipeline_policy.cpp)
 nesy_add_qtest(tst_pipeline_parts LABELS unit SOURCES pipeline/tst_pipeline_parts.cpp)
 nesy_add_qtest(tst_plan_timeline LABELS unit SOURCES pipeline/tst_plan_timeline.cpp)

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <optional>
 #include <thread>
+#include <utility>
 
 #include <absl/strings/ascii.h>
 #include <absl/strings/match.h>
@@ -79,6 +80,30 @@ std::string redacted(std::string text, const std::string& key) {
   return text;
 }
 
+// The key blanked out of a stream's pieces, also when it arrives cut across two of them: the
+// end of what has come that could begin the key is held back until the next piece (or the
+// stream's end) shows whether it does.
+class StreamRedactor {
+ public:
+  explicit StreamRedactor(const std::string& key) : key_(key) {}
+  // What of `piece` (and of what was held back) can be shown now.
+  std::string next(const std::string& piece) {
+    if (key_.size() < 4) return piece;
+    std::string text = redacted(held_ + piece, key_);
+    std::size_t hold = std::min(text.size(), key_.size() - 1);
+    while (hold > 0 && text.compare(text.size() - hold, hold, key_, 0, hold) != 0) --hold;
+    held_ = text.substr(text.size() - hold);
+    text.resize(text.size() - hold);
+    return text;
+  }
+  // What is still held back, at the stream's end: not the key, only the start of it.
+  std::string rest() { return std::exchange(held_, std::string()); }
+
+ private:
+  const std::string& key_;
+  std::string held_;
+};
+
 // Request headers. The key goes from the environment into the list that curl sends.
 platform::CurlHeaders make_headers(const HttpSettings& s, const std::string& key) {
   curl_slist* list = nullptr;
@@ -123,6 +148,9 @@ platform::RetryBackoff backoff(const HttpSettings& s) {
 bool refuses_images(long status, const std::string& server) {
   if (status < 400 || status >= 600 || status == 401 || status == 403 || status == 413 || status == 429) return false;
   const std::string m = absl::AsciiStrToLower(server);
+  // An image refused for its size ("image exceeds 5 MB maximum") is not a model without vision.
+  for (const char* size : {"exceed", "too large", "too big", "maximum", "max allowed"})
+    if (absl::StrContains(m, size)) return false;
   return absl::StrContains(m, "image") || absl::StrContains(m, "vision") || absl::StrContains(m, "multimodal") ||
          absl::StrContains(m, "mmproj");
 }
@@ -250,10 +278,12 @@ Result HttpBackend::complete(const Request& request) {
     const auto attempt_start = Clock::now();
     std::vector<StreamDelta> pieces;
     double first_token = -1;
-    wire::ChatStreamReader stream([&](const std::string& text, const std::string& reasoning) {
+    StreamRedactor text_redactor(key), reasoning_redactor(key);
+    const auto show = [&](std::string text, std::string reasoning) {
+      if (text.empty() && reasoning.empty()) return;
       const double at = seconds_between(attempt_start, Clock::now());
       if (first_token < 0) first_token = at;
-      StreamDelta piece{at, redacted(text, key), redacted(reasoning, key)};
+      StreamDelta piece{at, std::move(text), std::move(reasoning)};
       if (request.on_stream) request.on_stream(piece);
       if (!pieces.empty() && at - pieces.back().at_seconds < kStreamMergeSeconds) {
         pieces.back().text += piece.text;
@@ -261,6 +291,9 @@ Result HttpBackend::complete(const Request& request) {
       } else {
         pieces.push_back(std::move(piece));
       }
+    };
+    wire::ChatStreamReader stream([&](const std::string& text, const std::string& reasoning) {
+      show(text_redactor.next(text), reasoning_redactor.next(reasoning));
     });
     bool sniffed = false, is_stream = false;
     // An event stream starts with a field or a comment; anything else (a JSON error, a
@@ -337,6 +370,7 @@ Result HttpBackend::complete(const Request& request) {
       response.simulated = false;
       response.latency_seconds = seconds_between(start, Clock::now());
       if (response.streamed) {
+        show(text_redactor.rest(), reasoning_redactor.rest());
         response.first_token_seconds = std::max(0.0, first_token);
         response.stream = std::move(pieces);
       }

@@ -55,9 +55,10 @@ std::size_t find_word(std::string_view text, std::string_view name) {
 // The error says a parameter is not taken (rather than, say, out of range for this model:
 // that too is adapted to, by leaving the parameter out).
 bool says_not_taken(const platform::ServerError& e) {
-  static constexpr std::array<std::string_view, 12> kWords = {
-      "unsupported",   "not supported", "unrecognized",     "unrecognised",     "unknown", "extra",
-      "not permitted", "not allowed",   "does not support", "only the default", "invalid", "not available"};
+  // "range": Anthropic's "temperature: range: 0..1".
+  static constexpr std::array<std::string_view, 13> kWords = {
+      "unsupported", "not supported",    "unrecognized",     "unrecognised", "unknown",       "extra", "not permitted",
+      "not allowed", "does not support", "only the default", "invalid",      "not available", "range"};
   const std::string code = absl::AsciiStrToLower(e.code);
   if (code == "unsupported_parameter" || code == "unsupported_value") return true;
   const std::string message = absl::AsciiStrToLower(e.message);

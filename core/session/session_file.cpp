@@ -320,9 +320,10 @@ void decode(std::string_view text, const std::string& file, SessionLoad& load) {
       if (depth > kMaxDepth) throw TooDeep{};
       return true;
     });
-  } catch (const Json::parse_error& e) {
-    // nlohmann's message carries the line and column; a truncated file ends up here.
-    load.error = file + ": not valid JSON: " + e.what();
+  } catch (const Json::exception& e) {
+    // A syntax error (nlohmann names the line and column; a truncated file ends up here) or
+    // a number too large for a double: located, never an abort.
+    load.error = file + ": " + world::detail::json_read_error(text, e);
     return;
   } catch (const TooDeep&) {
     load.error = file + ": not a NeSyPlan session (nested more than " + std::to_string(kMaxDepth) + " levels deep)";

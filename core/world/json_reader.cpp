@@ -90,4 +90,62 @@ std::vector<double> JsonNode::numbers(std::size_t n) const {
   return out;
 }
 
+namespace {
+
+bool is_number_char(char c) {
+  return (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.' || c == 'e' || c == 'E';
+}
+
+// Where the number token `number` first stands as a value in `text` (not inside a string
+// or a longer number): 1-based line and column, or {0, 0}.
+std::pair<std::size_t, std::size_t> number_position(std::string_view text, std::string_view number) {
+  bool in_string = false;
+  std::size_t line = 1, column = 1;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') {
+        ++i;
+        column += 2;
+        continue;
+      }
+      if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (text.substr(i, number.size()) == number && (i == 0 || !is_number_char(text[i - 1])) &&
+               (i + number.size() == text.size() || !is_number_char(text[i + number.size()]))) {
+      return {line, column};
+    }
+    if (c == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return {0, 0};
+}
+
+}  // namespace
+
+std::string json_read_error(std::string_view text, const nlohmann::json::exception& e) {
+  if (dynamic_cast<const nlohmann::json::parse_error*>(&e) != nullptr)
+    return std::string("not valid JSON: ") + e.what();
+  const std::string what = e.what();
+  if (e.id == 406) {
+    // "[json.exception.out_of_range.406] number overflow parsing '1e999'"
+    const std::size_t open = what.find('\'');
+    const std::size_t close = what.rfind('\'');
+    if (open != std::string::npos && close > open) {
+      const std::string number = what.substr(open + 1, close - open - 1);
+      const auto [line, column] = number_position(text, number);
+      if (line > 0)
+        return "line " + std::to_string(line) + ", column " + std::to_string(column) + ": the number '" + number +
+               "' is too large";
+      return "the number '" + number + "' is too large";
+    }
+  }
+  return "not valid JSON: " + what;
+}
+
 }  // namespace nesy::world::detail

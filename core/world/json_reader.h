@@ -50,4 +50,11 @@ class JsonNode {
   std::string path_;
 };
 
+// Why nlohmann could not read `text`, located: a syntax error as nlohmann says it (it
+// names the line and column); a number no double holds ("1e999", nlohmann's
+// out_of_range 406, which carries no position) as "line L, column C: the number '1e999' is
+// too large"; any other library error as its message. Every JSON reader of the project
+// turns every library exception into one of these, never an abort.
+[[nodiscard]] std::string json_read_error(std::string_view text, const nlohmann::json::exception& e);
+
 }  // namespace nesy::world::detail

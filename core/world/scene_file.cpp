@@ -10,6 +10,7 @@
 
 namespace nesy::world {
 
+using detail::json_read_error;
 using detail::JsonError;
 using detail::JsonNode;
 using Json = nlohmann::ordered_json;  // keeps the written keys in a readable order
@@ -231,14 +232,10 @@ SceneLoad parse_scene(std::string_view text, const std::string& file) {
   nlohmann::json doc;
   try {
     doc = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    // nlohmann's message carries the line and column of the bad token.
-    load.error = file + ": not valid JSON: " + e.what();
-    return load;
   } catch (const nlohmann::json::exception& e) {
-    // Any other library error while reading, e.g. a number too large for a double (1e999,
-    // out_of_range): a located refusal, never an exception out of the reader.
-    load.error = file + ": not valid JSON: " + e.what();
+    // A syntax error, or a number too large for a double (1e999): located, never an
+    // exception out of the reader.
+    load.error = file + ": " + json_read_error(text, e);
     return load;
   }
   try {

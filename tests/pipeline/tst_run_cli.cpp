@@ -580,8 +580,12 @@ class TestRunCli : public QObject {
     json huge = json::parse(read_text(scene_path("stack")));
     std::string huge_text = huge.dump(2);
     huge_text.replace(huge_text.find("\"version\": 1"), 12, "\"version\": 1e999");
-    QTest::newRow("a number past a double")
-        << "huge.scene.json" << QString::fromStdString(huge_text) << "number overflow";
+    // dump(2) sorts the keys: "version" is the last member, on the last line but one.
+    const std::size_t version_line =
+        1 + static_cast<std::size_t>(std::count(huge_text.begin(), huge_text.begin() + huge_text.find("1e999"), '\n'));
+    QTest::newRow("a number past a double") << "huge.scene.json" << QString::fromStdString(huge_text)
+                                            << QString::fromStdString("line " + std::to_string(version_line) +
+                                                                      ", column 14: the number '1e999' is too large");
     QTest::newRow("not a scene") << "other.scene.json"
                                  << R"({"format": "nesyplan-session", "version": 2})"
                                  << "";

@@ -430,6 +430,13 @@ class TestSession : public QObject {
       QTest::newRow(name) << QString::fromStdString(text) << QString::fromStdString("run.nesy: " + expected);
     };
     row("empty", "", "the file is empty");
+    // A number no double holds (issue "Hostile and huge inputs", item 1): located, never an abort.
+    const std::string overflow = edited(base, "\"max_replans\": 4", "\"max_replans\": 1e999");
+    const std::size_t at = overflow.find("1e999");
+    const std::size_t line = 1 + static_cast<std::size_t>(std::count(overflow.begin(), overflow.begin() + at, '\n'));
+    const std::size_t column = at - overflow.rfind('\n', at);
+    row("a number past a double", overflow,
+        "line " + std::to_string(line) + ", column " + std::to_string(column) + ": the number '1e999' is too large");
     row("only whitespace", " \n\t\n", "the file is empty");
     row("other format", edited(base, "nesyplan-session", "nesyplan-cassette"),
         "not a NeSyPlan session (format 'nesyplan-cassette')");
