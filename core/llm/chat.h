@@ -97,6 +97,8 @@ inline constexpr const char* kCancelled = "llm.cancelled";
 inline constexpr const char* kNotUnderstood = "llm.not-understood";
 // The model declined to answer (OpenAI's `refusal`): the message carries its words.
 inline constexpr const char* kRefused = "llm.refused";
+// The reply was cut at the token limit (finish_reason "length"): not the model's answer.
+inline constexpr const char* kTruncated = "llm.truncated";
 // An image was sent to a model that takes none: the message says to choose a vision model.
 inline constexpr const char* kNeedsVision = "llm.needs-vision";
 

@@ -355,16 +355,6 @@ Result HttpBackend::complete(const Request& request) {
       Response& response = *parsed.response;
       response.text = redacted(std::move(response.text), key);
       response.reasoning = redacted(std::move(response.reasoning), key);
-      if (response.text.empty() && response.finish_reason == "length") {
-        return failure(kFormatError,
-                       fmt::format("the model used its whole token limit ({}{}) before answering (from {})",
-                                   parameters.token_limit,
-                                   response.usage.reasoning_tokens > 0
-                                       ? fmt::format(", {} of it reasoning", response.usage.reasoning_tokens)
-                                       : std::string(),
-                                   url),
-                       status, attempt);
-      }
       if (response.model.empty()) response.model = model;
       response.backend = name();
       response.simulated = false;

@@ -57,7 +57,7 @@ std::string trimmed(std::string_view text) {
 bool ends_loop(const std::string& failure) {
   return failure == kCancelledCode || failure == kStuck || failure == llm::kTransportError ||
          failure == llm::kNotUnderstood || failure == llm::kRefused || failure == llm::kNeedsVision ||
-         failure.starts_with("pipeline.") || failure == "planner.error";
+         failure == llm::kTruncated || failure.starts_with("pipeline.") || failure == "planner.error";
 }
 
 // The sandbox's budgets for a run that plans motions as it goes: the wall-clock bound is
@@ -173,12 +173,12 @@ void Pipeline::log(const std::string& kind, const std::string& text, const std::
 }
 
 std::optional<llm::Response> Pipeline::ask(session::Attempt& a, std::vector<llm::Message> messages,
-                                           const std::string& purpose, const pddl::Plan* plan) {
+                                           const std::string& purpose, const pddl::Plan* plan, int max_tokens) {
   llm::Request request;
   request.messages = std::move(messages);
   request.purpose = purpose;
   request.timeout_seconds = in_.settings.llm_timeout_seconds;
-  request.max_tokens = in_.settings.llm_max_tokens;
+  request.max_tokens = max_tokens > 0 ? max_tokens : in_.settings.llm_max_tokens;
   request.cancel = &cancel_;
   auto context = std::make_shared<llm::SimulationContext>();
   context->world = world_;
@@ -244,6 +244,10 @@ bool Pipeline::describe() {
   if (!session_.frame_png.empty()) user.images.push_back({"image/png", session_.frame_png});
   const auto reply = ask(a, {user}, "describe", nullptr);
   if (!reply) return finish(a, a.failure, a.failure_message);
+  // A description cut at the token limit would be taken for the scene: the operator decides.
+  if (reply->finish_reason == "length")
+    return finish(a, llm::kTruncated,
+                  fmt::format("the description was cut at the token limit of {} tokens", in_.settings.llm_max_tokens));
   session_.description = trimmed(reply->text);
   a.artifact = session_.description;
   invalidate_after(Stage::Describe);
@@ -288,35 +292,64 @@ bool Pipeline::formulate() {
 // prompt or the re-ask after a reply without an artifact; then the artifact taken from the
 // reply, refused as llm.format when there is none and as llm.stuck when it repeats itself.
 bool Pipeline::take_turn(Loop& loop, const LoopTurn& turn) {
-  session::Attempt& a = begin(turn.stage, ++loop.round);
-  std::vector<llm::Message> messages;
-  if (loop.round == 0) {
-    const llm::FilledPrompt prompt = llm::fill_prompt(turn.first_purpose, turn.first);
-    if (!prompt.ok()) return finish(a, "pipeline.prompt", prompt.error);
-    loop.first_prompt = prompt.text;
-    messages.push_back({llm::Role::User, prompt.text, {}});
-  } else {
-    a.feedback = loop.feedback;
-    // The last reply had no artifact in it: ask for one, not for a correction of nothing.
-    const llm::FilledPrompt prompt = loop.unusable ? llm::fill_prompt("ask-again", {{"error", loop.unusable_reason},
-                                                                                    {"artifact", turn.artifact_name},
-                                                                                    {"fence", turn.fence}})
-                                                   : llm::fill_prompt(turn.fix_purpose, turn.fix);
-    if (!prompt.ok()) return finish(a, "pipeline.prompt", prompt.error);
-    // The same conversation: the model sees what it was asked and what it answered.
-    messages = {{llm::Role::User, loop.first_prompt, {}},
-                {llm::Role::Assistant, loop.last_reply, {}},
-                {llm::Role::User, prompt.text, {}}};
+  const int ceiling = std::max(in_.settings.llm_max_tokens_ceiling, in_.settings.llm_max_tokens);
+  for (int budget = in_.settings.llm_max_tokens;;) {
+    session::Attempt& a = begin(turn.stage, ++loop.round);
+    std::vector<llm::Message> messages;
+    if (loop.round == 0) {
+      const llm::FilledPrompt prompt = llm::fill_prompt(turn.first_purpose, turn.first);
+      if (!prompt.ok()) return finish(a, "pipeline.prompt", prompt.error);
+      loop.first_prompt = prompt.text;
+      messages.push_back({llm::Role::User, prompt.text, {}});
+    } else {
+      a.feedback = loop.feedback;
+      // The last reply had no artifact in it: ask for one, not for a correction of nothing.
+      const llm::FilledPrompt prompt = loop.unusable ? llm::fill_prompt("ask-again", {{"error", loop.unusable_reason},
+                                                                                      {"artifact", turn.artifact_name},
+                                                                                      {"fence", turn.fence}})
+                                                     : llm::fill_prompt(turn.fix_purpose, turn.fix);
+      if (!prompt.ok()) return finish(a, "pipeline.prompt", prompt.error);
+      // The same conversation: the model sees what it was asked and what it answered.
+      messages = {{llm::Role::User, loop.first_prompt, {}},
+                  {llm::Role::Assistant, loop.last_reply, {}},
+                  {llm::Role::User, prompt.text, {}}};
+    }
+    const auto reply =
+        ask(a, std::move(messages), loop.round == 0 ? turn.first_purpose : turn.fix_purpose, turn.plan, budget);
+    if (!reply) {
+      --loop.round;  // no answer (cancelled, transport): the next try asks the same again
+      return finish(a, a.failure, a.failure_message);
+    }
+    if (reply->finish_reason == "length") {
+      // Cut at the token limit: not the model's answer, and nothing for it to fix. The same
+      // question again, with room for the answer, is its own attempt (the operator sees it).
+      --loop.round;
+      const std::string reasoning = reply->usage.reasoning_tokens > 0
+                                        ? fmt::format(", {} of them reasoning", reply->usage.reasoning_tokens)
+                                        : std::string();
+      if (budget >= ceiling) {
+        return finish(a, llm::kTruncated,
+                      fmt::format("the reply was cut at the token limit of {} tokens{}, the ceiling: the answer does "
+                                  "not fit (raise llm_max_tokens_ceiling, or give a smaller task)",
+                                  budget, reasoning));
+      }
+      const int next = std::min(ceiling, 2 * budget);
+      finish(a, llm::kTruncated,
+             fmt::format("the reply was cut at the token limit of {} tokens{}; asking again with {}", budget, reasoning,
+                         next));
+      budget = next;
+      continue;
+    }
+    return take_answer(loop, turn, a, *reply);
   }
-  const auto reply = ask(a, std::move(messages), loop.round == 0 ? turn.first_purpose : turn.fix_purpose, turn.plan);
-  if (!reply) {
-    --loop.round;  // no answer (cancelled, transport): the next try asks the same again
-    return finish(a, a.failure, a.failure_message);
-  }
-  const bool same_reply = loop.round > 0 && reply->text == loop.last_reply;
-  loop.last_reply = reply->text;
-  loop.last_fault = reply->injected_fault;
-  const llm::ExtractResult got = llm::extract(reply->text, turn.artifact);
+}
+
+// The artifact of an answer that came whole.
+bool Pipeline::take_answer(Loop& loop, const LoopTurn& turn, session::Attempt& a, const llm::Response& answer) {
+  const bool same_reply = loop.round > 0 && answer.text == loop.last_reply;
+  loop.last_reply = answer.text;
+  loop.last_fault = answer.injected_fault;
+  const llm::ExtractResult got = llm::extract(answer.text, turn.artifact);
   if (!got.ok()) {
     loop.unusable = true;
     loop.unusable_reason = got.error;

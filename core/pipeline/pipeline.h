@@ -202,9 +202,11 @@ class Pipeline {
   void after_moving_dispatch();
   void log(const std::string& kind, const std::string& text, const std::string& arm = {});
   void progress(Stage stage, double fraction, const std::string& text);
+  // `max_tokens` 0: the settings' limit.
   std::optional<llm::Response> ask(session::Attempt& attempt, std::vector<llm::Message> messages,
-                                   const std::string& purpose, const pddl::Plan* plan);
+                                   const std::string& purpose, const pddl::Plan* plan, int max_tokens = 0);
   bool take_turn(Loop& loop, const LoopTurn& turn);
+  bool take_answer(Loop& loop, const LoopTurn& turn, session::Attempt& attempt, const llm::Response& reply);
   bool run_problem_loop();
   bool run_program_loop();
   bool use_program(const std::string& program, bool from_fallback);

@@ -41,6 +41,9 @@ struct PipelineSettings {
   std::optional<UrCell> ur_cell;
   double llm_timeout_seconds = 120;
   int llm_max_tokens = 2048;
+  // A reply cut at the token limit is asked again with twice the limit, up to this; cut at
+  // the ceiling, the loop ends with llm.truncated and tells the operator.
+  int llm_max_tokens_ceiling = 16384;
 };
 
 }  // namespace nesy::pipeline

@@ -44,9 +44,17 @@ class ScriptedLlm final : public llm::Backend {
   struct Call {
     std::string purpose;
     std::vector<llm::Message> messages;
+    int max_tokens = 0;
   };
 
   void reply(std::string text) { queue_.push_back({std::move(text), {}}); }
+  // A reply cut at the token limit (finish_reason "length"), as a server sends one.
+  void cut(std::string text) {
+    Item item;
+    item.text = std::move(text);
+    item.cut = true;
+    queue_.push_back(std::move(item));
+  }
   void fail(std::string code, std::string message) {
     Item item;
     item.error = llm::Error{std::move(code), std::move(message), 0, 1};
@@ -56,9 +64,10 @@ class ScriptedLlm final : public llm::Backend {
   void otherwise(std::function<std::string(const llm::Request&, int n)> generate) { generate_ = std::move(generate); }
 
   llm::Result complete(const llm::Request& request) override {
-    calls_.push_back({request.purpose, request.messages});
+    calls_.push_back({request.purpose, request.messages, request.max_tokens});
     llm::Result result;
     std::string text;
+    bool cut = false;
     if (!queue_.empty()) {
       Item item = std::move(queue_.front());
       queue_.pop_front();
@@ -67,6 +76,7 @@ class ScriptedLlm final : public llm::Backend {
         return result;
       }
       text = std::move(item.text);
+      cut = item.cut;
     } else if (generate_) {
       text = generate_(request, generated_++);
     } else {
@@ -76,7 +86,7 @@ class ScriptedLlm final : public llm::Backend {
     }
     llm::Response r;
     r.text = std::move(text);
-    r.finish_reason = "stop";
+    r.finish_reason = cut ? "length" : "stop";
     r.model = "scripted";
     r.backend = "scripted";
     r.usage = {100, static_cast<int>(r.text.size() / 4)};
@@ -98,6 +108,7 @@ class ScriptedLlm final : public llm::Backend {
   struct Item {
     std::string text;
     std::optional<llm::Error> error;
+    bool cut = false;
   };
   std::deque<Item> queue_;
   std::function<std::string(const llm::Request&, int)> generate_;
@@ -828,6 +839,54 @@ class TestPipelinePolicy : public QObject {
       QCOMPARE(llm->calls().size(), std::size_t(stage == "translate" ? 3 : 2));
       QCOMPARE(of_stage(p.session(), stage).size(), std::size_t(1));
     }
+  }
+
+  // A reply cut at the token limit is its own failure, asked again with twice the limit
+  // (not a replan), up to the ceiling; cut at the ceiling, the loop ends and says so.
+  void cut_reply_is_asked_again_with_a_larger_budget() {
+    auto llm = std::make_shared<ScriptedLlm>();
+    llm->reply(describe_reply());
+    const std::string cut = good_problem_.substr(0, good_problem_.size() / 2);
+    llm->cut(problem_reply(cut));
+    llm->cut(problem_reply(cut));
+    llm->reply(problem_reply(good_problem_));
+    llm->reply(program_reply(good_program_));
+    pipeline::Pipeline p(input(llm, 0));  // no replans: the re-asks are not replans
+    QCOMPARE(p.run(pipeline::Execute::None), std::string("success"));
+    const auto formulates = of_stage(p.session(), "formulate");
+    QCOMPARE(formulates.size(), std::size_t(3));
+    for (std::size_t i = 0; i < 2; ++i) {
+      QCOMPARE(formulates[i]->failure, std::string(llm::kTruncated));
+      QCOMPARE(formulates[i]->round, 0);
+      QVERIFY(formulates[i]->artifact.empty());  // nothing was taken from a cut reply
+    }
+    QVERIFY2(contains(formulates[0]->failure_message, "cut at the token limit of 2048 tokens; asking again with 4096"),
+             formulates[0]->failure_message.c_str());
+    QVERIFY(formulates[2]->failure.empty());
+    QCOMPARE(of_stage(p.session(), "check").size(), std::size_t(1));  // the cut problems were never checked
+    QCOMPARE(llm->purposes(),
+             (std::vector<std::string>{"describe", "formulate", "formulate", "formulate", "translate"}));
+    QCOMPARE(llm->calls()[1].max_tokens, 2048);
+    QCOMPARE(llm->calls()[2].max_tokens, 4096);
+    QCOMPARE(llm->calls()[3].max_tokens, 8192);
+    QCOMPARE(llm->calls()[3].messages.size(), std::size_t(1));  // the same question, not a fix
+    QCOMPARE(llm->calls()[4].max_tokens, 2048);                 // each stage starts from the setting
+
+    // At the ceiling the loop ends, telling the operator.
+    auto capped = std::make_shared<ScriptedLlm>();
+    capped->reply(describe_reply());
+    capped->cut(problem_reply(cut));
+    capped->cut(problem_reply(cut));
+    capped->reply(problem_reply(good_problem_));  // must never be asked for
+    pipeline::PipelineInput in = input(capped);
+    in.settings.llm_max_tokens_ceiling = 4096;
+    pipeline::Pipeline q(std::move(in));
+    QCOMPARE(q.run(pipeline::Execute::None), std::string("failure"));
+    QCOMPARE(q.session().failure, std::string(llm::kTruncated));
+    QVERIFY2(contains(q.session().attempts.back().failure_message, "4096 tokens, the ceiling"),
+             q.session().attempts.back().failure_message.c_str());
+    QCOMPARE(capped->calls().size(), std::size_t(3));
+    QVERIFY(!q.replan_stage().has_value());  // nothing the model can fix
   }
 
   // ---- 6. observer ---------------------------------------------------------------------------------
