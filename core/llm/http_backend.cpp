@@ -76,8 +76,7 @@ std::string api_key(const HttpSettings& s) {
 
 // A server may echo the key (in an error about it, in a reply): it never goes further.
 std::string redacted(std::string text, const std::string& key) {
-  if (key.size() >= 4 && absl::StrContains(text, key)) absl::StrReplaceAll({{key, "[API key]"}}, &text);
-  return text;
+  return platform::without_credentials(std::move(text), key);
 }
 
 // The key blanked out of a stream's pieces, also when it arrives cut across two of them: the

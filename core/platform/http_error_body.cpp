@@ -71,6 +71,34 @@ ServerError server_error(std::string_view body) {
   return out;
 }
 
+std::string without_credentials(std::string text, const std::string& key) {
+  static constexpr const char* kMask = "[API key]";
+  if (key.size() >= 4) {
+    for (std::size_t at = text.find(key); at != std::string::npos; at = text.find(key, at + 9))
+      text.replace(at, key.size(), kMask);
+  }
+  std::string lower = text;
+  for (char& c : lower) c = static_cast<char>(c >= 'A' && c <= 'Z' ? c + 32 : c);
+  // The credential follows the marker, after any spaces (and a quote: JSON-quoted headers).
+  for (const std::string_view marker : {"bearer ", "api-key:", "authorization:"}) {
+    for (std::size_t at = lower.find(marker); at != std::string::npos; at = lower.find(marker, at + 1)) {
+      std::size_t from = at + marker.size();
+      while (from < text.size() && (text[from] == ' ' || text[from] == '"' || text[from] == '\'')) ++from;
+      if (marker == "authorization:" && lower.compare(from, 7, "bearer ") == 0) continue;  // the next marker's
+      // An Authorization value is a scheme and its credentials ("Basic dXNl…"): all of it.
+      const bool whole_value = marker == "authorization:";
+      std::size_t to = from;
+      while (to < text.size() && (whole_value || text[to] != ' ') && text[to] != '"' && text[to] != '\'' &&
+             text[to] != ',' && text[to] != '}' && text[to] != '\n')
+        ++to;
+      if (to == from || text.compare(from, to - from, kMask) == 0) continue;
+      text.replace(from, to - from, kMask);
+      lower.replace(from, to - from, kMask);
+    }
+  }
+  return text;
+}
+
 std::string server_error_message(std::string_view body) {
   return server_error(body).message;
 }

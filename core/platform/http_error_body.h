@@ -25,4 +25,10 @@ struct ServerError {
 };
 [[nodiscard]] ServerError server_error(std::string_view body);
 
+// `text` with `key` (when it is 4 characters or more) and anything that reads as a
+// credential — the word after "Bearer ", the value after "api-key:" / "x-api-key:" /
+// "Authorization:" — replaced by "[API key]". For what servers say back: some gateways
+// quote the request's headers in their errors.
+[[nodiscard]] std::string without_credentials(std::string text, const std::string& key);
+
 }  // namespace nesy::platform

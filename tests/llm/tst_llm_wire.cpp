@@ -29,6 +29,22 @@ class TestLlmWire : public QObject {
     QVERIFY(message({{"error", {{"message", std::string(1000, 'x')}}}}).size() <= 303);  // cut, with "..."
   }
 
+  // What a gateway quotes back never carries a credential (issue "Hostile and huge inputs", item 2).
+  void credentialsAreBlankedOut() {
+    using nesy::platform::without_credentials;
+    const std::string key = "sk-test-0123456789";
+    QCOMPARE(without_credentials("invalid key sk-test-0123456789 (twice: sk-test-0123456789)", key),
+             std::string("invalid key [API key] (twice: [API key])"));
+    QCOMPARE(without_credentials(R"(received headers {"Authorization": "Bearer sk-other-999", "x": 1})", key),
+             std::string(R"(received headers {"Authorization": "Bearer [API key]", "x": 1})"));
+    QCOMPARE(without_credentials("api-key: abcdef, api-version=2024", ""),
+             std::string("api-key: [API key], api-version=2024"));
+    QCOMPARE(without_credentials("X-Api-Key:'zzz' rejected", ""), std::string("X-Api-Key:'[API key]' rejected"));
+    QCOMPARE(without_credentials("authorization: Basic dXNlcjpwYXNz", ""), std::string("authorization: [API key]"));
+    QCOMPARE(without_credentials("nothing secret here", key), std::string("nothing secret here"));
+    QCOMPARE(without_credentials("short key ab", "ab"), std::string("short key ab"));  // too short to be one
+  }
+
   void contentPartsAndNullContent() {
     const auto reply = [](const json& body) { return wire::parse_chat_reply(body.dump()); };
     const json parts_body = {
