@@ -31,6 +31,7 @@ nesy_add_qtest(tst_pddl_bad_corpus LABELS unit SOURCES pddl/tst_pddl_bad_corpus.
 nesy_add_qtest(tst_pddl_invariants LABELS unit SOURCES pddl/tst_pddl_invariants.cpp)
 nesy_add_qtest(tst_world LABELS unit SOURCES world/tst_world.cpp)
 nesy_add_qtest(tst_session LABELS unit SOURCES session/tst_session.cpp)
+nesy_add_qtest(tst_atomic_write LABELS unit SOURCES session/tst_atomic_write.cpp)
 nesy_add_qtest(tst_robot_kinematics LABELS unit SOURCES robot/tst_robot_kinematics.cpp)
 nesy_add_qtest(tst_robot_model LABELS unit SOURCES robot/tst_robot_model.cpp)
 nesy_add_qtest(tst_robot_trajectory LABELS unit SOURCES robot/tst_robot_trajectory.cpp)

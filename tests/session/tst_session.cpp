@@ -671,10 +671,10 @@ class TestSession : public QObject {
     std::ofstream(root + "/plain") << "x";
     error = save_session(s, root + "/plain/run.nesy");
     QVERIFY2(error.starts_with(root + "/plain/run.nesy: cannot create a temporary file: "), error.c_str());
-    // The target is a folder: the temporary file is written, the rename fails, and it is removed.
+    // The target is a folder: refused before anything is written (platform/atomic_write.h).
     QVERIFY(QDir(dir.path()).mkdir("taken.nesy"));
     error = save_session(s, root + "/taken.nesy");
-    QVERIFY2(error.starts_with(root + "/taken.nesy: cannot rename the temporary file over it: "), error.c_str());
+    QCOMPARE(error, root + "/taken.nesy: is a folder, not replaced");
     QCOMPARE(folder(dir), (std::vector<std::string>{"plain", "taken.nesy"}));
     QVERIFY(std::filesystem::is_empty(root + "/taken.nesy"));
     // A folder without write permission (root writes anyway, so only as another user).
