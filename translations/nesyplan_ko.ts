@@ -336,6 +336,90 @@
         <source>Diagnostics</source>
         <translation>진단</translation>
     </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1초</translation>
+    </message>
+    <message>
+        <source>Tokens unknown: the server reported no usage</source>
+        <translation>토큰 수 알 수 없음: 서버가 사용량을 알려 주지 않았습니다</translation>
+    </message>
+    <message>
+        <source>%1 prompt + %2 completion tokens</source>
+        <translation>프롬프트 토큰 %1개 + 응답 토큰 %2개</translation>
+    </message>
+    <message>
+        <source>%1, %2 of them reasoning</source>
+        <translation>%1 (그중 추론 %2개)</translation>
+    </message>
+    <message>
+        <source>streamed: first token after %1</source>
+        <translation>스트리밍: 첫 토큰까지 %1</translation>
+    </message>
+    <message>
+        <source>%1 tokens/s</source>
+        <translation>초당 %1토큰</translation>
+    </message>
+    <message>
+        <source>The model&apos;s reasoning, where the server returned it beside the answer. It is not part of the answer, and nothing is taken from it.</source>
+        <translation>서버가 응답과 따로 돌려준 모델의 추론입니다. 응답의 일부가 아니며, 여기서 아무것도 가져가지 않습니다.</translation>
+    </message>
+    <message>
+        <source>No answer: STOP ended the call before the reply was complete.</source>
+        <translation>응답 없음: 응답이 끝나기 전에 정지로 호출을 끝냈습니다.</translation>
+    </message>
+    <message>
+        <source>No answer (%1): %2</source>
+        <translation>응답 없음 (%1): %2</translation>
+    </message>
+    <message>
+        <source>No reasoning came back beside the answer (some models keep it hidden; its tokens are counted with the reply&apos;s).</source>
+        <translation>응답과 함께 돌아온 추론이 없습니다 (어떤 모델은 추론을 숨기며, 그 토큰은 응답 토큰에 포함됩니다).</translation>
+    </message>
+    <message>
+        <source>No reasoning: this attempt did not ask the LLM.</source>
+        <translation>추론 없음: 이 시도는 LLM에 묻지 않았습니다.</translation>
+    </message>
+    <message>
+        <source>Attempt #%1 is running: this shows once it is recorded.</source>
+        <translation>시도 #%1 실행 중: 기록되면 여기에 표시됩니다.</translation>
+    </message>
+    <message>
+        <source>Waiting for the first piece of the reply…</source>
+        <translation>응답의 첫 조각을 기다리는 중…</translation>
+    </message>
+    <message>
+        <source>No reasoning has come beside the reply (yet).</source>
+        <translation>(아직) 응답과 함께 온 추론이 없습니다.</translation>
+    </message>
+    <message>
+        <source>Streaming: %1 pieces, first after %2</source>
+        <translation>스트리밍 중: 조각 %1개, 첫 조각까지 %2</translation>
+    </message>
+    <message>
+        <source>, ≈ %1 tokens/s</source>
+        <translation>, 초당 약 %1토큰</translation>
+    </message>
+    <message>
+        <source>%1. Not the answer until it is complete.</source>
+        <translation>%1. 끝날 때까지는 응답이 아닙니다.</translation>
+    </message>
+    <message>
+        <source>Reply (streaming…)</source>
+        <translation>응답 (스트리밍 중…)</translation>
+    </message>
+    <message>
+        <source>Reasoning (streaming…)</source>
+        <translation>추론 (스트리밍 중…)</translation>
+    </message>
+    <message>
+        <source>Reasoning</source>
+        <translation>추론</translation>
+    </message>
+    <message>
+        <source>Reasoning •</source>
+        <translation>추론 •</translation>
+    </message>
 </context>
 <context>
     <name>nesy::widgets::AttemptsDock</name>
@@ -466,6 +550,42 @@
     <message>
         <source>operator</source>
         <translation>운영자</translation>
+    </message>
+    <message>
+        <source>streaming…</source>
+        <translation>스트리밍 중…</translation>
+    </message>
+    <message>
+        <source>The reply is arriving; the attempt is recorded when it is complete.</source>
+        <translation>응답이 도착하는 중입니다. 응답이 끝나면 시도가 기록됩니다.</translation>
+    </message>
+    <message>
+        <source>≈ %1</source>
+        <translation>약 %1</translation>
+    </message>
+    <message>
+        <source>Estimated while it streams; the server&apos;s count comes with the record.</source>
+        <translation>스트리밍 중의 추정치입니다. 서버가 센 수는 기록과 함께 옵니다.</translation>
+    </message>
+    <message>
+        <source>Since the request was sent</source>
+        <translation>요청을 보낸 뒤로</translation>
+    </message>
+    <message>
+        <source>%1 characters so far</source>
+        <translation>지금까지 %1자</translation>
+    </message>
+    <message>
+        <source>?</source>
+        <translation>?</translation>
+    </message>
+    <message>
+        <source>Tokens unknown: the server reported no usage</source>
+        <translation>토큰 수 알 수 없음: 서버가 사용량을 알려 주지 않았습니다</translation>
+    </message>
+    <message>
+        <source>%1 prompt + %2 completion tokens, %3 of them reasoning</source>
+        <translation>프롬프트 토큰 %1개 + 응답 토큰 %2개 (그중 추론 %3개)</translation>
     </message>
 </context>
 <context>
@@ -1056,6 +1176,42 @@ The live picture shows: %2.</source>
     <message>
         <source>Last call: %1 s</source>
         <translation>마지막 호출: %1초</translation>
+    </message>
+    <message>
+        <source>%1+ tokens</source>
+        <translation>%1개 이상의 토큰</translation>
+    </message>
+    <message>
+        <source>At least this many: a server reported no usage for some calls.</source>
+        <translation>최소 이만큼입니다: 일부 호출에서 서버가 사용량을 알려 주지 않았습니다.</translation>
+    </message>
+    <message>
+        <source>Tokens of every LLM call of the session</source>
+        <translation>이 세션의 모든 LLM 호출의 토큰</translation>
+    </message>
+    <message>
+        <source>The reply is streaming. Tokens per second are estimated from what has arrived (about four characters a token); the server&apos;s count replaces the estimate when the reply is complete.</source>
+        <translation>응답이 스트리밍 중입니다. 초당 토큰 수는 도착한 내용으로 추정하며 (토큰 하나에 약 네 글자), 응답이 끝나면 서버가 센 수로 바뀝니다.</translation>
+    </message>
+    <message>
+        <source>First token %1 s</source>
+        <translation>첫 토큰 %1초</translation>
+    </message>
+    <message>
+        <source>≈ %1 tokens/s · first token %2 s</source>
+        <translation>초당 약 %1토큰 · 첫 토큰 %2초</translation>
+    </message>
+    <message>
+        <source>%1 tokens/s · first token %2 s</source>
+        <translation>초당 %1토큰 · 첫 토큰 %2초</translation>
+    </message>
+    <message>
+        <source>Tokens unknown · first token %1 s</source>
+        <translation>토큰 수 알 수 없음 · 첫 토큰 %1초</translation>
+    </message>
+    <message>
+        <source>The last streamed reply: its completion tokens per second as the server counted them, and the time from sending to its first piece.</source>
+        <translation>마지막으로 스트리밍된 응답: 서버가 센 응답 토큰의 초당 수와, 보낸 뒤 첫 조각까지의 시간입니다.</translation>
     </message>
 </context>
 <context>
@@ -1888,6 +2044,102 @@ The live picture shows: %2.</source>
     <message>
         <source>host[:script_port[:rtde_port]] — empty: the scene file&apos;s</source>
         <translation>호스트[:스크립트_포트[:rtde_포트]] — 비우면 장면 파일의 주소</translation>
+    </message>
+    <message>
+        <source>Which OpenAI-compatible service the endpoint is: how the key travels, which token limit it takes, what it refuses. Choosing one fills in its URL and key variable.</source>
+        <translation>엔드포인트가 어떤 OpenAI 호환 서비스인지: 키를 보내는 방식, 받는 토큰 한도, 거부하는 것. 하나를 고르면 그 URL과 키 변수가 채워집니다.</translation>
+    </message>
+    <message>
+        <source>From the URL</source>
+        <translation>URL에서 판단</translation>
+    </message>
+    <message>
+        <source>llama.cpp server</source>
+        <translation>llama.cpp 서버</translation>
+    </message>
+    <message>
+        <source>Gemini (OpenAI-compatible)</source>
+        <translation>Gemini (OpenAI 호환)</translation>
+    </message>
+    <message>
+        <source>Anthropic (OpenAI-compatible)</source>
+        <translation>Anthropic (OpenAI 호환)</translation>
+    </message>
+    <message>
+        <source>Other OpenAI-compatible server</source>
+        <translation>그 밖의 OpenAI 호환 서버</translation>
+    </message>
+    <message>
+        <source>Pro&amp;vider:</source>
+        <translation>제공자(&amp;V):</translation>
+    </message>
+    <message>
+        <source>Sent as reasoning_effort to models that think before they answer (o-series, GPT-5, …); not sent: the model&apos;s default</source>
+        <translation>답하기 전에 추론하는 모델(o 계열, &apos;GPT-5&apos; 등)에 reasoning_effort로 보냅니다. 보내지 않으면 모델의 기본값입니다</translation>
+    </message>
+    <message>
+        <source>Not sent</source>
+        <translation>보내지 않음</translation>
+    </message>
+    <message>
+        <source>Reasoning &amp;effort:</source>
+        <translation>추론 강도(&amp;E):</translation>
+    </message>
+    <message>
+        <source>The camera image&apos;s detail for the model: low sends it at 512 pixels (fewer tokens), high and auto within the provider&apos;s limits</source>
+        <translation>모델에 보내는 카메라 이미지의 세부 수준: &apos;low&apos;는 512픽셀로 보내고 (토큰이 적음), &apos;high&apos;와 &apos;auto&apos;는 제공자의 한도 안에서 보냅니다</translation>
+    </message>
+    <message>
+        <source>Image &amp;detail:</source>
+        <translation>이미지 세부 수준(&amp;D):</translation>
+    </message>
+    <message>
+        <source>S&amp;tream replies: show each reply in the attempts as it arrives</source>
+        <translation>응답 스트리밍(&amp;T): 응답이 도착하는 대로 시도 목록에 표시</translation>
+    </message>
+    <message>
+        <source>Ask the server for the reply as it is written (server-sent events); STOP ends it at once. Off, the reply comes whole.</source>
+        <translation>서버에 응답을 쓰는 대로 보내 달라고 요청합니다 (서버 전송 이벤트). 정지하면 곧바로 끝납니다. 끄면 응답이 한 번에 옵니다.</translation>
+    </message>
+    <message>
+        <source>key as &apos;Authorization: Bearer&apos;</source>
+        <translation>키는 &apos;Authorization: Bearer&apos;로</translation>
+    </message>
+    <message>
+        <source>key in the &apos;%1&apos; header</source>
+        <translation>키는 &apos;%1&apos; 헤더로</translation>
+    </message>
+    <message>
+        <source>token limit as max_completion_tokens</source>
+        <translation>토큰 한도는 max_completion_tokens로</translation>
+    </message>
+    <message>
+        <source>token limit as max_tokens</source>
+        <translation>토큰 한도는 max_tokens로</translation>
+    </message>
+    <message>
+        <source>&apos;%1=%2&apos; in the query</source>
+        <translation>쿼리에 &apos;%1=%2&apos;</translation>
+    </message>
+    <message>
+        <source>By the URL: %1 — %2</source>
+        <translation>URL로 판단: %1 — %2</translation>
+    </message>
+    <message>
+        <source>Provider</source>
+        <translation>제공자</translation>
+    </message>
+    <message>
+        <source>Reasoning effort</source>
+        <translation>추론 강도</translation>
+    </message>
+    <message>
+        <source>Image detail</source>
+        <translation>이미지 세부 수준</translation>
+    </message>
+    <message>
+        <source>token limit by the model&apos;s name</source>
+        <translation>토큰 한도는 모델 이름에 따라</translation>
     </message>
 </context>
 <context>

@@ -168,6 +168,10 @@ void MainWindow::setReadingTabOrder() {
   tabOrder_ = order;
 }
 
+void MainWindow::bringToFront(QDockWidget* dock) {
+  if (!tabifiedDockWidgets(dock).isEmpty()) dock->raise();
+}
+
 void MainWindow::raiseOnNewText(QDockWidget* dock, QPlainTextEdit* text) {
   // contentsChange, not textChanged: a highlighter's or an underline's formats change no
   // characters.

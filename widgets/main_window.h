@@ -91,6 +91,9 @@ class MainWindow : public QMainWindow {
   // does at its first start and for --screenshot): the arrangement's minimum size applies
   // before the resize, so a window first laid out larger is not held there.
   void arrangeFor(QSize windowSize);
+  // Brings `dock` to the front of its tab group, if it is in one (news only it shows: a
+  // reply streaming into the attempts, a plan or a dry run on the timeline).
+  void bringToFront(QDockWidget* dock);
 
   QMenu* createPopupMenu() override;
   // The widgets Tab walks, in order: the goal field and its Examples button, the action

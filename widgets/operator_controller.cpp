@@ -33,6 +33,7 @@
 #include "widgets/operator_status_bar.h"
 #include "widgets/pipeline_controller.h"
 #include "widgets/progress_panel.h"
+#include "widgets/reply_stream.h"
 #include "widgets/stage_names.h"
 #include "widgets/views/camera_frame_view.h"
 #include "widgets/views/code_editor.h"
@@ -133,6 +134,18 @@ OperatorController::OperatorController(MainWindow& window, PipelineController& c
                                                  ? tr("Running %1 (replan %2)…").arg(stageDisplayName(stage)).arg(round)
                                                  : tr("Running %1…").arg(stageDisplayName(stage)));
     window_.operatorStatusBar()->progressPanel()->start(stageDisplayName(stage));
+    // A new attempt: a reply that was streaming is over (its record came before this).
+    window_.attemptsDock()->clearLiveReply();
+    // Where a small screen tabs the timeline with the attempts, what runs now is on it.
+    if (stage == Stage::Plan || stage == Stage::DryRun || stage == Stage::Dispatch)
+      window_.bringToFront(window_.planTimelineDock());
+  });
+  // The reply as it streams in: in the attempts dock and, with its figures, the status bar.
+  connect(&controller_, &PipelineController::replyStreamed, this, [this](const ReplyStream& stream) {
+    if (!controller_.isBusy()) return;
+    if (!window_.attemptsDock()->hasLiveReply()) window_.bringToFront(window_.attemptsDock());
+    window_.attemptsDock()->showLiveReply(stream);
+    window_.operatorStatusBar()->showStreaming(stream.first_piece_seconds, estimatedTokensPerSecond(stream));
   });
   connect(&controller_, &PipelineController::progress, this, [this](Stage stage, double fraction, const QString& text) {
     if (!controller_.isBusy()) return;
@@ -172,7 +185,11 @@ OperatorController::OperatorController(MainWindow& window, PipelineController& c
           &OperatorController::previewPlanStep);
   connect(window_.sceneView(), &SceneView3d::stepChanged, this, &OperatorController::onPlaybackStep);
   connect(&controller_, &PipelineController::busyChanged, this, [this](bool busy) {
-    if (!busy) window_.operatorStatusBar()->progressPanel()->finish();
+    if (!busy) {
+      window_.operatorStatusBar()->progressPanel()->finish();
+      // A step that ended without recording its streaming attempt (it threw) leaves no preview.
+      window_.attemptsDock()->clearLiveReply();
+    }
     updateActions();
   });
   // The panel's Cancel is STOP: the same cancel path and message.
@@ -558,7 +575,19 @@ void OperatorController::showProblemFindings() {
 void OperatorController::appendAttempt(const session::Attempt& a) {
   // Live rows arrive while the stage runs; stageDone sets the list from the session.
   window_.attemptsDock()->appendAttempt(a);
+  // A streamed reply's figures become the server's as soon as its record is in (the rest
+  // of the bar waits for the step's end: the session is the worker's meanwhile).
+  if (fromLlm(a)) showCallFigures(a);
   updateStatusBar();
+}
+
+void OperatorController::showCallFigures(const session::Attempt& a) {
+  OperatorStatusBar* bar = window_.operatorStatusBar();
+  if (a.streamed) {
+    bar->showStreamedCall(a.first_token_seconds, tokensPerSecond(a), a.tokens_reported);
+  } else {
+    bar->clearStreamFigures();
+  }
 }
 
 void OperatorController::revertTo(int attemptNumber) {
@@ -720,10 +749,14 @@ void OperatorController::updateStatusBar() {
   if (controller_.isBusy()) return;
   const session::Session& s = controller_.pipeline().session();
   qint64 tokens = 0;
+  bool someUnknown = false;
   const session::Attempt* lastCall = nullptr;
   for (const session::Attempt& a : s.attempts) {
     tokens += a.prompt_tokens + a.completion_tokens;
-    if (fromLlm(a)) lastCall = &a;
+    if (fromLlm(a)) {
+      lastCall = &a;
+      someUnknown = someUnknown || !a.tokens_reported;
+    }
   }
   OperatorStatusBar* bar = window_.operatorStatusBar();
   QString backend = controller_.backendName();
@@ -732,9 +765,12 @@ void OperatorController::updateStatusBar() {
         QString::fromStdString(lastCall->backend) + QStringLiteral(" · ") + QString::fromStdString(lastCall->model);
     if (lastCall->simulated) backend = tr("%1 (simulated)").arg(backend);
     bar->setLastCallSeconds(lastCall->llm_seconds);
+    showCallFigures(*lastCall);
+  } else {
+    bar->clearStreamFigures();
   }
   bar->setBackend(backend);
-  bar->setTokens(tokens);
+  bar->setTokens(tokens, someUnknown);
 }
 
 }  // namespace nesy::widgets

@@ -64,6 +64,8 @@ class OperatorController : public QObject {
   void showPlan();
   void appendAttempt(const session::Attempt& attempt);
   void updateStatusBar();
+  // The status bar's first-token and rate field for LLM attempt `a`.
+  void showCallFigures(const session::Attempt& a);
   void setEditorText(QPlainTextEdit* editor, QString& shown, const std::string& text);
   void pushEdit(int artifact, const QString& before, const QString& after);
   [[nodiscard]] bool notCheckedYet(pipeline::Stage checker) const;

@@ -3,6 +3,10 @@
 #include <QSettings>
 #include <QStringList>
 #include <algorithm>
+#include <string>
+#include <vector>
+
+#include "llm/provider.h"
 
 namespace nesy::widgets {
 namespace {
@@ -51,6 +55,19 @@ QString q(const std::string& s) {
   return QString::fromStdString(s);
 }
 
+// The choices a provider and a reasoning effort may take, "" (the URL's, none sent) first.
+std::vector<std::string> providerIds() {
+  std::vector<std::string> ids{""};
+  for (const llm::Provider& p : llm::providers()) ids.emplace_back(p.id);
+  return ids;
+}
+
+std::vector<std::string> reasoningEfforts() {
+  std::vector<std::string> efforts{""};
+  efforts.insert(efforts.end(), llm::reasoning_efforts().begin(), llm::reasoning_efforts().end());
+  return efforts;
+}
+
 }  // namespace
 
 void OperatorSettings::load(QSettings& s) {
@@ -61,6 +78,10 @@ void OperatorSettings::load(QSettings& s) {
   p.base_url = text(s, QStringLiteral("llm/baseUrl"), d.base_url);
   if (s.contains(QStringLiteral("llm/model"))) p.model = text(s, QStringLiteral("llm/model"), {});
   p.api_key_env = text(s, QStringLiteral("llm/apiKeyEnv"), d.api_key_env);
+  p.provider = choice(s, QStringLiteral("llm/provider"), providerIds(), d.provider);
+  p.reasoning_effort = choice(s, QStringLiteral("llm/reasoningEffort"), reasoningEfforts(), d.reasoning_effort);
+  p.image_detail = choice(s, QStringLiteral("llm/imageDetail"), llm::image_details(), d.image_detail);
+  p.stream = flag(s, QStringLiteral("llm/stream"), d.stream);
   p.cassette = text(s, QStringLiteral("llm/cassette"), d.cassette);
   p.seed = number(s, QStringLiteral("llm/seed"), d.seed, [](const QVariant& v, bool* ok) { return v.toULongLong(ok); });
   p.sim_faults = choice(s, QStringLiteral("llm/simFaults"), pipeline::fault_profile_names(), d.sim_faults);
@@ -113,6 +134,10 @@ void OperatorSettings::save(QSettings& s) const {
   }
   // The variable's name. Its value is the environment's and is never read here.
   s.setValue(QStringLiteral("llm/apiKeyEnv"), q(p.api_key_env));
+  s.setValue(QStringLiteral("llm/provider"), q(p.provider));
+  s.setValue(QStringLiteral("llm/reasoningEffort"), q(p.reasoning_effort));
+  s.setValue(QStringLiteral("llm/imageDetail"), q(p.image_detail));
+  s.setValue(QStringLiteral("llm/stream"), p.stream);
   s.setValue(QStringLiteral("llm/cassette"), q(p.cassette));
   s.setValue(QStringLiteral("llm/seed"), QVariant::fromValue<qulonglong>(p.seed));
   s.setValue(QStringLiteral("llm/simFaults"), q(p.sim_faults));

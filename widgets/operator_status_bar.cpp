@@ -4,6 +4,7 @@
 #include <QLocale>
 
 #include "widgets/progress_panel.h"
+#include "widgets/views/elided_label.h"
 
 namespace nesy::widgets {
 
@@ -17,6 +18,13 @@ OperatorStatusBar::OperatorStatusBar(QWidget* parent) : QStatusBar(parent) {
   planner_ = addField("plannerLabel");
   tokens_ = addField("tokensLabel");
   latency_ = addField("latencyLabel");
+  // Last, and elided rather than widening the bar: at 1280x720 the running stage's panel
+  // leaves it little room (its tooltip has it whole).
+  stream_ = new ElidedLabel(this, 6);
+  stream_->setObjectName(QStringLiteral("streamLabel"));
+  stream_->setContentsMargins(8, 0, 8, 0);
+  addPermanentWidget(stream_);
+  stream_->hide();
 
   backend_->setText(tr("LLM: not configured"));
   planner_->setText(tr("Planner: A* + LM-cut"));
@@ -37,8 +45,46 @@ void OperatorStatusBar::setPlanner(const QString& planner) {
   planner_->setText(tr("Planner: %1").arg(planner));
 }
 
-void OperatorStatusBar::setTokens(qint64 tokens) {
-  tokens_->setText(tr("%1 tokens").arg(QLocale().toString(tokens)));
+void OperatorStatusBar::setTokens(qint64 tokens, bool someUnknown) {
+  tokens_->setText(someUnknown ? tr("%1+ tokens").arg(QLocale().toString(tokens))
+                               : tr("%1 tokens").arg(QLocale().toString(tokens)));
+  tokens_->setToolTip(someUnknown ? tr("At least this many: a server reported no usage for some calls.")
+                                  : tr("Tokens of every LLM call of the session"));
+}
+
+// The rate leads: where a small screen squeezes the field, its end is what is elided.
+void OperatorStatusBar::showStreaming(double firstTokenSeconds, std::optional<double> estimatedTokensPerSecond) {
+  const QString first = QLocale().toString(firstTokenSeconds, 'f', 2);
+  stream_->setText(
+      estimatedTokensPerSecond
+          ? tr("≈ %1 tokens/s · first token %2 s").arg(QLocale().toString(*estimatedTokensPerSecond, 'f', 0), first)
+          : tr("First token %1 s").arg(first));
+  stream_->setToolTip(
+      tr("The reply is streaming. Tokens per second are estimated from what has arrived (about four characters "
+         "a token); the server's count replaces the estimate when the reply is complete.") +
+      QLatin1Char('\n') + stream_->text());
+  stream_->show();
+}
+
+void OperatorStatusBar::showStreamedCall(double firstTokenSeconds, std::optional<double> tokensPerSecond,
+                                         bool tokensKnown) {
+  const QString first = QLocale().toString(firstTokenSeconds, 'f', 2);
+  if (tokensPerSecond) {
+    stream_->setText(tr("%1 tokens/s · first token %2 s").arg(QLocale().toString(*tokensPerSecond, 'f', 0), first));
+  } else if (!tokensKnown) {
+    stream_->setText(tr("Tokens unknown · first token %1 s").arg(first));
+  } else {
+    stream_->setText(tr("First token %1 s").arg(first));
+  }
+  stream_->setToolTip(tr("The last streamed reply: its completion tokens per second as the server counted them, "
+                         "and the time from sending to its first piece.") +
+                      QLatin1Char('\n') + stream_->text());
+  stream_->show();
+}
+
+void OperatorStatusBar::clearStreamFigures() {
+  stream_->clear();
+  stream_->hide();
 }
 
 void OperatorStatusBar::setLastCallSeconds(double seconds) {

@@ -20,7 +20,8 @@ int estimatedTokens(const ReplyStream& stream) {
 std::optional<double> estimatedTokensPerSecond(const ReplyStream& stream) {
   const double stretch = stream.last_piece_seconds - stream.first_piece_seconds;
   if (stream.pieces < 2 || stretch < kShortestStretchSeconds) return std::nullopt;
-  return estimatedTokens(stream) / stretch;
+  // The first piece's tokens came before the stretch began: about one piece's share is left out.
+  return estimatedTokens(stream) * (stream.pieces - 1.0) / stream.pieces / stretch;
 }
 
 std::optional<double> tokensPerSecond(const session::Attempt& a) {

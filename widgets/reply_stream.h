@@ -15,10 +15,10 @@ namespace nesy::widgets {
 
 struct ReplyStream {
   pipeline::Stage stage = pipeline::Stage::Describe;
-  int round = 0;           // the attempt's round in its loop (stage_started's)
-  std::string text;        // the answer so far
-  std::string reasoning;   // the reasoning so far, where the server streams it apart
-  int pieces = 0;          // pieces received (a server's deltas, the simulator's words)
+  int round = 0;                   // the attempt's round in its loop (stage_started's)
+  std::string text;                // the answer so far
+  std::string reasoning;           // the reasoning so far, where the server streams it apart
+  int pieces = 0;                  // pieces received (a server's deltas, the simulator's words)
   double first_piece_seconds = 0;  // since the request was sent
   double last_piece_seconds = 0;
   friend bool operator==(const ReplyStream&, const ReplyStream&) = default;

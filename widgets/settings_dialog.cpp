@@ -19,9 +19,12 @@
 #include <QStyle>
 #include <QTabWidget>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <limits>
+#include <string_view>
 
 #include "llm/http_settings.h"
+#include "llm/provider.h"
 
 namespace nesy::widgets {
 namespace {
@@ -103,6 +106,9 @@ SettingsDialog::SettingsDialog(QSettings& store, QWidget* parent) : QDialog(pare
              {QStringLiteral("base_url"), baseUrl_},
              {QStringLiteral("model"), model_},
              {QStringLiteral("api_key_env"), apiKeyEnv_},
+             {QStringLiteral("provider"), provider_},
+             {QStringLiteral("reasoning_effort"), reasoningEffort_},
+             {QStringLiteral("image_detail"), imageDetail_},
              {QStringLiteral("cassette"), cassette_},
              {QStringLiteral("seed"), seed_},
              {QStringLiteral("record"), record_},
@@ -122,6 +128,9 @@ SettingsDialog::SettingsDialog(QSettings& store, QWidget* parent) : QDialog(pare
   OperatorSettings saved;
   saved.load(store_);
   setSettings(saved);
+  // Wide enough that a provider's row and its quirks take two lines each (room for five is
+  // kept, above); still well inside a 1280x720 screen.
+  resize(sizeHint().expandedTo(QSize(fontMetrics().averageCharWidth() * 90, 0)));
 }
 
 QWidget* SettingsDialog::buildLlmTab() {
@@ -134,6 +143,45 @@ QWidget* SettingsDialog::buildLlmTab() {
         {QStringLiteral("http"), tr("HTTP (an OpenAI-compatible endpoint)")},
         {QStringLiteral("replay"), tr("Replay a recorded cassette")}});
   form->addRow(tr("&Backend:"), backend_);
+
+  // The presets of core's table (llm::providers()); the empty choice lets the base URL's
+  // host decide, as `nesyplan run` does without --provider.
+  provider_ = comboBox(tab, "providerCombo",
+                       tr("Which OpenAI-compatible service the endpoint is: how the key travels, which token "
+                          "limit it takes, what it refuses. Choosing one fills in its URL and key variable."));
+  provider_->addItem(tr("From the URL"), QString());
+  const QHash<QString, QString> providerTitles = {{QStringLiteral("llamacpp"), tr("llama.cpp server")},
+                                                  {QStringLiteral("gemini"), tr("Gemini (OpenAI-compatible)")},
+                                                  {QStringLiteral("anthropic"), tr("Anthropic (OpenAI-compatible)")},
+                                                  {QStringLiteral("custom"), tr("Other OpenAI-compatible server")}};
+  for (const llm::Provider& p : llm::providers()) {
+    const QString id = QString::fromUtf8(p.id.data(), static_cast<qsizetype>(p.id.size()));
+    provider_->addItem(
+        providerTitles.value(id, QString::fromUtf8(p.title.data(), static_cast<qsizetype>(p.title.size()))), id);
+  }
+  form->addRow(tr("Pro&vider:"), provider_);
+  auto* providerBox = new QWidget(tab);
+  auto* providerLayout = new QVBoxLayout(providerBox);
+  providerLayout->setContentsMargins(0, 0, 0, 0);
+  providerLayout->setSpacing(0);
+  providerRow_ = new QLabel(providerBox);
+  providerRow_->setObjectName(QStringLiteral("providerRowLabel"));
+  providerRow_->setWordWrap(true);
+  providerRow_->setTextFormat(Qt::PlainText);
+  providerQuirks_ = new QLabel(providerBox);
+  providerQuirks_->setObjectName(QStringLiteral("providerQuirksLabel"));
+  providerQuirks_->setWordWrap(true);
+  providerQuirks_->setTextFormat(Qt::PlainText);
+  QFont aside = providerQuirks_->font();  // core's note on the service, apart from our line
+  aside.setItalic(true);
+  providerQuirks_->setFont(aside);
+  providerLayout->addWidget(providerRow_);
+  providerLayout->addWidget(providerQuirks_);
+  providerLayout->addStretch(1);
+  // Room for the longest row (two lines each) from the start: a wrapped label that grows in a
+  // dialog already shown does not make the dialog taller, it overlaps the next row.
+  providerBox->setMinimumHeight(providerRow_->fontMetrics().lineSpacing() * 5 + 4);
+  form->addRow(QString(), providerBox);
 
   baseUrl_ = lineEdit(tab, "baseUrlEdit",
                       tr("The endpoint's prefix; /chat/completions is appended (e.g. https://api.openai.com/v1)"));
@@ -154,6 +202,24 @@ QWidget* SettingsDialog::buildLlmTab() {
   form->addRow(tr("API &key variable:"), keyRow);
   // QFormLayout gives a label a buddy only for a widget row; the mnemonic should reach the edit.
   if (auto* label = qobject_cast<QLabel*>(form->labelForField(keyRow))) label->setBuddy(apiKeyEnv_);
+
+  reasoningEffort_ = comboBox(tab, "reasoningEffortCombo",
+                              tr("Sent as reasoning_effort to models that think before they answer (o-series, "
+                                 "GPT-5, …); not sent: the model's default"));
+  reasoningEffort_->addItem(tr("Not sent"), QString());
+  for (const std::string& effort : llm::reasoning_efforts()) reasoningEffort_->addItem(q(effort), q(effort));
+  form->addRow(tr("Reasoning &effort:"), reasoningEffort_);
+  imageDetail_ = comboBox(tab, "imageDetailCombo",
+                          tr("The camera image's detail for the model: low sends it at 512 pixels (fewer tokens), "
+                             "high and auto within the provider's limits"));
+  fill(imageDetail_, llm::image_details(), {});
+  form->addRow(tr("Image &detail:"), imageDetail_);
+  stream_ = new QCheckBox(tr("S&tream replies: show each reply in the attempts as it arrives"), tab);
+  stream_->setObjectName(QStringLiteral("streamCheck"));
+  stream_->setToolTip(
+      tr("Ask the server for the reply as it is written (server-sent events); STOP ends it at once. "
+         "Off, the reply comes whole."));
+  form->addRow(stream_);
 
   cassette_ = lineEdit(tab, "cassetteEdit", tr("The cassette (*.cassette.json) whose recorded answers are replayed"));
   browseCassette_ = new QPushButton(tr("Bro&wse…"), tab);
@@ -179,6 +245,14 @@ QWidget* SettingsDialog::buildLlmTab() {
   form->addRow(tr("&Record to:"), record_);
 
   connect(backend_, &QComboBox::currentIndexChanged, this, &SettingsDialog::refresh);
+  connect(provider_, &QComboBox::currentIndexChanged, this, [this] {
+    if (loading_) return;
+    applyProviderDefaults();
+    refresh();
+  });
+  for (QComboBox* c : {reasoningEffort_, imageDetail_})
+    connect(c, &QComboBox::currentIndexChanged, this, &SettingsDialog::refresh);
+  connect(stream_, &QCheckBox::toggled, this, &SettingsDialog::refresh);
   for (QLineEdit* e : {baseUrl_, model_, apiKeyEnv_, cassette_, seed_, record_})
     connect(e, &QLineEdit::textChanged, this, &SettingsDialog::refresh);
   return tab;
@@ -353,6 +427,10 @@ OperatorSettings SettingsDialog::settings() const {
   p.base_url = baseUrl_->text().trimmed().toStdString();
   if (const QString model = model_->text().trimmed(); !model.isEmpty()) p.model = model.toStdString();
   p.api_key_env = apiKeyEnv_->text().trimmed().toStdString();
+  p.provider = current(provider_);
+  p.reasoning_effort = current(reasoningEffort_);
+  p.image_detail = current(imageDetail_);
+  p.stream = stream_->isChecked();
   p.cassette = cassette_->text().trimmed().toStdString();
   bool ok = false;
   if (const qulonglong seed = seed_->text().toULongLong(&ok); ok) p.seed = seed;
@@ -397,6 +475,10 @@ void SettingsDialog::setSettings(const OperatorSettings& s) {
   baseUrl_->setText(q(p.base_url));
   model_->setText(p.model ? q(*p.model) : QString());
   apiKeyEnv_->setText(q(p.api_key_env));
+  select(provider_, p.provider);
+  select(reasoningEffort_, p.reasoning_effort);
+  select(imageDetail_, p.image_detail);
+  stream_->setChecked(p.stream);
   cassette_->setText(q(p.cassette));
   seed_->setText(QString::number(p.seed));
   record_->setText(q(p.record));
@@ -431,6 +513,14 @@ void SettingsDialog::refresh() {
   baseUrl_->setEnabled(http);
   apiKeyEnv_->setEnabled(http);
   apiKeyStatus_->setEnabled(http);
+  provider_->setEnabled(http);
+  providerRow_->setEnabled(http);
+  providerQuirks_->setEnabled(http);
+  reasoningEffort_->setEnabled(http);
+  imageDetail_->setEnabled(http);
+  // A replay plays a reply back as it was recorded, streamed or not.
+  stream_->setEnabled(!replay);
+  showProviderRow(p);
   model_->setEnabled(http || replay);
   model_->setPlaceholderText(replay ? tr("the cassette's model") : tr("default: %1").arg(q(llm::HttpSettings{}.model)));
   cassette_->setEnabled(replay);
@@ -479,6 +569,47 @@ void SettingsDialog::refresh() {
   warningsLabel_->setVisible(!warnings.isEmpty());
 }
 
+void SettingsDialog::applyProviderDefaults() {
+  const llm::Provider* p = llm::find_provider(current(provider_));
+  if (p == nullptr) return;  // "From the URL": the URL stays, and decides
+  // The custom preset's URL is only an example: what the operator typed stays.
+  if (p->id != "custom")
+    baseUrl_->setText(QString::fromUtf8(p->base_url.data(), static_cast<qsizetype>(p->base_url.size())));
+  apiKeyEnv_->setText(QString::fromUtf8(p->api_key_env.data(), static_cast<qsizetype>(p->api_key_env.size())));
+}
+
+void SettingsDialog::showProviderRow(const pipeline::PartsSpec& spec) {
+  const llm::Provider* p = llm::resolve_provider(spec.provider, spec.base_url);
+  if (p == nullptr) {
+    providerRow_->clear();
+    providerQuirks_->clear();
+    return;
+  }
+  const auto text = [](std::string_view v) { return QString::fromUtf8(v.data(), static_cast<qsizetype>(v.size())); };
+  const QString header = text(p->api_key_header);
+  const QString key = header == QLatin1String("Authorization") ? tr("key as 'Authorization: Bearer'")
+                                                               : tr("key in the '%1' header").arg(header);
+  QString limit;
+  switch (p->token_limit) {
+    case llm::TokenLimitField::MaxCompletionTokens:
+      limit = tr("token limit as max_completion_tokens");
+      break;
+    case llm::TokenLimitField::MaxTokens:
+      limit = tr("token limit as max_tokens");
+      break;
+    case llm::TokenLimitField::ByModel:
+      limit = tr("token limit by the model's name");
+      break;
+  }
+  QStringList parts{key, limit};
+  for (const auto& [name, value] : p->query) parts << tr("'%1=%2' in the query").arg(q(name), q(value));
+  // The combo names a chosen preset; the one the URL picked is named here.
+  const QString title = provider_->itemText(std::max(0, provider_->findData(text(p->id))));
+  const QString row = parts.join(QStringLiteral(" · "));
+  providerRow_->setText(spec.provider.empty() ? tr("By the URL: %1 — %2").arg(title, row) : row);
+  providerQuirks_->setText(text(p->quirks));
+}
+
 void SettingsDialog::flag(QWidget* field, const QString& message) {
   if (field == nullptr) return;
   const bool invalid = !message.isEmpty();
@@ -505,6 +636,9 @@ QString SettingsDialog::fieldLabel(const std::string& field) const {
       {"base_url", QT_TR_NOOP("Base URL")},
       {"model", QT_TR_NOOP("Model")},
       {"api_key_env", QT_TR_NOOP("API key variable")},
+      {"provider", QT_TR_NOOP("Provider")},
+      {"reasoning_effort", QT_TR_NOOP("Reasoning effort")},
+      {"image_detail", QT_TR_NOOP("Image detail")},
       {"cassette", QT_TR_NOOP("Cassette")},
       {"seed", QT_TR_NOOP("Seed")},
       {"record", QT_TR_NOOP("Record to")},

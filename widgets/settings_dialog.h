@@ -59,6 +59,11 @@ class SettingsDialog : public QDialog {
   void showPlannerOptions(const std::string& planner, const planner::PlannerOptions& values);
   // Enables the fields that apply, refreshes the key's indicator, flags what is malformed.
   void refresh();
+  // The operator chose a provider: its base URL and key variable become the fields' values.
+  void applyProviderDefaults();
+  // The provider row under the combo: the chosen preset's (or the URL's) key header, token
+  // limit field and quirks.
+  void showProviderRow(const pipeline::PartsSpec& spec);
   void flag(QWidget* field, const QString& message);
   [[nodiscard]] QString fieldLabel(const std::string& field) const;
 
@@ -70,10 +75,16 @@ class SettingsDialog : public QDialog {
   QTabWidget* tabs_ = nullptr;
   // LLM
   QComboBox* backend_ = nullptr;
+  QComboBox* provider_ = nullptr;
+  QLabel* providerRow_ = nullptr;     // ours, translated: key header, token limit
+  QLabel* providerQuirks_ = nullptr;  // core's table line, in English as core has it
   QLineEdit* baseUrl_ = nullptr;
   QLineEdit* model_ = nullptr;
   QLineEdit* apiKeyEnv_ = nullptr;
   QLabel* apiKeyStatus_ = nullptr;
+  QComboBox* reasoningEffort_ = nullptr;
+  QComboBox* imageDetail_ = nullptr;
+  QCheckBox* stream_ = nullptr;
   QLineEdit* cassette_ = nullptr;
   QPushButton* browseCassette_ = nullptr;
   QLineEdit* seed_ = nullptr;

@@ -18,6 +18,7 @@
 #include "about/build_info.h"
 #include "app/operator/operator_options.h"
 #include "app/operator/screenshot.h"
+#include "llm/backend_factory.h"
 #include "pipeline/pipeline.h"
 #include "pipeline/pipeline_parts.h"
 #include "session/session_file.h"
@@ -38,9 +39,11 @@ namespace {
 // paper's fault rates by default): the same builder as `nesyplan run`. Null, with `error`
 // set, when the settings cannot be built (a cassette that is missing, an executor that is
 // not there yet).
-nesy::widgets::SessionDocument::ControllerFactory controllerFactory(QSettings& settings) {
-  return [&settings](const nesy::world::Scene& scene,
-                     QString& error) -> std::unique_ptr<nesy::widgets::PipelineController> {
+// `simStreamInterval` >= 0 (--sim-stream-interval): the simulated LLM, when it is the one
+// configured, pauses that long between the pieces of a streamed reply.
+nesy::widgets::SessionDocument::ControllerFactory controllerFactory(QSettings& settings, double simStreamInterval) {
+  return [&settings, simStreamInterval](const nesy::world::Scene& scene,
+                                        QString& error) -> std::unique_ptr<nesy::widgets::PipelineController> {
     nesy::widgets::OperatorSettings configured;
     configured.load(settings);
     nesy::pipeline::BuiltParts built = nesy::pipeline::build_pipeline_parts(configured.parts);
@@ -54,6 +57,12 @@ nesy::widgets::SessionDocument::ControllerFactory controllerFactory(QSettings& s
     if (!built.ok()) {
       error = QString::fromStdString(built.error.located());
       return nullptr;
+    }
+    if (simStreamInterval >= 0 && built.backend.backend == "sim" && built.backend.sim.stream) {
+      // A pacing only a person watching needs, so not a setting: the backend made again with it.
+      built.backend.sim.stream_interval_seconds = simStreamInterval;
+      nesy::llm::MadeBackend made = nesy::llm::make_backend(built.backend);
+      if (made.backend) built.input.llm = std::move(made.backend);
     }
     built.input.scene = scene;
     return std::make_unique<nesy::widgets::PipelineController>(std::move(built.input));
@@ -123,7 +132,8 @@ int main(int argc, char* argv[]) {
   const QString recoveryDir =
       QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation) + QStringLiteral("/recovery");
   // Declared after the window: destroyed first, so the worker stops before the docks go.
-  nesy::widgets::SessionDocument document(window, controllerFactory(settings), settings, recoveryDir);
+  nesy::widgets::SessionDocument document(window, controllerFactory(settings, options.simStreamInterval), settings,
+                                          recoveryDir);
   QObject::connect(window.actionRegistry().action(nesy::widgets::ActionId::Settings), &QAction::triggered, &window,
                    [&window, &settings, &document] {
                      nesy::widgets::SettingsDialog dialog(settings, &window);

@@ -49,9 +49,14 @@ ParsedOptions parseOperatorOptions(const QStringList& arguments) {
   const QCommandLineOption lang(QStringLiteral("lang"),
                                 QStringLiteral("User interface language: ko or en (default: the system's)."),
                                 QStringLiteral("language"));
+  const QCommandLineOption simStreamInterval(
+      QStringLiteral("sim-stream-interval"),
+      QStringLiteral("The simulated LLM streams each reply in pieces <seconds> apart (0 to 5, e.g. 0.05), so the "
+                     "reply can be watched arriving in the Attempts dock (Settings: Stream on)."),
+      QStringLiteral("seconds"));
   QCommandLineOption shieldedSession(kShieldedSession, QString(), QStringLiteral("file"));
   shieldedSession.setFlags(QCommandLineOption::HiddenFromHelp);
-  parser.addOptions({scene, session, screenshot, screenshotSize, lang, shieldedSession});
+  parser.addOptions({scene, session, screenshot, screenshotSize, lang, simStreamInterval, shieldedSession});
   parser.addPositionalArgument(QStringLiteral("file"),
                                QStringLiteral("A session (*.nesy) or a scene (*.scene.json) to open."),
                                QStringLiteral("[file]"));
@@ -138,6 +143,16 @@ ParsedOptions parseOperatorOptions(const QStringList& arguments) {
                             .arg(parser.value(screenshotSize)));
     }
     options.screenshotSize = QSize(w, h);
+  }
+
+  if (parser.isSet(simStreamInterval)) {
+    bool ok = false;
+    const double seconds = parser.value(simStreamInterval).toDouble(&ok);
+    if (!ok || !(seconds >= 0 && seconds <= 5)) {
+      return usageError(QStringLiteral("--sim-stream-interval wants seconds from 0 to 5, not '%1'")
+                            .arg(parser.value(simStreamInterval)));
+    }
+    options.simStreamInterval = seconds;
   }
 
   ParsedOptions result;

@@ -11,7 +11,7 @@
 namespace nesy::app {
 
 // What `nesyplan-operator [--scene F | --session F] [--screenshot OUT.png [--screenshot-size WxH]]
-// [--lang ko|en]` asked for (README, "Command line").
+// [--lang ko|en] [--sim-stream-interval SECONDS]` asked for (README, "Command line").
 struct OperatorOptions {
   QString scenePath;
   QString sessionPath;
@@ -19,6 +19,10 @@ struct OperatorOptions {
   QSize screenshotSize{1600, 1000};  // the window's size for --screenshot
   QLocale locale;                    // the system locale unless --lang forced one
   bool localeForced = false;         // --lang given: it wins over the Settings dialog's language
+  // The simulated LLM streams its replies in pieces this far apart (docs/operator-window.md
+  // "Streaming replies"), to watch the streaming view and STOP a stream; < 0: not given (the
+  // simulator streams without a pause, as fast as it answers).
+  double simStreamInterval = -1;
 };
 
 // Either options to run with, or text to print and an exit code: 0 for --help/--version

@@ -102,3 +102,11 @@ nesy_add_qtest(tst_gui_layout LABELS gui
 target_include_directories(tst_gui_layout PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(tst_gui_layout PRIVATE NESY_OPERATOR_PATH="$<TARGET_FILE:nesyplan-operator>")
 add_dependencies(tst_gui_layout nesyplan-operator)
+
+# Streamed LLM replies (issue 23): the reply visible in the attempt view before the stage is
+# done and then the recorded one, STOP mid-stream (the time to idle printed), a broken stream,
+# reasoning and unknown tokens, the Settings dialog's provider presets by the keyboard.
+nesy_add_qtest(tst_gui_streaming LABELS gui
+  SOURCES tst_gui_streaming.cpp
+  LIBS nesyplan_widgets Qt6::Widgets)
+target_include_directories(tst_gui_streaming PRIVATE ${PROJECT_SOURCE_DIR}/tests)

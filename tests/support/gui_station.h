@@ -54,15 +54,18 @@ class SlowLlm final : public llm::Backend {
 };
 
 // A factory of pipelines on the simulated LLM (no injected faults unless `rates` says) and
-// `settings`, for SessionDocument.
+// `settings`, for SessionDocument. `tweak` changes the simulator's configuration (its
+// streaming: stream, stream_interval_seconds) before it is made; `wrap` wraps it.
 inline widgets::SessionDocument::ControllerFactory simulated_factory(
     llm::FaultRates rates = llm::FaultRates(), pipeline::PipelineSettings settings = {},
-    std::function<std::shared_ptr<llm::Backend>(std::shared_ptr<llm::Backend>)> wrap = {}) {
-  return [rates, settings, wrap](const world::Scene& scene, QString&) {
+    std::function<std::shared_ptr<llm::Backend>(std::shared_ptr<llm::Backend>)> wrap = {},
+    std::function<void(llm::SimulatedConfig&)> tweak = {}) {
+  return [rates, settings, wrap, tweak](const world::Scene& scene, QString&) {
     llm::SimulatedConfig config;
     config.seed = 1;
     config.rates = rates;
     config.repair_probability = 1.0;
+    if (tweak) tweak(config);
     pipeline::PipelineInput input;
     input.scene = scene;
     std::shared_ptr<llm::Backend> backend = std::make_shared<llm::SimulatedBackend>(config);

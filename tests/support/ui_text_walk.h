@@ -65,7 +65,7 @@ struct WalkOptions {
 //  - Qt's own (see WalkOptions::qtStrings);
 //  - core's registry text shown as it is (SettingsDialog): core has no Qt and documents its
 //    planners and their options in English; the dialog shows the planner's doc, an option's
-//    name and doc verbatim.
+//    name and doc, and the chosen provider's quirks verbatim.
 inline bool notOurs(const QObject* o, const WalkOptions& options) {
   if (!options.qtStrings) {
     if (o->objectName().startsWith(QLatin1String("qt_"))) return true;
@@ -76,6 +76,8 @@ inline bool notOurs(const QObject* o, const WalkOptions& options) {
     }
   }
   if (o->objectName() == QLatin1String("plannerDocLabel") || o->property("plannerOption").isValid()) return true;
+  // The provider table's line on what a service refuses or sends (llm::Provider::quirks).
+  if (o->objectName() == QLatin1String("providerQuirksLabel")) return true;
   if (const auto* label = qobject_cast<const QLabel*>(o); label != nullptr && label->buddy() != nullptr)
     return label->buddy()->property("plannerOption").isValid();
   return false;
@@ -208,6 +210,9 @@ inline const QSet<QString>& latinNames() {
       // products, robots and planners by their names
       QStringLiteral("NeSyPlan"), QStringLiteral("UR"), QStringLiteral("UR5e"), QStringLiteral("D455"),
       QStringLiteral("OpenAI"), QStringLiteral("Grounded-SAM"), QStringLiteral("LM-cut"),
+      // the LLM services of the Settings dialog's provider presets
+      QStringLiteral("Azure"), QStringLiteral("OpenRouter"), QStringLiteral("vLLM"), QStringLiteral("Ollama"),
+      QStringLiteral("Gemini"), QStringLiteral("Anthropic"),
       // the simulated LLM backend's and model's names (data the status bar shows)
       QStringLiteral("sim"), QStringLiteral("nesyplan-sim"),
       // units

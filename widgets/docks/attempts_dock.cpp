@@ -153,13 +153,87 @@ void AttemptsDock::setAttempts(const std::vector<session::Attempt>& attempts) {
 }
 
 void AttemptsDock::appendAttempt(const session::Attempt& attempt) {
+  // The record of a streamed reply replaces its live row, selected if that was.
+  const bool liveSelected = removeLiveRow();
   const int rows = list_->topLevelItemCount();
-  const bool followTail = rows > 0 && list_->topLevelItem(rows - 1)->isSelected();
-  if (!model_.append(attempt)) return;
+  const bool followTail = liveSelected || (rows > 0 && list_->topLevelItem(rows - 1)->isSelected());
+  if (!model_.append(attempt)) {
+    if (liveSelected) showSelected();
+    return;
+  }
   auto* item = new QTreeWidgetItem(list_);
   fillRow(item, attempt);
   if (followTail) list_->setCurrentItem(item);  // selects it (single selection) and shows it
   list_->scrollToItem(item);
+}
+
+void AttemptsDock::showLiveReply(const ReplyStream& stream) {
+  model_.setLive(stream);
+  if (liveItem_ == nullptr) {
+    // Followed unless the operator is looking at an earlier attempt: a reply arriving is
+    // what there is to watch.
+    const int rows = list_->topLevelItemCount();
+    const bool followTail = list_->selectedItems().isEmpty() || list_->topLevelItem(rows - 1)->isSelected();
+    liveItem_ = new QTreeWidgetItem(list_);
+    fillLiveRow(liveItem_, stream);
+    if (followTail) {
+      list_->setCurrentItem(liveItem_);  // shows it, through showSelected
+      // What there is to see while it streams is the reply.
+      detail_->setCurrentIndex(AttemptDetailView::ReplyTab);
+    }
+    list_->scrollToItem(liveItem_);
+    return;
+  }
+  fillLiveRow(liveItem_, stream);
+  if (liveItem_->isSelected()) detail_->showLiveReply(stream, model_.liveNumber());
+}
+
+void AttemptsDock::clearLiveReply() {
+  model_.setLive(std::nullopt);
+  if (!removeLiveRow()) return;
+  // The history goes on following the run: the last recorded attempt.
+  const int rows = list_->topLevelItemCount();
+  if (rows > 0) {
+    list_->setCurrentItem(list_->topLevelItem(rows - 1));
+  } else {
+    showSelected();
+  }
+}
+
+bool AttemptsDock::removeLiveRow() {
+  if (liveItem_ == nullptr) return false;
+  const bool selected = liveItem_->isSelected();
+  {
+    // No "nothing selected" shown in between: the caller selects what comes next.
+    const QSignalBlocker blocker(list_);
+    delete liveItem_;
+  }
+  liveItem_ = nullptr;
+  model_.setLive(std::nullopt);
+  return selected;
+}
+
+void AttemptsDock::fillLiveRow(QTreeWidgetItem* item, const ReplyStream& stream) const {
+  item->setText(NumberColumn, QString::number(model_.liveNumber()));
+  item->setData(NumberColumn, Qt::UserRole, 0);  // no attempt yet
+  item->setText(StageColumn, stageDisplayName(stream.stage));
+  item->setText(RoundColumn, QString::number(stream.round));
+  item->setText(OutcomeColumn, tr("streaming…"));
+  item->setToolTip(OutcomeColumn, tr("The reply is arriving; the attempt is recorded when it is complete."));
+  item->setText(TokensColumn, tr("≈ %1").arg(QLocale().toString(estimatedTokens(stream))));
+  item->setToolTip(TokensColumn, tr("Estimated while it streams; the server's count comes with the record."));
+  item->setText(LatencyColumn, seconds(stream.last_piece_seconds));
+  item->setToolTip(LatencyColumn, tr("Since the request was sent"));
+  item->setText(DetailColumn,
+                tr("%1 characters so far")
+                    .arg(QLocale().toString(static_cast<qlonglong>(QString::fromStdString(stream.text).size()))));
+  item->setTextAlignment(TokensColumn, Qt::AlignRight | Qt::AlignVCenter);
+  item->setTextAlignment(LatencyColumn, Qt::AlignRight | Qt::AlignVCenter);
+  for (int c = 0; c < ColumnCount; ++c) {
+    QFont font = item->font(c);
+    font.setBold(c == OutcomeColumn);
+    item->setFont(c, font);
+  }
 }
 
 int AttemptsDock::selectedAttempt() const {
@@ -182,14 +256,21 @@ void AttemptsDock::selectAttempt(int number) {
 
 void AttemptsDock::rebuildRows() {
   const int selected = selectedAttempt();
+  const bool liveSelected = liveItem_ != nullptr && liveItem_->isSelected();
   {
     // One update of the detail view afterwards, not one per removed and re-added row.
     const QSignalBlocker blocker(list_);
     list_->clear();
+    liveItem_ = nullptr;
     for (const session::Attempt& a : model_.attempts()) fillRow(new QTreeWidgetItem(list_), a);
     for (int i = 0; i < list_->topLevelItemCount(); ++i)
       if (selected > 0 && list_->topLevelItem(i)->data(NumberColumn, Qt::UserRole).toInt() == selected)
         list_->setCurrentItem(list_->topLevelItem(i));
+    if (const std::optional<ReplyStream>& live = model_.live()) {
+      liveItem_ = new QTreeWidgetItem(list_);
+      fillLiveRow(liveItem_, *live);
+      if (liveSelected) list_->setCurrentItem(liveItem_);
+    }
   }
   showSelected();
 }
@@ -223,11 +304,21 @@ void AttemptsDock::fillRow(QTreeWidgetItem* item, const session::Attempt& a) con
                    a.failure_message.empty() ? item->text(OutcomeColumn) : QString::fromStdString(a.failure_message));
 
   const int tokens = a.prompt_tokens + a.completion_tokens;
-  item->setText(TokensColumn, tokens > 0 ? QLocale().toString(tokens) : QString());
-  if (tokens > 0)
-    item->setToolTip(TokensColumn,
-                     tr("%1 prompt + %2 completion tokens")
-                         .arg(QLocale().toString(a.prompt_tokens), QLocale().toString(a.completion_tokens)));
+  if (!a.tokens_reported) {
+    // Unknown is not zero: a server that reports no usage still spent tokens.
+    item->setText(TokensColumn, tr("?"));
+    item->setToolTip(TokensColumn, tr("Tokens unknown: the server reported no usage"));
+  } else {
+    item->setText(TokensColumn, tokens > 0 ? QLocale().toString(tokens) : QString());
+    if (tokens > 0)
+      item->setToolTip(TokensColumn,
+                       a.reasoning_tokens > 0
+                           ? tr("%1 prompt + %2 completion tokens, %3 of them reasoning")
+                                 .arg(QLocale().toString(a.prompt_tokens), QLocale().toString(a.completion_tokens),
+                                      QLocale().toString(a.reasoning_tokens))
+                           : tr("%1 prompt + %2 completion tokens")
+                                 .arg(QLocale().toString(a.prompt_tokens), QLocale().toString(a.completion_tokens)));
+  }
   item->setText(LatencyColumn, seconds(latencyOf(a)));
   item->setToolTip(LatencyColumn,
                    a.llm_seconds > 0
@@ -278,7 +369,9 @@ void AttemptsDock::fillRow(QTreeWidgetItem* item, const session::Attempt& a) con
 void AttemptsDock::showSelected() {
   const int number = selectedAttempt();
   const session::Attempt* a = model_.find(number);
-  if (a != nullptr) {
+  if (liveItem_ != nullptr && liveItem_->isSelected() && model_.live()) {
+    detail_->showLiveReply(*model_.live(), model_.liveNumber());
+  } else if (a != nullptr) {
     const AttemptsModel::DiffPair diff = model_.diffFor(number);
     detail_->showAttempt(*a, diff.subject, diff.baseline);
   } else {

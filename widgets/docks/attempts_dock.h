@@ -49,7 +49,17 @@ class AttemptsDock : public QDockWidget {
   void setAttempts(const std::vector<session::Attempt>& attempts);
   // One live row; ignored when that number is already listed. When the last row was
   // selected the new one is (the history follows the run unless the operator looks back).
+  // It ends a streaming row: the recorded attempt takes its place.
   void appendAttempt(const session::Attempt& attempt);
+  // The running attempt's reply as it streams in: a row after the recorded ones ("streaming…",
+  // the tokens so far estimated), selected when the last row was, and shown in the detail
+  // view's Reply tab as it grows. Not an attempt: count() and selectedAttempt() leave it out.
+  void showLiveReply(const ReplyStream& stream);
+  // The stream is over without a record (a new attempt started, the step ended): its row goes.
+  void clearLiveReply();
+  [[nodiscard]] bool hasLiveReply() const { return liveItem_ != nullptr; }
+  // The streaming row, null when there is none.
+  [[nodiscard]] QTreeWidgetItem* liveReplyItem() const { return liveItem_; }
   [[nodiscard]] int count() const { return model_.count(); }
   // The selected attempt's number, 0 for none.
   [[nodiscard]] int selectedAttempt() const;
@@ -90,6 +100,9 @@ class AttemptsDock : public QDockWidget {
  private:
   void buildPendingPanel();
   void fillRow(QTreeWidgetItem* item, const session::Attempt& attempt) const;
+  void fillLiveRow(QTreeWidgetItem* item, const ReplyStream& stream) const;
+  // Removes the streaming row; true when it was selected.
+  bool removeLiveRow();
   void rebuildRows();
   void showSelected();
   void updatePendingButtons();
@@ -106,8 +119,9 @@ class AttemptsDock : public QDockWidget {
   QPushButton* useFeedback_ = nullptr;
   QPushButton* discardFeedback_ = nullptr;
   QString pendingStage_;
-  QString pendingSent_;   // what the pipeline will send now: as set, or as last used
-  int shownNumber_ = -1;  // the attempt the detail view shows (-1 before the first)
+  QString pendingSent_;                  // what the pipeline will send now: as set, or as last used
+  int shownNumber_ = -1;                 // the attempt the detail view shows (-1 before the first)
+  QTreeWidgetItem* liveItem_ = nullptr;  // the streaming row, always the last
 };
 
 }  // namespace nesy::widgets

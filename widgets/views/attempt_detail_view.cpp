@@ -2,7 +2,11 @@
 
 #include <QHeaderView>
 #include <QLabel>
+#include <QLocale>
 #include <QPlainTextEdit>
+#include <QScrollBar>
+#include <QStringList>
+#include <QTextCursor>
 #include <QTreeWidget>
 #include <QVBoxLayout>
 
@@ -31,6 +35,64 @@ void fillText(QPlainTextEdit* view, const std::string& text, const QString& whyE
   view->setPlaceholderText(whyEmpty);
 }
 
+// A live view keeps its end in sight as text is added, until the operator scrolls up to read;
+// scrolling back to the end follows again. The range is watched, not set after each piece:
+// wrapped lines are laid out when painted, after the piece was added.
+constexpr const char* kFollowEnd = "followEnd";
+
+void followEnd(QPlainTextEdit* view) {
+  QScrollBar* bar = view->verticalScrollBar();
+  view->setProperty(kFollowEnd, false);
+  QObject::connect(bar, &QScrollBar::rangeChanged, view, [view, bar](int, int max) {
+    if (view->property(kFollowEnd).toBool()) bar->setValue(max);
+  });
+  // Only the operator's scrolling (wheel, keys, the bar) decides; sliderPosition is the new one.
+  QObject::connect(bar, &QScrollBar::actionTriggered, view, [view, bar](int) {
+    if (view->property(kFollowEnd).isValid() && view->property("live").toBool())
+      view->setProperty(kFollowEnd, bar->sliderPosition() >= bar->maximum());
+  });
+}
+
+// `text` in `view`, which shows `shown` of it so far: what is new goes at the end, so a long
+// reply is not laid out again for each piece.
+void grow(QPlainTextEdit* view, QString& shown, const QString& text) {
+  if (text == shown) return;
+  if (!shown.isEmpty() && text.startsWith(shown)) {
+    QTextCursor end(view->document());
+    end.movePosition(QTextCursor::End);
+    end.insertText(text.mid(shown.size()));
+  } else {
+    view->setPlainText(text);
+  }
+  shown = text;
+  QScrollBar* bar = view->verticalScrollBar();
+  if (view->property(kFollowEnd).toBool()) bar->setValue(bar->maximum());
+}
+
+QString secondsText(double s) {
+  return AttemptDetailView::tr("%1 s").arg(QLocale().toString(s, 'f', 2));
+}
+
+// The line over a recorded reply: its tokens, and how it streamed.
+QString replyFigures(const session::Attempt& a) {
+  QStringList parts;
+  if (!a.tokens_reported) {
+    parts << AttemptDetailView::tr("Tokens unknown: the server reported no usage");
+  } else if (a.prompt_tokens + a.completion_tokens > 0) {
+    QString tokens = AttemptDetailView::tr("%1 prompt + %2 completion tokens")
+                         .arg(QLocale().toString(a.prompt_tokens), QLocale().toString(a.completion_tokens));
+    if (a.reasoning_tokens > 0)
+      tokens = AttemptDetailView::tr("%1, %2 of them reasoning").arg(tokens, QLocale().toString(a.reasoning_tokens));
+    parts << tokens;
+  }
+  if (a.streamed) {
+    parts << AttemptDetailView::tr("streamed: first token after %1").arg(secondsText(a.first_token_seconds));
+    if (const std::optional<double> rate = tokensPerSecond(a))
+      parts << AttemptDetailView::tr("%1 tokens/s").arg(QLocale().toString(*rate, 'f', 0));
+  }
+  return parts.join(QStringLiteral(" · "));
+}
+
 QString kindName(ArtifactKind kind) {
   switch (kind) {
     case ArtifactKind::Description:
@@ -57,7 +119,22 @@ AttemptDetailView::AttemptDetailView(QWidget* parent) : QTabWidget(parent) {
                          this, true);
   feedback_ = makeTextView(QStringLiteral("attemptFeedback"),
                            tr("What failed before, as this attempt told the LLM; empty on a first try."), this, false);
-  reply_ = makeTextView(QStringLiteral("attemptReply"), tr("The LLM's whole answer."), this, true);
+  auto* replyPage = new QWidget(this);
+  auto* replyLayout = new QVBoxLayout(replyPage);
+  replyLayout->setContentsMargins(0, 0, 0, 0);
+  replyLayout->setSpacing(2);
+  replyCaption_ = new QLabel(replyPage);
+  replyCaption_->setObjectName(QStringLiteral("attemptReplyCaption"));
+  replyCaption_->setContentsMargins(4, 2, 4, 0);
+  replyCaption_->setWordWrap(true);
+  reply_ = makeTextView(QStringLiteral("attemptReply"), tr("The LLM's whole answer."), replyPage, true);
+  replyLayout->addWidget(replyCaption_);
+  replyLayout->addWidget(reply_, 1);
+  // Apart from the reply and never in the artifact: what the model thought is not what it said.
+  reasoning_ = makeTextView(QStringLiteral("attemptReasoning"),
+                            tr("The model's reasoning, where the server returned it beside the answer. It is not "
+                               "part of the answer, and nothing is taken from it."),
+                            this, true);
   artifact_ =
       makeTextView(QStringLiteral("attemptArtifact"),
                    tr("What the stage produced: description, problem PDDL, plan, program or a summary."), this, false);
@@ -88,23 +165,37 @@ AttemptDetailView::AttemptDetailView(QWidget* parent) : QTabWidget(parent) {
   // Indices follow the Tab enum.
   addTab(prompt_, QString());
   addTab(feedback_, QString());
-  addTab(reply_, QString());
+  followEnd(reply_);
+  followEnd(reasoning_);
+  addTab(replyPage, QString());
+  addTab(reasoning_, QString());
   addTab(artifact_, QString());
   addTab(diffPage, QString());
   addTab(diagnostics_, QString());
   setTabToolTip(PromptTab, prompt_->toolTip());
   setTabToolTip(FeedbackTab, feedback_->toolTip());
   setTabToolTip(ReplyTab, reply_->toolTip());
+  setTabToolTip(ReasoningTab, reasoning_->toolTip());
   setTabToolTip(ArtifactTab, artifact_->toolTip());
   setTabToolTip(DiffTab, tr("This attempt's artifact against its previous version."));
   setTabToolTip(DiagnosticsTab, diagnostics_->toolTip());
   showNoAttempt();
 }
 
+void AttemptDetailView::endLive() {
+  live_ = false;
+  for (QPlainTextEdit* view : {reply_, reasoning_}) {
+    view->setProperty("live", false);
+    view->setProperty(kFollowEnd, false);
+  }
+}
+
 void AttemptDetailView::showNoAttempt() {
   number_ = 0;
+  endLive();
   const QString hint = tr("Select an attempt to see what was sent and what came back.");
-  for (QPlainTextEdit* view : {prompt_, feedback_, reply_, artifact_}) fillText(view, {}, hint);
+  for (QPlainTextEdit* view : {prompt_, feedback_, reply_, reasoning_, artifact_}) fillText(view, {}, hint);
+  replyCaption_->hide();
   diff_->setTexts({}, {});
   diffCaption_->setText(hint);
   diagnostics_->clear();
@@ -114,11 +205,29 @@ void AttemptDetailView::showNoAttempt() {
 void AttemptDetailView::showAttempt(const session::Attempt& a, const session::Attempt* diffSubject,
                                     const session::Attempt* diffBaseline) {
   number_ = a.number;
+  endLive();
   fillText(prompt_, a.prompt, tr("No prompt: this attempt did not ask the LLM."));
   fillText(
       feedback_, a.feedback,
       a.round > 0 ? tr("No feedback was recorded for this replan.") : tr("No feedback: a first try of its stage."));
-  fillText(reply_, a.reply, tr("No reply: this attempt did not ask the LLM, or no answer came."));
+  // A call that failed (a stream that broke off, a cancel) left no answer: the reason says
+  // why, and whatever had streamed in before is not shown as if it were one.
+  const bool asked = !a.prompt.empty();
+  QString noReply = tr("No reply: this attempt did not ask the LLM, or no answer came.");
+  if (asked && a.reply.empty() && outcomeOf(a) == AttemptOutcome::Cancelled) {
+    noReply = tr("No answer: STOP ended the call before the reply was complete.");
+  } else if (asked && a.reply.empty() && !a.failure.empty()) {
+    noReply =
+        tr("No answer (%1): %2").arg(QString::fromStdString(a.failure), QString::fromStdString(a.failure_message));
+  }
+  fillText(reply_, a.reply, noReply);
+  const QString figures = asked ? replyFigures(a) : QString();
+  replyCaption_->setText(figures);
+  replyCaption_->setVisible(!figures.isEmpty());
+  fillText(reasoning_, a.reasoning,
+           asked ? tr("No reasoning came back beside the answer (some models keep it hidden; its tokens are "
+                      "counted with the reply's).")
+                 : tr("No reasoning: this attempt did not ask the LLM."));
   fillText(artifact_, a.artifact, tr("No artifact."));
 
   if (diffSubject != nullptr && diffBaseline != nullptr) {
@@ -148,11 +257,50 @@ void AttemptDetailView::showAttempt(const session::Attempt& a, const session::At
   retitle();
 }
 
+void AttemptDetailView::showLiveReply(const ReplyStream& stream, int number) {
+  const QString text = QString::fromStdString(stream.text);
+  const QString reasoning = QString::fromStdString(stream.reasoning);
+  if (!live_ || liveNumber_ != number) {
+    live_ = true;
+    liveNumber_ = number;
+    number_ = 0;
+    liveText_.clear();
+    liveReasoning_.clear();
+    const QString later = tr("Attempt #%1 is running: this shows once it is recorded.").arg(number);
+    for (QPlainTextEdit* view : {prompt_, feedback_, artifact_}) fillText(view, {}, later);
+    reply_->clear();
+    reasoning_->clear();
+    for (QPlainTextEdit* view : {reply_, reasoning_}) {
+      view->setProperty("live", true);
+      view->setProperty(kFollowEnd, true);
+    }
+    reply_->setPlaceholderText(tr("Waiting for the first piece of the reply…"));
+    reasoning_->setPlaceholderText(tr("No reasoning has come beside the reply (yet)."));
+    diff_->setTexts({}, {});
+    diffCaption_->setText(later);
+    diagnostics_->clear();
+  }
+  grow(reply_, liveText_, text);
+  grow(reasoning_, liveReasoning_, reasoning);
+  QString figures =
+      tr("Streaming: %1 pieces, first after %2").arg(stream.pieces).arg(secondsText(stream.first_piece_seconds));
+  if (const std::optional<double> rate = estimatedTokensPerSecond(stream))
+    figures += tr(", ≈ %1 tokens/s").arg(QLocale().toString(*rate, 'f', 0));
+  replyCaption_->setText(tr("%1. Not the answer until it is complete.").arg(figures));
+  replyCaption_->show();
+  retitle();
+}
+
 void AttemptDetailView::retitle() {
   // The counts in the titles say where there is something to read without opening a tab.
   setTabText(PromptTab, tr("Prompt"));
   setTabText(FeedbackTab, feedback_->toPlainText().isEmpty() ? tr("Feedback") : tr("Feedback •"));
-  setTabText(ReplyTab, tr("Reply"));
+  setTabText(ReplyTab, live_ ? tr("Reply (streaming…)") : tr("Reply"));
+  if (live_ && !reasoning_->toPlainText().isEmpty()) {
+    setTabText(ReasoningTab, tr("Reasoning (streaming…)"));
+  } else {
+    setTabText(ReasoningTab, reasoning_->toPlainText().isEmpty() ? tr("Reasoning") : tr("Reasoning •"));
+  }
   setTabText(ArtifactTab, tr("Artifact"));
   setTabText(DiffTab, diff_->hasChanges() ? tr("Diff (+%1 −%2)").arg(diff_->addedLines()).arg(diff_->removedLines())
                                           : tr("Diff"));

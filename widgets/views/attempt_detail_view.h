@@ -57,6 +57,8 @@ class AttemptDetailView : public QTabWidget {
 
  private:
   void retitle();
+  // The live reply is no longer shown: its views stop following their end.
+  void endLive();
 
   QPlainTextEdit* prompt_ = nullptr;
   QPlainTextEdit* feedback_ = nullptr;
