@@ -401,14 +401,14 @@ Result HttpBackend::complete(const Request& request) {
 
     if (!retry) return outcome;
     if (++retries > settings_.max_retries) {
-      outcome.error.message += fmt::format(" ({} attempts)", attempt);
+      if (attempt > 1) outcome.error.message += fmt::format(" ({} attempts)", attempt);
       return outcome;
     }
     const double wait =
         platform::retry_delay_seconds(backoff(settings_), retries, platform::retry_jitter(), retry_after);
     if (has_deadline && Clock::now() + std::chrono::duration<double>(wait) >= deadline) {
-      outcome.error.message += fmt::format(" ({} attempts; no time left in the {:g} s timeout for another)", attempt,
-                                           request.timeout_seconds);
+      outcome.error.message += fmt::format(" ({} attempt{}; no time left in the {:g} s timeout for another)", attempt,
+                                           attempt == 1 ? "" : "s", request.timeout_seconds);
       return outcome;
     }
     if (!sleep_unless_cancelled(wait, request.cancel)) return cancelled(attempt);

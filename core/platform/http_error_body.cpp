@@ -20,7 +20,10 @@ std::string one_line(std::string_view text, std::size_t max_bytes = 300) {
     }
     if (space) out += ' ';
     space = false;
-    out += c;
+    // Other control characters (ESC, BEL, NUL, DEL) would act on the terminal the message
+    // is printed to: shown as '?' instead.
+    const auto u = static_cast<unsigned char>(c);
+    out += u < 0x20 || u == 0x7F ? '?' : c;
   }
   if (out.size() > max_bytes) {
     std::size_t cut = max_bytes;

@@ -27,6 +27,8 @@ class TestLlmWire : public QObject {
     QCOMPARE(nesy::platform::server_error_message("<html>502 Bad Gateway</html>"), std::string());
     QCOMPARE(message({{"error", {{"message", "line one\n  line two"}}}}), std::string("line one line two"));
     QVERIFY(message({{"error", {{"message", std::string(1000, 'x')}}}}).size() <= 303);  // cut, with "..."
+    // Control characters would act on the terminal: ESC [2J clears it, BEL rings.
+    QCOMPARE(message({{"error", {{"message", std::string("bad\x1b[2J key\a\x7f")}}}}), std::string("bad?[2J key??"));
   }
 
   // What a gateway quotes back never carries a credential (issue "Hostile and huge inputs", item 2).
