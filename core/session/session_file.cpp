@@ -93,9 +93,14 @@ world::Scene read_scene(const JsonNode& n) {
 
 Diagnostic read_diagnostic(const JsonNode& n) {
   n.only({"severity", "code", "line", "column", "end_line", "end_column", "message", "hint"});
-  return Diagnostic{n.at("severity").string(), n.at("code").string(),      n.at("line").integer(),
-                    n.at("column").integer(),  n.at("end_line").integer(), n.at("end_column").integer(),
-                    n.at("message").string(),  n.at("hint").string()};
+  return Diagnostic{n.at("severity").one_of({"error", "warning", "note"}),
+                    n.at("code").string(),
+                    n.at("line").integer(),
+                    n.at("column").integer(),
+                    n.at("end_line").integer(),
+                    n.at("end_column").integer(),
+                    n.at("message").string(),
+                    n.at("hint").string()};
 }
 
 Attempt read_attempt(const JsonNode& n) {
@@ -126,9 +131,10 @@ Attempt read_attempt(const JsonNode& n) {
           "injected_fault",
           "edited_by_operator"});
   Attempt a;
-  a.number = n.at("number").integer();
-  a.stage = n.at("stage").string();
-  a.round = n.at("round").integer();
+  a.number = n.at("number").count();
+  a.stage = n.at("stage").one_of({"perceive", "describe", "formulate", "check", "plan", "translate", "check-code",
+                                  "dry-run", "approve", "dispatch"});
+  a.round = n.at("round").count();
   a.prompt = n.at("prompt").string();
   a.feedback = n.at("feedback").string();
   a.reply = n.at("reply").string();
@@ -140,9 +146,9 @@ Attempt read_attempt(const JsonNode& n) {
   a.started_at = n.at("started_at").number();
   a.seconds = n.at("seconds").number();
   a.llm_seconds = n.at("llm_seconds").number();
-  a.prompt_tokens = n.at("prompt_tokens").integer();
-  a.completion_tokens = n.at("completion_tokens").integer();
-  a.reasoning_tokens = n.at("reasoning_tokens").integer();
+  a.prompt_tokens = n.at("prompt_tokens").count();
+  a.completion_tokens = n.at("completion_tokens").count();
+  a.reasoning_tokens = n.at("reasoning_tokens").count();
   a.tokens_reported = read_bool(n.at("tokens_reported"));
   a.reasoning = n.at("reasoning").string();
   a.streamed = read_bool(n.at("streamed"));
@@ -168,7 +174,7 @@ Settings read_settings(const JsonNode& n) {
   s.llm_reasoning_effort = n.at("llm_reasoning_effort").string();
   s.llm_stream = read_bool(n.at("llm_stream"));
   s.llm_seed = read_uint64(n.at("llm_seed"));
-  s.max_replans = n.at("max_replans").integer();
+  s.max_replans = n.at("max_replans").count();
   s.fallback_translator = read_bool(n.at("fallback_translator"));
   s.planner = n.at("planner").string();
   s.detector = n.at("detector").string();
@@ -226,7 +232,7 @@ Session read_session(const JsonNode& root) {
   s.program = root.at("program").string();
   for (const JsonNode& a : root.at("approvals").items()) s.approvals.push_back(read_approval(a));
   for (const JsonNode& e : root.at("log").items()) s.log.push_back(read_log_entry(e));
-  s.outcome = root.at("outcome").string();
+  s.outcome = root.at("outcome").one_of({"", "success", "failure", "cancelled"});
   s.failure = root.at("failure").string();
   const JsonNode final_world = root.at("final_world");
   if (!final_world.value().is_null()) {

@@ -81,6 +81,22 @@ int JsonNode::integer() const {
   return static_cast<int>(v);
 }
 
+int JsonNode::count() const {
+  const int v = integer();
+  if (v < 0) fail("expected a count (0 or more), found " + value_->dump());
+  return v;
+}
+
+std::string JsonNode::one_of(std::initializer_list<std::string_view> allowed) const {
+  std::string v = string();
+  std::string list;
+  for (const std::string_view a : allowed) {
+    if (a == v) return v;
+    list += (list.empty() ? "" : ", ") + (a.empty() ? std::string("\"\"") : std::string(a));
+  }
+  fail("unknown value " + value_->dump() + " (expected one of: " + list + ")");
+}
+
 std::vector<double> JsonNode::numbers(std::size_t n) const {
   const std::vector<JsonNode> elements = items();
   if (elements.size() != n)

@@ -39,6 +39,10 @@ class JsonNode {
   [[nodiscard]] std::string string() const;
   [[nodiscard]] double number() const;
   [[nodiscard]] int integer() const;
+  // A whole number ≥ 0 (a count: attempts, rounds, tokens).
+  [[nodiscard]] int count() const;
+  // A string that is one of `allowed`: an unknown value is named with the ones it may be.
+  [[nodiscard]] std::string one_of(std::initializer_list<std::string_view> allowed) const;
   // An array of exactly n numbers.
   [[nodiscard]] std::vector<double> numbers(std::size_t n) const;
 

@@ -435,6 +435,16 @@ class TestSession : public QObject {
     const std::size_t at = overflow.find("1e999");
     const std::size_t line = 1 + static_cast<std::size_t>(std::count(overflow.begin(), overflow.begin() + at, '\n'));
     const std::size_t column = at - overflow.rfind('\n', at);
+    // Values no NeSyPlan writes (issue "Hostile and huge inputs", item 8): located, with what they may be.
+    row("unknown stage", with(base, "/attempts/0/stage", "teleport"),
+        "/attempts/0/stage: unknown value \"teleport\" (expected one of: perceive, describe, formulate, check, plan, "
+        "translate, check-code, dry-run, approve, dispatch)");
+    row("unknown outcome", with(base, "/outcome", "exploded"),
+        "/outcome: unknown value \"exploded\" (expected one of: \"\", success, failure, cancelled)");
+    row("negative tokens", with(base, "/attempts/0/prompt_tokens", -5),
+        "/attempts/0/prompt_tokens: expected a count (0 or more), found -5");
+    row("negative replans", with(base, "/settings/max_replans", -1),
+        "/settings/max_replans: expected a count (0 or more), found -1");
     row("a number past a double", overflow,
         "line " + std::to_string(line) + ", column " + std::to_string(column) + ": the number '1e999' is too large");
     row("only whitespace", " \n\t\n", "the file is empty");
