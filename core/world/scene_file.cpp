@@ -1,5 +1,7 @@
 #include "world/scene_file.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -116,7 +118,10 @@ void read_cell(const JsonNode& root, Cell& cell, std::set<std::string, std::less
 // Objects in two passes: first every name, then the supports (a block may stand on one
 // listed after it).
 void read_objects(const JsonNode& root, World& world, std::set<std::string, std::less<>>& ids) {
-  const std::vector<JsonNode> objects = root.at("objects").items();
+  const JsonNode objects_node = root.at("objects");
+  const std::vector<JsonNode> objects = objects_node.items();
+  if (objects.size() > kMaxSceneObjects)
+    objects_node.fail(fmt::format("{} objects; a scene holds at most {}", objects.size(), kMaxSceneObjects));
   bool have_basket = false;
   std::vector<std::pair<std::size_t, JsonNode>> block_nodes;
   for (const JsonNode& o : objects) {
@@ -229,6 +234,10 @@ const Task* Scene::task(std::string_view id) const {
 
 SceneLoad parse_scene(std::string_view text, const std::string& file) {
   SceneLoad load;
+  if (text.size() > kMaxSceneBytes) {
+    load.error = fmt::format("{}: {} bytes; a scene file is at most {} MB", file, text.size(), kMaxSceneBytes >> 20);
+    return load;
+  }
   nlohmann::json doc;
   try {
     doc = nlohmann::json::parse(text);

@@ -4,6 +4,7 @@
 // and the tasks an operator may ask for (phrasings + structured goal). Format in
 // docs/world.md. Loading reports the first problem as "FILE: JSON-PATH: message".
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -16,6 +17,10 @@ namespace nesy::world {
 
 inline constexpr const char* kSceneFormat = "nesyplan-scene";
 inline constexpr int kSceneVersion = 1;
+// A robot cell's table holds tens of blocks; these bound what a file can make the reader,
+// the camera and the planner do (a located error beyond them, never minutes of work).
+inline constexpr std::size_t kMaxSceneBytes = std::size_t{16} << 20;
+inline constexpr std::size_t kMaxSceneObjects = 1000;
 
 struct Scene {
   std::string name;

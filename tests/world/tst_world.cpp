@@ -3,9 +3,11 @@
 // and the seeded scenario generator whose every problem checks clean and is solved by the
 // real planner with a plan the validator accepts.
 
+#include <QElapsedTimer>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <set>
 
 #include "pddl/analysis.h"
@@ -74,6 +76,67 @@ class TestWorld : public QObject {
   Q_OBJECT
 
  private slots:
+  // Issue "Hostile and huge inputs", item 5: a tower as tall as a scene may hold loads and
+  // is checked (support chains, overlaps) in one pass, and a scene past the limits is a
+  // located refusal, not minutes of work. check_world on a 100,000-block tower prints its
+  // time (a figure, docs/benchmarks.md, not an assertion).
+  void towersLoadInOnePassAndScenesHaveLimits() {
+    using nlohmann::json;
+    json scene = json::parse(read_file(resource_path("scenes/stack.scene.json")));
+    json objects = json::array();
+    json block;
+    for (const json& o : scene["objects"]) {
+      if (o["kind"] == "block" && block.is_null()) block = o;
+      if (o["kind"] != "block") objects.push_back(o);
+    }
+    block.erase("pose");
+    block.erase("letter");
+    const std::string base_support = block["on"].get<std::string>();
+    const auto tower = [&](std::size_t blocks) {
+      json out = scene;
+      out["tasks"] = json::array();
+      out["objects"] = objects;
+      for (std::size_t i = 0; i < blocks; ++i) {
+        json b = block;
+        b["id"] = "b" + std::to_string(i);
+        b["on"] = i == 0 ? base_support : "b" + std::to_string(i - 1);
+        out["objects"].push_back(std::move(b));
+      }
+      return out.dump();
+    };
+    const std::size_t room = kMaxSceneObjects - objects.size();
+    const SceneLoad tall = parse_scene(tower(room), "tall.scene.json");
+    QVERIFY2(tall.ok(), tall.error.c_str());
+    QCOMPARE(tall.scene->world.blocks.size(), room);
+    const SceneLoad taller = parse_scene(tower(room + 1), "taller.scene.json");
+    QCOMPARE(taller.error, std::string("taller.scene.json: /objects: ") + std::to_string(kMaxSceneObjects + 1) +
+                               " objects; a scene holds at most " + std::to_string(kMaxSceneObjects));
+    QVERIFY2(parse_scene(std::string(kMaxSceneBytes + 1, ' '), "big.scene.json").error ==
+                 "big.scene.json: " + std::to_string(kMaxSceneBytes + 1) + " bytes; a scene file is at most 16 MB",
+             "size limit");
+
+    // The checks themselves, past the file's limit: a 100,000-block tower, and the same with
+    // a ring at its top and two blocks on one.
+    World w = tall.scene->world;
+    const Block first = w.blocks.front();
+    w.blocks.clear();
+    for (int i = 0; i < 100'000; ++i) {
+      Block b = first;
+      b.id = "b" + std::to_string(i);
+      b.on = i == 0 ? first.on : Support::block("b" + std::to_string(i - 1));
+      w.blocks.push_back(b);
+    }
+    QElapsedTimer clock;
+    clock.start();
+    QVERIFY(check_world(w).empty());
+    qInfo("check_world on a 100,000-block tower: %lld ms", static_cast<long long>(clock.elapsed()));
+    w.blocks[99'998].on = Support::block("b99999");  // the top two stand on each other
+    const Issues ring = check_world(w);
+    QCOMPARE(ring.size(), std::size_t{2});  // b99998 and b99999 stand on each other: a ring each
+    QCOMPARE(ring.front().code, std::string("world.cycle"));
+    QVERIFY2(ring.front().message.find("'b99998'") != std::string::npos, ring.front().message.c_str());
+  }
+
   void defaultCellHasThePapersSections() {
     const Cell cell = default_cell();
     QCOMPARE(cell.sections.size(), std::size_t{6});
