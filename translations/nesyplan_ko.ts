@@ -420,6 +420,10 @@
         <source>Reasoning •</source>
         <translation>추론 •</translation>
     </message>
+    <message>
+        <source>The model is reasoning (the Reasoning tab); its reply follows.</source>
+        <translation>모델이 추론하는 중입니다 (추론 탭). 응답은 그 뒤에 옵니다.</translation>
+    </message>
 </context>
 <context>
     <name>nesy::widgets::AttemptsDock</name>

@@ -573,8 +573,10 @@ void SettingsDialog::applyProviderDefaults() {
   const llm::Provider* p = llm::find_provider(current(provider_));
   if (p == nullptr) return;  // "From the URL": the URL stays, and decides
   // The custom preset's URL is only an example: what the operator typed stays.
-  if (p->id != "custom")
+  if (p->id != "custom") {
     baseUrl_->setText(QString::fromUtf8(p->base_url.data(), static_cast<qsizetype>(p->base_url.size())));
+    baseUrl_->setCursorPosition(0);  // the host, not the end of a long Azure path
+  }
   apiKeyEnv_->setText(QString::fromUtf8(p->api_key_env.data(), static_cast<qsizetype>(p->api_key_env.size())));
 }
 

@@ -282,6 +282,9 @@ void AttemptDetailView::showLiveReply(const ReplyStream& stream, int number) {
   }
   grow(reply_, liveText_, text);
   grow(reasoning_, liveReasoning_, reasoning);
+  // A model that thinks aloud first (reasoning_content) streams into the other tab.
+  if (text.isEmpty() && !reasoning.isEmpty())
+    reply_->setPlaceholderText(tr("The model is reasoning (the Reasoning tab); its reply follows."));
   QString figures =
       tr("Streaming: %1 pieces, first after %2").arg(stream.pieces).arg(secondsText(stream.first_piece_seconds));
   if (const std::optional<double> rate = estimatedTokensPerSecond(stream))
@@ -296,7 +299,7 @@ void AttemptDetailView::retitle() {
   setTabText(PromptTab, tr("Prompt"));
   setTabText(FeedbackTab, feedback_->toPlainText().isEmpty() ? tr("Feedback") : tr("Feedback •"));
   setTabText(ReplyTab, live_ ? tr("Reply (streaming…)") : tr("Reply"));
-  if (live_ && !reasoning_->toPlainText().isEmpty()) {
+  if (live_ && !liveReasoning_.isEmpty()) {
     setTabText(ReasoningTab, tr("Reasoning (streaming…)"));
   } else {
     setTabText(ReasoningTab, reasoning_->toPlainText().isEmpty() ? tr("Reasoning") : tr("Reasoning •"));
