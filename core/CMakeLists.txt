@@ -115,6 +115,7 @@ add_library(nesyplan_core STATIC
   platform/curl_transfer.cpp
   platform/http_error_body.cpp
   platform/http_retry.cpp
+  platform/png_decoder.cpp
   platform/png_encoder.cpp
   platform/process_memory.cpp
   platform/shared_library.cpp

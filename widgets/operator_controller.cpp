@@ -436,8 +436,9 @@ QString OperatorController::outcomeMessage(Stage stage, bool ok) const {
   const QString code = QString::fromStdString(failed->failure);
   const QString name = stageDisplayName(failed->stage);
   if (failed->failure == pipeline::kCancelledCode)
-    return reason.isEmpty() ? tr("%1 stopped by the operator.").arg(name)
-                            : tr("%1 stopped by the operator: %2").arg(name, reason);
+    return reason.isEmpty() || reason == QLatin1String("stopped by the operator")
+               ? tr("%1 stopped by the operator.").arg(name)
+               : tr("%1 stopped by the operator: %2").arg(name, reason);
   if (reason.isEmpty()) return tr("%1 failed (%2).").arg(name, code);
   return tr("%1 failed (%2): %3").arg(name, code, reason);
 }

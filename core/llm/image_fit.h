@@ -3,9 +3,10 @@
 // An image made to fit a provider's limits before it is sent (docs/llm.md "Images"): the
 // longer side at most `max_edge` pixels (512 for detail "low", the size the model sees
 // then anyway), the encoded file at most `max_bytes`. An image already within both is
-// sent as it is; a larger one is scaled down (area averaging) and re-encoded as PNG, or
-// as JPEG when PNG stays too big. The image is untrusted bytes: one that does not decode
-// is sent as it is when it is small enough (the server judges it), else an error.
+// sent as it is; a larger PNG is scaled down (area averaging) and re-encoded, smaller
+// still while its bytes are over the limit. The image is untrusted bytes: one that is not
+// a PNG (or does not decode) is sent as it is when it is small enough (the server judges
+// it), else an error.
 
 #include <cstddef>
 #include <string>

@@ -102,10 +102,13 @@ bool Pipeline::finish(session::Attempt& a, const std::string& failure, const std
   a.seconds = now() - a.started_at;
   if (cancel_.load() && failure.empty() == false) a.cancelled = true;
   a.failure = a.cancelled ? std::string(kCancelledCode) : failure;
-  // A stage's own word on what the stop left behind (a dispatch: where the arms are) stays.
-  a.failure_message = !a.cancelled                                              ? message
-                      : message.empty() || message == "stopped by the operator" ? std::string("stopped by the operator")
-                                                                                : "stopped by the operator; " + message;
+  // A stage's own word on what the stop left behind (a dispatch: where the arms are) stays;
+  // a backend's bare "cancelled" says nothing more than the stop itself.
+  const bool says_nothing = message.empty() || message == "stopped by the operator" || message == "cancelled" ||
+                            message == "request cancelled";
+  a.failure_message = !a.cancelled   ? message
+                      : says_nothing ? std::string("stopped by the operator")
+                                     : "stopped by the operator; " + message;
   if (in_.observer != nullptr) {
     const Stage stage = *parse_stage(a.stage);
     for (const session::Diagnostic& d : a.diagnostics) in_.observer->diagnostic(stage, d);

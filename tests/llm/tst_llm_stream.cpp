@@ -38,14 +38,14 @@ json delta_chunk(const json& delta, const json& finish_reason = nullptr) {
 // A stream as OpenAI sends it with include_usage: role, three pieces, the finish, a
 // usage chunk without choices, [DONE].
 std::string openai_stream() {
-  return sse_event(delta_chunk({{"role", "assistant"}, {"content", ""}})) + sse_event(delta_chunk({{"content", "(define "}})) +
-         sse_event(delta_chunk({{"content", "(problem "}})) + sse_event(delta_chunk({{"content", "p))"}})) +
-         sse_event(delta_chunk(json::object(), "stop")) +
+  return sse_event(delta_chunk({{"role", "assistant"}, {"content", ""}})) +
+         sse_event(delta_chunk({{"content", "(define "}})) + sse_event(delta_chunk({{"content", "(problem "}})) +
+         sse_event(delta_chunk({{"content", "p))"}})) + sse_event(delta_chunk(json::object(), "stop")) +
          sse_event({{"choices", json::array()},
-                {"usage",
-                 {{"prompt_tokens", 120},
-                  {"completion_tokens", 300},
-                  {"completion_tokens_details", {{"reasoning_tokens", 256}}}}}}) +
+                    {"usage",
+                     {{"prompt_tokens", 120},
+                      {"completion_tokens", 300},
+                      {"completion_tokens_details", {{"reasoning_tokens", 256}}}}}}) +
          "data: [DONE]\n\n";
 }
 
@@ -119,8 +119,9 @@ class TestLlmStream : public QObject {
     json piece = delta_chunk({{"content", "a"}});
     piece["usage"] = nullptr;
     body += "data: " + piece.dump() + "\r\n\r\n";
-    body += "event: message\r\ndata: {\"choices\": [{\"delta\": {\"content\": \"b\"},\r\ndata: \"finish_reason\": "
-            "\"stop\"}]}\r\n\r\n";
+    body +=
+        "event: message\r\ndata: {\"choices\": [{\"delta\": {\"content\": \"b\"},\r\ndata: \"finish_reason\": "
+        "\"stop\"}]}\r\n\r\n";
     body += "data: [DONE]\r\n\r\n";
     const Read r = read_stream(body, 3);
     QVERIFY2(r.result.ok(), r.result.error.message.c_str());
@@ -139,13 +140,12 @@ class TestLlmStream : public QObject {
     QCOMPARE(r.reasonings.front(), std::string("Red is on t1. "));
 
     // Whole replies too: reasoning_content beside content, content as an array of parts.
-    const Result whole = wire::parse_chat_reply(
-        json{{"choices",
-              {{{"message",
-                 {{"content", {{{"type", "text"}, {"text", "(on "}}, {{"type", "text"}, {"text", "red t1)"}}}},
-                  {"reasoning_content", "thinking"}}},
-                {"finish_reason", "stop"}}}}}
-            .dump());
+    const Result whole = wire::parse_chat_reply(json{
+        {"choices",
+         {{{"message",
+            {{"content", {{{"type", "text"}, {"text", "(on "}}, {{"type", "text"}, {"text", "red t1)"}}}},
+             {"reasoning_content", "thinking"}}},
+           {"finish_reason", "stop"}}}}}.dump());
     QVERIFY2(whole.ok(), whole.error.message.c_str());
     QCOMPARE(whole.response->text, std::string("(on red t1)"));
     QCOMPARE(whole.response->reasoning, std::string("thinking"));
@@ -167,16 +167,16 @@ class TestLlmStream : public QObject {
   }
 
   void errorsRefusalsAndGarbageInAStream() {
-    const Read error = read_stream(sse_event(delta_chunk({{"content", "a"}})) +
-                                       sse_event({{"error", {{"message", "The server had an error"}}}}),
-                                   4);
+    const Read error = read_stream(
+        sse_event(delta_chunk({{"content", "a"}})) + sse_event({{"error", {{"message", "The server had an error"}}}}),
+        4);
     QCOMPARE(error.result.error.code, std::string(llm::kTransportError));
     QVERIFY(error.result.error.message.find("The server had an error") != std::string::npos);
 
-    const Read refused =
-        read_stream(sse_event(delta_chunk({{"refusal", "I can't help "}})) + sse_event(delta_chunk({{"refusal", "with that."}})) +
-                        sse_event(delta_chunk(json::object(), "stop")) + "data: [DONE]\n\n",
-                    9);
+    const Read refused = read_stream(sse_event(delta_chunk({{"refusal", "I can't help "}})) +
+                                         sse_event(delta_chunk({{"refusal", "with that."}})) +
+                                         sse_event(delta_chunk(json::object(), "stop")) + "data: [DONE]\n\n",
+                                     9);
     QCOMPARE(refused.result.error.code, std::string(llm::kRefused));
     QVERIFY2(refused.result.error.message.find("I can't help with that.") != std::string::npos,
              refused.result.error.message.c_str());
@@ -263,7 +263,9 @@ class TestLlmStream : public QObject {
     sent.reasoning_effort = "high";
     sent.stream = true;
     sent.stream_usage = true;
-    const auto refused = [&](long status, const json& body) { return llm::refused_parameter(status, body.dump(), sent); };
+    const auto refused = [&](long status, const json& body) {
+      return llm::refused_parameter(status, body.dump(), sent);
+    };
     // OpenAI names both fields in its message; `param` says which.
     QCOMPARE(refused(400, {{"error",
                             {{"message",
@@ -359,11 +361,12 @@ class TestLlmStream : public QObject {
     QCOMPARE(same.image.bytes, small);
     QVERIFY(same.note.empty());
 
-    // Too many bytes for PNG at that size: JPEG.
+    // Too many bytes at that size (noise does not compress): smaller still, until it fits.
     const llm::FittedImage tight = llm::fit_image({"image/png", png_of(1000, 1000)}, {2048, 400'000});
     QVERIFY2(tight.error.empty(), tight.error.c_str());
-    QCOMPARE(tight.image.mime_type, std::string("image/jpeg"));
+    QCOMPARE(tight.image.mime_type, std::string("image/png"));
     QVERIFY(tight.image.bytes.size() <= 400'000);
+    QVERIFY(size_of(tight.image.bytes).width < 1000);
 
     // Bytes that are no image: small ones are the server's to judge; big ones cannot be fitted.
     QCOMPARE(llm::fit_image({"image/png", "not a png"}, {}).image.bytes, std::string("not a png"));
