@@ -101,11 +101,13 @@ int run_llm(LlmOptions o) {
   if (std::string error = apply_provider_options(o.provider, o.http); !error.empty()) return fail(error);
   // Streamed, the reply is printed as it arrives (not with --json: one object is printed).
   bool printed_stream = false;
+  bool ended_line = true;
   if (o.provider.stream && !o.json) {
-    request.on_stream = [&printed_stream](const llm::StreamDelta& piece) {
+    request.on_stream = [&](const llm::StreamDelta& piece) {
       if (piece.text.empty()) return;
       std::cout << piece.text << std::flush;
       printed_stream = true;
+      ended_line = piece.text.back() == '\n';
     };
   }
 
@@ -165,7 +167,7 @@ int run_llm(LlmOptions o) {
     std::cout << out.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     return result.ok() ? kExitOk : kExitErrors;
   }
-  if (printed_stream) std::cout << "\n";
+  if (printed_stream && !ended_line) std::cout << "\n";
   if (!result.ok()) {
     // What streamed before the failure was not an answer.
     if (printed_stream) std::cerr << "nesyplan llm: the reply above is incomplete\n";
