@@ -66,12 +66,6 @@ std::string read_text(const std::string& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-std::string describe_process(const ProcessResult& r) {
-  return "exit " + std::to_string(r.exit_code) + ", signal " + std::to_string(r.signal) + (r.hung ? ", hung" : "") +
-         "\n--- stderr (tail) ---\n" + r.err.substr(r.err.size() > 3000 ? r.err.size() - 3000 : 0) +
-         "\n--- stdout (head) ---\n" + r.out.substr(0, 3000);
-}
-
 struct JsonRun {
   ProcessResult process;
   json out;

@@ -30,4 +30,11 @@ inline ProcessResult run_process(const std::vector<std::string>& args, int guard
   return ProcessResult{r.exit_code, r.signal, r.out, r.err, r.max_rss_kb, r.timed_out};
 }
 
+// What went wrong with a process, for failure messages: its end, stderr's tail, stdout's head.
+inline std::string describe_process(const ProcessResult& r) {
+  return "exit " + std::to_string(r.exit_code) + ", signal " + std::to_string(r.signal) + (r.hung ? ", hung" : "") +
+         "\n--- stderr (tail) ---\n" + r.err.substr(r.err.size() > 3000 ? r.err.size() - 3000 : 0) +
+         "\n--- stdout (head) ---\n" + r.out.substr(0, 3000);
+}
+
 }  // namespace nesy::test
