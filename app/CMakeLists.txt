@@ -15,7 +15,7 @@ add_executable(nesyplan
   cli/run_command.cpp
   cli/script_command.cpp
 )
-target_link_libraries(nesyplan PRIVATE nesyplan_core CLI11::CLI11 fmt::fmt)
+target_link_libraries(nesyplan PRIVATE nesyplan_bench nesyplan_core CLI11::CLI11 fmt::fmt)
 nesy_set_warnings(nesyplan)
 
 if(NESY_BUILD_GUI)

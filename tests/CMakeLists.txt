@@ -9,7 +9,7 @@ function(nesy_add_qtest name)
   cmake_parse_arguments(T "" "" "LABELS;SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   set_target_properties(${name} PROPERTIES AUTOMOC ON)
-  target_link_libraries(${name} PRIVATE nesyplan_core Qt6::Core Qt6::Test ${T_LIBS})
+  target_link_libraries(${name} PRIVATE nesyplan_bench nesyplan_core Qt6::Core Qt6::Test ${T_LIBS})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     NESY_TEST_DATA_DIR="${NESY_TEST_DATA_DIR}"
@@ -116,6 +116,8 @@ nesy_add_qtest(tst_dispatch_observation LABELS dispatch unit SOURCES exec/tst_di
 nesy_add_qtest(tst_pipeline_ur_dispatch LABELS dispatch SOURCES pipeline/tst_pipeline_ur_dispatch.cpp
   LIBS nesy_fake_ur_controller)
 set_tests_properties(tst_pipeline_ur_dispatch PROPERTIES RUN_SERIAL TRUE TIMEOUT 1800)
+
+add_subdirectory(architecture)  # the floors of core/, enforced (docs/architecture.md)
 
 if(NESY_BUILD_GUI)
   add_subdirectory(gui)

@@ -5,13 +5,13 @@
 #include <sstream>
 
 #include "about/resource_path.h"
+#include "bench/parse_benchmark.h"
 #include "bench_ik.h"
 #include "bench_motion.h"
 #include "bench_perception.h"
 #include "bench_planner.h"
 #include "bench_replan.h"
 #include "commands.h"
-#include "pddl/parse_benchmark.h"
 
 namespace nesy::cli {
 namespace {

@@ -10,9 +10,9 @@
 #include <nlohmann/json.hpp>
 
 #include "about/resource_path.h"
+#include "bench/motion_benchmark.h"
 #include "bench_motion.h"
 #include "commands.h"
-#include "exec/motion_benchmark.h"
 #include "pddl/diagnostic.h"
 #include "pddl/parse.h"
 #include "pddl/source_text.h"

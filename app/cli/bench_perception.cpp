@@ -10,9 +10,9 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "bench/perception_benchmark.h"
 #include "bench_perception.h"
 #include "commands.h"
-#include "perception/perception_benchmark.h"
 
 namespace nesy::cli {
 namespace {

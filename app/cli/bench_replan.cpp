@@ -9,9 +9,9 @@
 #include <iostream>
 #include <memory>
 
+#include "bench/bench_report.h"
+#include "bench/replan_benchmark.h"
 #include "commands.h"
-#include "pipeline/bench_report.h"
-#include "pipeline/replan_benchmark.h"
 #include "pipeline_options.h"
 #include "session/session_file.h"
 

@@ -10,8 +10,8 @@
 #include <set>
 
 #include "../script/script_test_helpers.h"
+#include "bench/motion_benchmark.h"
 #include "exec/cell_view.h"
-#include "exec/motion_benchmark.h"
 #include "exec/simulated_executor.h"
 #include "pddl/writer.h"
 #include "perception/camera_geometry.h"

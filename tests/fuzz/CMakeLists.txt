@@ -8,12 +8,15 @@ endif()
 
 set(NESY_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 
-# The library under test gets coverage instrumentation and the sanitizers too, or
-# libFuzzer would be blind inside it. (target_compile_options on a target of another
+# The libraries under test (every core floor) get coverage instrumentation and the sanitizers
+# too, or libFuzzer would be blind inside them. (target_compile_options on a target of another
 # directory is allowed.) The INTERFACE link options let anything else that links the
-# instrumented library in this build tree (the CLI, the Qt Test suites) still link.
-target_compile_options(nesyplan_core PRIVATE -fsanitize=fuzzer-no-link ${NESY_FUZZ_SANITIZERS})
-target_link_options(nesyplan_core INTERFACE -fsanitize=address,undefined)
+# instrumented libraries in this build tree (the CLI, the Qt Test suites) still link.
+get_property(_nesy_floors GLOBAL PROPERTY NESY_FLOORS)
+foreach(_floor IN LISTS _nesy_floors)
+  target_compile_options(nesyplan_${_floor} PRIVATE -fsanitize=fuzzer-no-link ${NESY_FUZZ_SANITIZERS})
+  target_link_options(nesyplan_${_floor} INTERFACE -fsanitize=address,undefined)
+endforeach()
 
 add_executable(fuzz_pddl fuzz_pddl.cpp)
 target_link_libraries(fuzz_pddl PRIVATE nesyplan_core nlohmann_json::nlohmann_json)

@@ -2,7 +2,7 @@
 # fields checked, and the programs in it run from an extracted copy (check_package.sh).
 
 # The resource folder core compiles in must be the one the package fills.
-get_target_property(_nesy_core_definitions nesyplan_core COMPILE_DEFINITIONS)
+get_target_property(_nesy_core_definitions nesyplan_about COMPILE_DEFINITIONS)
 list(FILTER _nesy_core_definitions INCLUDE REGEX "^NESY_INSTALLED_RESOURCE_DIR=")
 string(REGEX REPLACE "^NESY_INSTALLED_RESOURCE_DIR=\"?([^\"]*)\"?$" "\\1" _nesy_installed_resources
        "${_nesy_core_definitions}")

@@ -11,7 +11,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
-#include "pipeline/bench_report.h"
+#include "bench/bench_report.h"
 
 using namespace nesy::pipeline;
 

@@ -9,10 +9,10 @@
 #include <filesystem>
 #include <map>
 
+#include "bench/replan_benchmark.h"
 #include "llm/fault.h"
 #include "pddl/writer.h"
 #include "pipeline/pipeline.h"
-#include "pipeline/replan_benchmark.h"
 #include "planner/planner_registry.h"
 #include "session/session_file.h"
 #include "support/pipeline_test_helpers.h"

@@ -1,4 +1,4 @@
-#include "perception/perception_benchmark.h"
+#include "bench/perception_benchmark.h"
 
 #include <algorithm>
 #include <chrono>

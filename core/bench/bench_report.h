@@ -12,7 +12,7 @@
 #include <opencv2/core.hpp>
 #include <string>
 
-#include "pipeline/replan_benchmark.h"
+#include "bench/replan_benchmark.h"
 
 namespace nesy::pipeline {
 

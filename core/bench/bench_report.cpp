@@ -1,4 +1,4 @@
-#include "pipeline/bench_report.h"
+#include "bench/bench_report.h"
 
 #include <fmt/format.h>
 
@@ -11,8 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include "bench/bench_tally.h"
 #include "llm/fault.h"
-#include "pipeline/bench_tally.h"
 #include "platform/atomic_write.h"
 #include "platform/png_encoder.h"
 

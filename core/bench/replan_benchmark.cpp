@@ -1,4 +1,4 @@
-#include "pipeline/replan_benchmark.h"
+#include "bench/replan_benchmark.h"
 
 #include <algorithm>
 #include <atomic>

@@ -1,4 +1,4 @@
-#include "pddl/synthetic_problem.h"
+#include "bench/synthetic_problem.h"
 
 namespace nesy::pddl {
 

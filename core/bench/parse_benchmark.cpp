@@ -1,13 +1,13 @@
-#include "pddl/parse_benchmark.h"
+#include "bench/parse_benchmark.h"
 
 #include <algorithm>
 #include <chrono>
 #include <vector>
 
+#include "bench/synthetic_problem.h"
 #include "pddl/checker.h"
 #include "pddl/domain_index.h"
 #include "pddl/parse.h"
-#include "pddl/synthetic_problem.h"
 
 namespace nesy::pddl {
 

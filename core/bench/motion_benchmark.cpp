@@ -1,4 +1,4 @@
-#include "exec/motion_benchmark.h"
+#include "bench/motion_benchmark.h"
 
 #include <fmt/format.h>
 

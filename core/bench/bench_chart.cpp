@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/bench_report.h"
-#include "pipeline/bench_tally.h"
+#include "bench/bench_report.h"
+#include "bench/bench_tally.h"
 
 namespace nesy::pipeline {
 

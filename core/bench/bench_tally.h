@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "pipeline/replan_benchmark.h"
+#include "bench/replan_benchmark.h"
 
 namespace nesy::pipeline {
 

@@ -1,0 +1,18 @@
+# world: the cell and what is on it: scenes, goals, atoms, the problem a world states.
+nesy_floor(NAME world
+  SOURCES
+    atoms.cpp
+    cell.cpp
+    goal.cpp
+    json_reader.cpp
+    object_label.cpp
+    phrasing.cpp
+    problem.cpp
+    scenario.cpp
+    scene_file.cpp
+    section_move.cpp
+    world.cpp
+  FLOORS pddl platform
+  PUBLIC nlohmann_json::nlohmann_json
+  PRIVATE absl::flat_hash_map fmt::fmt
+)
