@@ -99,7 +99,8 @@ nesy_add_qtest(tst_run_providers LABELS integration SOURCES pipeline/tst_run_pro
 add_dependencies(tst_run_providers nesyplan)
 nesy_add_qtest(tst_pipeline_policy LABELS integration SOURCES pipeline/tst_pipeline_policy.cpp)
 nesy_add_qtest(tst_pipeline_parts LABELS unit SOURCES pipeline/tst_pipeline_parts.cpp)
-nesy_add_qtest(tst_plan_timeline LABELS unit SOURCES pipeline/tst_plan_timeline.cpp)
+nesy_add_qtest(tst_operator_actions LABELS unit SOURCES pipeline/tst_operator_actions.cpp)
+nesy_add_qtest(tst_plan_timeline LABELS unit SOURCES exec/tst_plan_timeline.cpp)
 nesy_add_qtest(tst_pipeline_resume LABELS integration SOURCES pipeline/tst_pipeline_resume.cpp)
 # The UR dispatch suites (issue 10) talk to a simulated UR controller on 127.0.0.1 (script port + RTDE).
 add_library(nesy_fake_ur_controller STATIC support/fake_ur_controller.cpp)

@@ -8,6 +8,7 @@ add_library(nesyplan_widgets STATIC
   live_camera_feed.cpp live_camera_feed.h
   main_window.cpp main_window.h
   operator_controller.cpp operator_controller.h
+  operator_confirmations.cpp operator_confirmations.h
   operator_edits.cpp operator_edits.h
   operator_settings.cpp operator_settings.h
   operator_status_bar.cpp operator_status_bar.h

@@ -4,18 +4,18 @@
 #include <QImage>
 #include <QLineEdit>
 #include <QLocale>
-#include <QMessageBox>
 #include <QPlainTextEdit>
-#include <QPushButton>
 #include <QTreeWidget>
 #include <QTreeWidgetItem>
 #include <algorithm>
 #include <array>
 #include <utility>
 
+#include "exec/plan_timeline.h"
 #include "pddl/writer.h"
-#include "pipeline/plan_timeline.h"
+#include "pipeline/operator_actions.h"
 #include "pipeline/run_summary.h"
+#include "session/attempt_queries.h"
 #include "widgets/action_registry.h"
 #include "widgets/captured_images.h"
 #include "widgets/docks/attempts_dock.h"
@@ -29,6 +29,7 @@
 #include "widgets/docks/sections_dock.h"
 #include "widgets/live_camera_feed.h"
 #include "widgets/main_window.h"
+#include "widgets/operator_confirmations.h"
 #include "widgets/operator_edits.h"
 #include "widgets/operator_status_bar.h"
 #include "widgets/pipeline_controller.h"
@@ -43,7 +44,7 @@
 
 namespace nesy::widgets {
 
-using pipeline::Stage;
+using session::Stage;
 
 namespace {
 
@@ -55,19 +56,15 @@ constexpr std::array<std::pair<ActionId, Stage>, 7> kStageActions{{{ActionId::De
                                                                    {ActionId::Approve, Stage::Approve},
                                                                    {ActionId::Dispatch, Stage::Dispatch}}};
 
-bool isCheck(const std::string& stage) {
-  return stage == "check" || stage == "check-code" || stage == "dry-run";
-}
-
 bool fromLlm(const session::Attempt& a) {
-  const std::optional<Stage> stage = pipeline::parse_stage(a.stage);
-  return stage && pipeline::asks_llm(*stage) && !a.edited_by_operator && !a.model.empty();
+  return session::asks_llm(a.stage) && !a.edited_by_operator && !a.model.empty();
 }
 
 }  // namespace
 
-OperatorController::OperatorController(MainWindow& window, PipelineController& controller, QObject* parent)
-    : QObject(parent), window_(window), controller_(controller) {
+OperatorController::OperatorController(MainWindow& window, PipelineController& controller, QUndoStack& undo,
+                                       QObject* parent)
+    : QObject(parent), window_(window), controller_(controller), undo_(undo) {
   ActionRegistry& registry = window_.actionRegistry();
   for (const auto& [id, stage] : kStageActions) {
     QAction* action = registry.action(id);
@@ -79,7 +76,7 @@ OperatorController::OperatorController(MainWindow& window, PipelineController& c
   replan->setToolTip(replan->statusTip());
   connect(replan, &QAction::triggered, this, [this] {
     controller_.setGoal(window_.goalDock()->lineEdit()->text());
-    if (!controller_.replan()) window_.operatorStatusBar()->showMessage(tr("Nothing to replan."));
+    if (!controller_.run(pipeline::Action::Replan)) window_.operatorStatusBar()->showMessage(tr("Nothing to replan."));
   });
   // STOP stops whatever moves: the running stage (the arms, in a dispatch) and the 3D
   // view's playback of the dry run.
@@ -105,10 +102,10 @@ OperatorController::OperatorController(MainWindow& window, PipelineController& c
   // one (none yet, or a dispatch moved the cell since), else Formulate.
   connect(window_.goalDock(), &GoalDock::nextStageRequested, this, [this] {
     if (controller_.isBusy()) return;
-    const pipeline::Pipeline& p = controller_.pipeline();
-    const bool described = !p.look_stale() && (!p.session().description.empty() || descriptionEdited());
-    const ActionId id = described ? ActionId::Formulate : ActionId::Describe;
-    if (window_.actionRegistry().action(id)->isEnabled()) runAction(described ? Stage::Formulate : Stage::Describe);
+    const bool formulate =
+        pipeline::next_for_goal(controller_.pipeline(), unappliedEdits()) == pipeline::Action::Formulate;
+    const ActionId id = formulate ? ActionId::Formulate : ActionId::Describe;
+    if (window_.actionRegistry().action(id)->isEnabled()) runAction(formulate ? Stage::Formulate : Stage::Describe);
   });
   connect(registry.action(ActionId::Edit), &QAction::triggered, this, [this] {
     if (!applyEdits()) window_.operatorStatusBar()->showMessage(tr("No edits to apply."));
@@ -160,7 +157,7 @@ OperatorController::OperatorController(MainWindow& window, PipelineController& c
   });
   connect(&controller_, &PipelineController::attemptRecorded, this, &OperatorController::appendAttempt);
   connect(&controller_, &PipelineController::stageFinished, this, [this](Stage, const session::Attempt& attempt) {
-    if (isCheck(attempt.stage)) showDiagnostics(attempt);
+    if (session::checks_an_artifact(attempt.stage)) showDiagnostics(attempt);
   });
   connect(window_.problemPddlDock(), &ProblemPddlDock::findingsChanged, this, &OperatorController::showProblemFindings);
   connect(window_.diagnosticsDock(), &DiagnosticsDock::diagnosticActivated, this, [this](int line, int column) {
@@ -218,18 +215,7 @@ OperatorController::OperatorController(MainWindow& window, PipelineController& c
 }
 
 QString OperatorController::dispatchTarget() const {
-  const auto& cell = controller_.pipeline().settings().ur_cell;
-  if (!cell) return tr("the simulated cell (simulator: no real arm moves)");
-  QStringList arms;
-  for (const auto& [arm, endpoint] : cell->arms) {
-    QString host = QString::fromStdString(endpoint.host);
-    if (host.contains(QLatin1Char(':'))) host = QLatin1Char('[') + host + QLatin1Char(']');  // IPv6
-    arms << tr("%1 arm at %2:%3 (RTDE %4)")
-                .arg(QString::fromStdString(arm), host)
-                .arg(endpoint.script_port)
-                .arg(endpoint.rtde_port);
-  }
-  return tr("the UR controllers (%1): the arms move").arg(arms.join(QStringLiteral(", ")));
+  return dispatchTargetText(controller_.pipeline().settings());
 }
 
 bool OperatorController::confirmApproval() {
@@ -239,33 +225,12 @@ bool OperatorController::confirmApproval() {
   if (!p.current_plan() || !p.dry_run_trace()) return false;
   const QString summary =
       QString::fromStdString(pipeline::approval_summary(*p.current_plan(), p.session().program, *p.dry_run_trace()));
-  if (confirm_) return confirm_(Stage::Approve, summary);
-  QMessageBox box(QMessageBox::Question, tr("Approve"),
-                  tr("Approve this plan, program and dry-run for dispatch? Any later edit withdraws the approval."),
-                  QMessageBox::NoButton, &window_);
-  box.setObjectName(QStringLiteral("approvalSummary"));
-  box.setInformativeText(summary);
-  QPushButton* go = box.addButton(tr("Approve"), QMessageBox::AcceptRole);
-  // Enter must not approve: the safe button is the default (as Dispatch's).
-  QPushButton* cancel = box.addButton(QMessageBox::Cancel);
-  box.setDefaultButton(cancel);
-  box.setEscapeButton(cancel);
-  box.exec();
-  return box.clickedButton() == go;
+  return confirm_ ? confirm_(Stage::Approve, summary) : askApproval(&window_, summary);
 }
 
 bool OperatorController::confirmDispatch() {
   const QString target = dispatchTarget();
-  if (confirm_) return confirm_(Stage::Dispatch, target);
-  QMessageBox box(QMessageBox::Warning, tr("Dispatch"), tr("Dispatch the approved program to %1?").arg(target),
-                  QMessageBox::NoButton, &window_);
-  box.setObjectName(QStringLiteral("dispatchConfirmation"));
-  box.setInformativeText(tr("STOP (Esc) halts both arms at any time."));
-  QPushButton* go = box.addButton(tr("Dispatch"), QMessageBox::AcceptRole);
-  box.addButton(QMessageBox::Cancel);
-  box.setDefaultButton(QMessageBox::Cancel);  // Return alone does not move arms
-  box.exec();
-  return box.clickedButton() == go;
+  return confirm_ ? confirm_(Stage::Dispatch, target) : askDispatch(&window_, target);
 }
 
 void OperatorController::pushEdit(int artifact, const QString& before, const QString& after) {
@@ -330,25 +295,10 @@ bool OperatorController::programEdited() const {
 void OperatorController::updateActions() {
   ActionRegistry& registry = window_.actionRegistry();
   const bool busy = controller_.isBusy();
-  const bool haveGoal = !window_.goalDock()->lineEdit()->text().trimmed().isEmpty();
-  for (const auto& [id, stage] : kStageActions) {
-    bool enabled = controller_.canRun(stage);
-    if (!busy && !controller_.pipeline().cancelled()) {
-      if (stage == Stage::Formulate) enabled = haveGoal && (enabled || descriptionEdited());
-      // An edited artifact, or one applied but not checked yet (an Edit, an undo, a
-      // revert), is checked first; one that failed its check waits for a fix.
-      const pipeline::Pipeline& p = controller_.pipeline();
-      // After a dispatch moved the cell nothing is planned until the camera looks again.
-      const bool fresh = !p.look_stale();
-      if (stage == Stage::Formulate) enabled = enabled && fresh;
-      if (stage == Stage::Plan) enabled = enabled || (fresh && (problemEdited() || notCheckedYet(Stage::Check)));
-      if (stage == Stage::DryRun)
-        enabled =
-            enabled || (fresh && (programEdited() || notCheckedYet(Stage::CheckCode)) && p.current_plan().has_value());
-    }
-    registry.action(id)->setEnabled(enabled);
-  }
-  registry.action(ActionId::Replan)->setEnabled(controller_.replanStage().has_value());
+  const pipeline::UnappliedEdits edits = busy ? pipeline::UnappliedEdits{} : unappliedEdits();
+  for (const auto& [id, stage] : kStageActions)
+    registry.action(id)->setEnabled(controller_.canRun(pipeline::action_of(stage), edits));
+  registry.action(ActionId::Replan)->setEnabled(controller_.canRun(pipeline::Action::Replan));
   registry.action(ActionId::Edit)->setEnabled(!busy && (descriptionEdited() || problemEdited() || programEdited()));
   registry.action(ActionId::Undo)->setEnabled(!busy && undo_.canUndo());
   registry.action(ActionId::Redo)->setEnabled(!busy && undo_.canRedo());
@@ -359,17 +309,9 @@ void OperatorController::updateActions() {
   window_.sectionsDock()->setEditable(!busy);
 }
 
-bool OperatorController::notCheckedYet(Stage checker) const {
-  // Something the check reads changed after the last check: the artifact (its stage's
-  // attempt), or, for the problem, the perception it is cross-checked against.
-  const session::Session& s = controller_.pipeline().session();
-  const bool problem = checker == Stage::Check;
-  if ((problem ? s.problem : s.program).empty()) return false;
-  for (auto it = s.attempts.rbegin(); it != s.attempts.rend(); ++it) {
-    if (it->stage == (problem ? "check" : "check-code")) return false;
-    if (it->stage == (problem ? "formulate" : "translate") || (problem && it->stage == "perceive")) return true;
-  }
-  return false;
+pipeline::UnappliedEdits OperatorController::unappliedEdits() const {
+  return {window_.goalDock()->lineEdit()->text().trimmed().toStdString(), descriptionEdited(), problemEdited(),
+          programEdited()};
 }
 
 void OperatorController::runAction(Stage stage) {
@@ -384,28 +326,19 @@ void OperatorController::runAction(Stage stage) {
     window_.operatorStatusBar()->showMessage(tr("Dispatch cancelled: nothing was sent."));
     return;
   }
-  // An edited input is applied first (an undoable edit), then the stage runs on it.
-  bool started = false;
+  // The input the action reads, edited in its dock, is applied first (an undoable edit);
+  // which stages then run on it (a check before Plan or Dry-run) is core's to say.
   if (stage == Stage::Formulate && descriptionEdited()) {
-    const QString text = window_.sceneDescriptionDock()->editor()->toPlainText();
-    pushEdit(static_cast<int>(EditedArtifact::Description), shownDescription_, text);
-    started = controller_.runStage(Stage::Formulate);
+    pushEdit(static_cast<int>(EditedArtifact::Description), shownDescription_,
+             window_.sceneDescriptionDock()->editor()->toPlainText());
   } else if (stage == Stage::Plan && problemEdited()) {
-    const QString text = window_.problemPddlDock()->editor()->toPlainText();
-    pushEdit(static_cast<int>(EditedArtifact::Problem), shownProblem_, text);
-    started = controller_.checkAndPlan();
+    pushEdit(static_cast<int>(EditedArtifact::Problem), shownProblem_,
+             window_.problemPddlDock()->editor()->toPlainText());
   } else if (stage == Stage::DryRun && programEdited()) {
-    const QString text = window_.programDock()->editor()->toPlainText();
-    pushEdit(static_cast<int>(EditedArtifact::Program), shownProgram_, text);
-    started = controller_.checkAndDryRun();
-  } else if (stage == Stage::Plan && notCheckedYet(Stage::Check)) {
-    started = controller_.checkAndPlan();
-  } else if (stage == Stage::DryRun && notCheckedYet(Stage::CheckCode)) {
-    started = controller_.checkAndDryRun();
-  } else {
-    started = controller_.runStage(stage);
+    pushEdit(static_cast<int>(EditedArtifact::Program), shownProgram_, window_.programDock()->editor()->toPlainText());
   }
-  if (!started) window_.operatorStatusBar()->showMessage(tr("Cannot run %1 now.").arg(stageDisplayName(stage)));
+  if (!controller_.run(pipeline::action_of(stage)))
+    window_.operatorStatusBar()->showMessage(tr("Cannot run %1 now.").arg(stageDisplayName(stage)));
 }
 
 void OperatorController::onStageDone(Stage stage, bool ok) {
@@ -475,7 +408,7 @@ void OperatorController::refreshFromSession() {
   // The problem's diff: against the version before the current one.
   QString previous;
   for (auto it = s.attempts.rbegin(); it != s.attempts.rend(); ++it) {
-    if (it->stage != "formulate" || it->artifact.empty() || it->artifact == s.problem) continue;
+    if (it->stage != session::Stage::Formulate || it->artifact.empty() || it->artifact == s.problem) continue;
     previous = QString::fromStdString(it->artifact);
     break;
   }
@@ -487,7 +420,7 @@ void OperatorController::refreshFromSession() {
   diagnosticsInProblem_ = true;
   window_.problemPddlDock()->setCheckDiagnostics({});
   for (auto it = s.attempts.rbegin(); it != s.attempts.rend(); ++it) {
-    if (isCheck(it->stage)) {
+    if (session::checks_an_artifact(it->stage)) {
       showDiagnostics(*it);
       break;
     }
@@ -519,7 +452,7 @@ void OperatorController::showPlan() {
   if (trace) {
     view->setLanes({tr("left arm"), tr("right arm")});
     double makespan = 0;
-    for (const pipeline::TimelineStep& t : pipeline::executed_timeline(*plan, *trace)) {
+    for (const exec::TimelineStep& t : exec::executed_timeline(*plan, *trace)) {
       actions.push_back({t.arm == "right" ? 1 : 0, t.start, t.end, text(t.plan_step), static_cast<int>(t.plan_step)});
       makespan = std::max(makespan, t.end);
     }
@@ -536,7 +469,7 @@ void OperatorController::showDiagnostics(const session::Attempt& attempt) {
   // The Diagnostics dock lists the findings of the artifact checked last (its title says
   // which); for the problem they are the editor's own list (ProblemPddlDock::findings), so
   // the list, the editor's underlines and its footer count are one thing.
-  const bool problem = attempt.stage == "check";
+  const bool problem = attempt.stage == session::Stage::Check;
   diagnosticsInProblem_ = problem;
   if (problem) {
     window_.problemPddlDock()->setCheckDiagnostics(attempt.diagnostics);
@@ -550,9 +483,9 @@ void OperatorController::showDiagnostics(const session::Attempt& attempt) {
   for (const session::Diagnostic& d : attempt.diagnostics)
     if (d.line > 0) marks.append(CodeEditor::markFromDiagnostic(d, editor->toPlainText()));
   ProgramDock* program = window_.programDock();
-  if (attempt.stage == "check-code") {
+  if (attempt.stage == session::Stage::CheckCode) {
     program->setStaticCheck(marks);
-  } else if (attempt.stage == "dry-run") {
+  } else if (attempt.stage == session::Stage::DryRun) {
     // The dry run checks the effect symbolically first; a motion failure means it passed.
     const bool motion = attempt.failure.starts_with("motion.");
     QString text = tr("The program does what the plan says; dry-run clean.");
@@ -595,16 +528,16 @@ void OperatorController::revertTo(int attemptNumber) {
   if (controller_.isBusy()) return;
   const auto& attempts = controller_.pipeline().session().attempts;
   if (attemptNumber < 1 || attemptNumber > static_cast<int>(attempts.size())) return;
-  const std::string& stage = attempts[static_cast<std::size_t>(attemptNumber - 1)].stage;
+  const Stage stage = attempts[static_cast<std::size_t>(attemptNumber - 1)].stage;
   EditedArtifact artifact = EditedArtifact::Description;
   QString before = shownDescription_;
-  if (stage == "formulate") {
+  if (stage == Stage::Formulate) {
     artifact = EditedArtifact::Problem;
     before = shownProblem_;
-  } else if (stage == "translate") {
+  } else if (stage == Stage::Translate) {
     artifact = EditedArtifact::Program;
     before = shownProgram_;
-  } else if (stage != "describe") {
+  } else if (stage != Stage::Describe) {
     return;
   }
   undo_.push(new RevertCommand(controller_, attemptNumber, artifact, before, [this] { refreshFromSession(); }));
@@ -670,9 +603,7 @@ void OperatorController::showPerception() {
   // images, the new atoms. So the latest perceive attempt decides, not the images' own.
   const std::shared_ptr<const CapturedImages> images = controller_.capturedImages();
   const auto& seen = p.perception();
-  int latest = 0;
-  for (const session::Attempt& a : p.session().attempts)
-    if (a.stage == "perceive") latest = a.number;
+  const int latest = session::last_attempt_number(p.session(), Stage::Perceive);
   dock->setStale(p.look_stale() ? tr("The camera took this before the last dispatch moved the cell: it is not "
                                      "the cell now. Describe to look again before planning.")
                                 : QString());
@@ -687,9 +618,7 @@ void OperatorController::showScene() {
   // trajectories start where the arms no longer stand, so the view shows the cell after it.
   const pipeline::Pipeline& p = controller_.pipeline();
   SceneView3d* view = window_.sceneView();
-  int latest = 0;
-  for (const session::Attempt& a : p.session().attempts)
-    if (a.stage == "dry-run") latest = a.number;
+  const int latest = session::last_attempt_number(p.session(), Stage::DryRun);
   const auto& trace = p.dry_run_trace();
   const bool showTrace = trace.has_value() && !p.trace_dispatched();
   if (p.world() != shownWorld_) window_.sectionsDock()->setWorld(p.world());
@@ -700,11 +629,9 @@ void OperatorController::showScene() {
   shownWorld_ = p.world();
   if (same) return;
   shownTrace_ = latest;
-  motionSteps_.clear();
+  shownTimeline_.clear();
   if (showTrace) {
-    for (std::size_t i = 0; i < trace->steps.size(); ++i)
-      if (trace->steps[i].primitive == "pick_up_object" || trace->steps[i].primitive == "place_object")
-        motionSteps_.push_back(static_cast<int>(i));
+    if (p.current_plan()) shownTimeline_ = exec::executed_timeline(*p.current_plan(), *trace);
     view->setTrace(*trace, p.world());
   } else {
     view->clearTrace();
@@ -712,22 +639,9 @@ void OperatorController::showScene() {
   }
 }
 
-int OperatorController::traceStepOfPlanStep(int planStep) const {
-  return planStep >= 0 && planStep < static_cast<int>(motionSteps_.size())
-             ? motionSteps_[static_cast<std::size_t>(planStep)]
-             : -1;
-}
-
-int OperatorController::planStepOfTraceStep(int traceStep) const {
-  // The plan step whose pick or place is running, or the last one done before it.
-  int step = -1;
-  for (std::size_t k = 0; k < motionSteps_.size() && motionSteps_[k] <= traceStep; ++k) step = static_cast<int>(k);
-  return step;
-}
-
 void OperatorController::previewPlanStep(int planStep) {
   if (controller_.isBusy()) return;
-  const int traceStep = traceStepOfPlanStep(planStep);
+  const int traceStep = exec::trace_step_of(shownTimeline_, planStep);
   if (traceStep < 0) {
     window_.operatorStatusBar()->showMessage(tr("Dry-run first: the 3D view previews the states the dry run reached."));
     return;
@@ -736,7 +650,7 @@ void OperatorController::previewPlanStep(int planStep) {
 }
 
 void OperatorController::onPlaybackStep(int traceStep) {
-  window_.planTimelineDock()->view()->setHighlightedStep(planStepOfTraceStep(traceStep));
+  window_.planTimelineDock()->view()->setHighlightedStep(exec::plan_step_at(shownTimeline_, traceStep));
   if (controller_.isBusy()) return;
   const auto& trace = controller_.pipeline().dry_run_trace();
   const int line = trace && traceStep >= 0 && traceStep < static_cast<int>(trace->steps.size())

@@ -7,8 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/stage.h"
+#include "exec/plan_timeline.h"
+#include "pipeline/operator_actions.h"
 #include "session/session.h"
+#include "session/stage.h"
 
 class QPlainTextEdit;
 
@@ -30,7 +32,8 @@ class OperatorController : public QObject {
   Q_OBJECT
 
  public:
-  OperatorController(MainWindow& window, PipelineController& controller, QObject* parent = nullptr);
+  // `undo`: the stack the operator's applied edits go onto, the session document's.
+  OperatorController(MainWindow& window, PipelineController& controller, QUndoStack& undo, QObject* parent = nullptr);
 
   // The dock texts that differ from the session's artifacts (operator edits pending).
   [[nodiscard]] bool descriptionEdited() const;
@@ -41,23 +44,21 @@ class OperatorController : public QObject {
 
   // Enables and disables the actions from the controller's state and the docks' texts.
   void updateActions();
-  // The operator's applied edits (description, goal, problem, program, detections).
-  [[nodiscard]] QUndoStack& undoStack() { return undo_; }
   // Applies every dock text that differs from the session's artifact (the Edit action):
   // each one an undoable edit. False when there was nothing to apply or a stage runs.
   bool applyEdits();
   // Asked before Approve (with the approval summary) and before Dispatch (naming the
   // target); tests replace it. True: go.
-  using Confirmation = std::function<bool(pipeline::Stage stage, const QString& text)>;
+  using Confirmation = std::function<bool(session::Stage stage, const QString& text)>;
   void setConfirmation(Confirmation confirm) { confirm_ = std::move(confirm); }
   // What Dispatch sends to, as the confirmation names it.
   [[nodiscard]] QString dispatchTarget() const;
 
  private:
-  void runAction(pipeline::Stage stage);
-  void onStageDone(pipeline::Stage stage, bool ok);
+  void runAction(session::Stage stage);
+  void onStageDone(session::Stage stage, bool ok);
   // What the status bar says when the operator's step `stage` is over.
-  [[nodiscard]] QString outcomeMessage(pipeline::Stage stage, bool ok) const;
+  [[nodiscard]] QString outcomeMessage(session::Stage stage, bool ok) const;
   void refreshFromSession();
   void showDiagnostics(const session::Attempt& attempt);
   void showProblemFindings();
@@ -68,7 +69,8 @@ class OperatorController : public QObject {
   void showCallFigures(const session::Attempt& a);
   void setEditorText(QPlainTextEdit* editor, QString& shown, const std::string& text);
   void pushEdit(int artifact, const QString& before, const QString& after);
-  [[nodiscard]] bool notCheckedYet(pipeline::Stage checker) const;
+  // The goal field's text and which editors hold text not applied yet, for core's can_run.
+  [[nodiscard]] pipeline::UnappliedEdits unappliedEdits() const;
   void revertTo(int attemptNumber);
   void editDetections(int index, const QString& label, bool remove);
   void moveSection(const QString& section, double x, double y);
@@ -76,9 +78,6 @@ class OperatorController : public QObject {
   void showScene();
   void previewPlanStep(int planStep);
   void onPlaybackStep(int traceStep);
-  // The trace step of plan step k: the k-th pick or place of the dry run (-1: none).
-  [[nodiscard]] int traceStepOfPlanStep(int planStep) const;
-  [[nodiscard]] int planStepOfTraceStep(int traceStep) const;
   void commitGoal();
   bool confirmDispatch();
   bool confirmApproval();
@@ -89,7 +88,7 @@ class OperatorController : public QObject {
   QString shownDescription_;
   QString shownProblem_;
   QString shownProgram_;
-  QUndoStack undo_;
+  QUndoStack& undo_;
   QString committedGoal_;             // the goal as the undo stack last recorded it
   bool diagnosticsInProblem_ = true;  // whose findings the diagnostics dock lists
   // What the camera dock and the 3D view show, by the attempt that made it: a new
@@ -98,7 +97,7 @@ class OperatorController : public QObject {
   int shownTrace_ = -1;
   world::World shownWorld_;  // what the sections dock (and, for its cell, the 3D view) last got
   bool shownExecuted_ = false;
-  std::vector<int> motionSteps_;  // trace step index of each pick/place, in order
+  std::vector<exec::TimelineStep> shownTimeline_;  // the dry run's plan steps, as the 3D view plays them
   Confirmation confirm_;
 };
 

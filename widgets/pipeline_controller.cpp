@@ -7,20 +7,18 @@
 #include <utility>
 
 #include "llm/chat.h"
+#include "session/attempt_queries.h"
 #include "widgets/captured_images.h"
 
 namespace nesy::widgets {
 
-using pipeline::Stage;
+using session::Stage;
 
 namespace {
 
 // The number of the session's latest perceive attempt (a look or a detection edit), 0 = none.
 int latestPerceiveAttempt(const pipeline::Pipeline& p) {
-  const auto& attempts = p.session().attempts;
-  for (auto it = attempts.rbegin(); it != attempts.rend(); ++it)
-    if (it->stage == "perceive") return it->number;
-  return 0;
+  return session::last_attempt_number(p.session(), Stage::Perceive);
 }
 
 }  // namespace
@@ -125,7 +123,7 @@ class PipelineController::Forwarder final : public pipeline::Observer {
 };
 
 void PipelineController::registerMetaTypes() {
-  qRegisterMetaType<nesy::pipeline::Stage>("nesy::pipeline::Stage");
+  qRegisterMetaType<nesy::session::Stage>("nesy::session::Stage");
   qRegisterMetaType<nesy::session::Attempt>("nesy::session::Attempt");
   qRegisterMetaType<nesy::session::Diagnostic>("nesy::session::Diagnostic");
   qRegisterMetaType<nesy::session::LogEntry>("nesy::session::LogEntry");
@@ -212,43 +210,13 @@ bool PipelineController::submit(Stage stage, Job job, bool takesGoal) {
   return true;
 }
 
-bool PipelineController::runStage(Stage stage) {
-  if (!canRun(stage)) return false;
-  switch (stage) {
-    case Stage::Perceive:
-      return submit(stage, [](pipeline::Pipeline& p) { return p.perceive(); });
-    case Stage::Describe:
-      return submit(
-          stage, [](pipeline::Pipeline& p) { return p.perceive() && p.describe(); }, true);
-    case Stage::Formulate:
-      return submit(
-          stage, [](pipeline::Pipeline& p) { return p.formulate() && p.check(); }, true);
-    case Stage::Check:
-      return submit(stage, [](pipeline::Pipeline& p) { return p.check(); });
-    case Stage::Plan:
-      return submit(stage, [](pipeline::Pipeline& p) { return p.plan(); });
-    case Stage::Translate:
-      return submit(stage, [](pipeline::Pipeline& p) { return p.translate() && p.check_code(); });
-    case Stage::CheckCode:
-      return submit(stage, [](pipeline::Pipeline& p) { return p.check_code(); });
-    case Stage::DryRun:
-      return submit(stage, [](pipeline::Pipeline& p) { return p.dry_run(); });
-    case Stage::Approve:
-      return submit(stage, [](pipeline::Pipeline& p) { return p.approve("operator"); });
-    case Stage::Dispatch:
-      return submit(stage, [](pipeline::Pipeline& p) { return p.dispatch(); });
-  }
-  return false;
-}
-
-bool PipelineController::checkAndPlan() {
-  if (busy_ || pipeline_->session().problem.empty()) return false;
-  return submit(Stage::Plan, [](pipeline::Pipeline& p) { return p.check() && p.plan(); });
-}
-
-bool PipelineController::checkAndDryRun() {
-  if (busy_ || pipeline_->session().program.empty() || !pipeline_->current_plan()) return false;
-  return submit(Stage::DryRun, [](pipeline::Pipeline& p) { return p.check_code() && p.dry_run(); });
+bool PipelineController::run(pipeline::Action action) {
+  if (!canRun(action)) return false;
+  // Describe and Formulate read the goal: a changed one is applied first.
+  const bool takesGoal = action == pipeline::Action::Describe || action == pipeline::Action::Formulate;
+  return submit(
+      pipeline::reported_stage(*pipeline_, action),
+      [action](pipeline::Pipeline& p) { return pipeline::run(p, action); }, takesGoal);
 }
 
 bool PipelineController::resume(session::Session saved) {
@@ -307,24 +275,15 @@ bool PipelineController::setPendingFeedback(Stage loop, const QString& feedback)
   return true;
 }
 
-bool PipelineController::replan() {
-  if (busy_) return false;
-  const std::optional<Stage> stage = replanStage();
-  if (!stage) return false;
-  if (*stage == Stage::Formulate)
-    return submit(Stage::Formulate, [](pipeline::Pipeline& p) { return p.formulate() && p.check(); });
-  return submit(Stage::Translate, [](pipeline::Pipeline& p) { return p.translate() && p.check_code(); });
-}
-
 void PipelineController::cancel() {
   if (busy_) pipeline_->cancel();
 }
 
-bool PipelineController::canRun(Stage stage) const {
+bool PipelineController::canRun(pipeline::Action action, pipeline::UnappliedEdits edits) const {
   if (busy_) return false;
-  // Formulate reads the goal typed in the window, applied when the step starts.
-  if (stage == Stage::Formulate && goal_.empty()) return false;
-  return pipeline_->can_run(stage);
+  // Formulate reads the goal typed in the window, applied when the action starts.
+  edits.goal = goal_;
+  return pipeline::can_run(*pipeline_, action, edits);
 }
 
 std::optional<Stage> PipelineController::replanStage() const {

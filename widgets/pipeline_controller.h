@@ -9,12 +9,13 @@
 #include <optional>
 #include <string>
 
+#include "pipeline/operator_actions.h"
 #include "pipeline/pipeline.h"
-#include "pipeline/stage.h"
 #include "session/session.h"
+#include "session/stage.h"
 #include "widgets/reply_stream.h"
 
-Q_DECLARE_METATYPE(nesy::pipeline::Stage)
+Q_DECLARE_METATYPE(nesy::session::Stage)
 Q_DECLARE_METATYPE(nesy::session::Attempt)
 Q_DECLARE_METATYPE(nesy::session::Diagnostic)
 Q_DECLARE_METATYPE(nesy::session::LogEntry)
@@ -42,18 +43,11 @@ class PipelineController : public QObject {
   // qRegisterMetaType for the signal argument types; the constructor calls it.
   static void registerMetaTypes();
 
-  // Starts the operator's step for `stage` on the worker: Describe runs perceive then
-  // describe, Formulate runs formulate then check, Translate runs translate then check-code,
-  // Approve approves as "operator"; Perceive, Check, Plan, CheckCode, DryRun and Dispatch
-  // run alone. False (nothing started) while busy or when canRun(stage) is false.
-  bool runStage(pipeline::Stage stage);
-  // Re-runs the failed loop's LLM stage with its feedback: formulate (then check) after a
-  // check or plan failure, translate (then check-code) after check-code or dry-run.
-  bool replan();
-  // The edited problem checked then planned; the edited program checked then dry-run
-  // (after applyProblem / applyProgram).
-  bool checkAndPlan();
-  bool checkAndDryRun();
+  // Starts the operator's action on the worker: its stages are core's to decide
+  // (pipeline::stages_of — Describe perceives then describes, Plan checks an unchecked
+  // problem first, Replan re-runs the failed loop with its feedback, …). False (nothing
+  // started) while busy or when canRun(action) is false.
+  bool run(pipeline::Action action);
   // A saved session reopened (Pipeline::resume) on the worker; stageDone(Perceive, ok)
   // when it is done. The controller must have been built on the session's scene.
   bool resume(session::Session saved);
@@ -70,8 +64,8 @@ class PipelineController : public QObject {
   [[nodiscard]] world::Issues applySectionPosition(const QString& section, double x, double y);
   bool revertTo(int attemptNumber);
   // The feedback the next Replan of that loop sends (Stage::Formulate or Stage::Translate).
-  [[nodiscard]] QString pendingFeedback(pipeline::Stage loop) const;
-  bool setPendingFeedback(pipeline::Stage loop, const QString& feedback);
+  [[nodiscard]] QString pendingFeedback(session::Stage loop) const;
+  bool setPendingFeedback(session::Stage loop, const QString& feedback);
 
   // UI thread. Stops the running stage at its next check; it records itself cancelled.
   // The session goes on: the next job starts with the flag cleared.
@@ -82,11 +76,11 @@ class PipelineController : public QObject {
   void setGoal(const QString& goal);
   [[nodiscard]] QString goal() const { return QString::fromStdString(goal_); }
 
-  // Whether runStage(stage) would start: not busy, and the pipeline says the stage has its
-  // inputs (Pipeline::can_run: a stale look after a dispatch, a spent dry run…).
-  [[nodiscard]] bool canRun(pipeline::Stage stage) const;
-  // The stage replan() would run, if the last attempt failed in a way the LLM can fix.
-  [[nodiscard]] std::optional<pipeline::Stage> replanStage() const;
+  // Whether run(action) would start: not busy, and pipeline::can_run says so with the goal
+  // set here and the edits the operator typed (applied by the caller as the action starts).
+  [[nodiscard]] bool canRun(pipeline::Action action, pipeline::UnappliedEdits edits = {}) const;
+  // The loop run(Action::Replan) would repeat, if the last attempt failed in a way the LLM can fix.
+  [[nodiscard]] std::optional<session::Stage> replanStage() const;
   [[nodiscard]] bool isBusy() const { return busy_; }
   // The index of the first attempt the last job recorded (its attempts are
   // session().attempts[jobFirstAttempt()…]).
@@ -102,12 +96,12 @@ class PipelineController : public QObject {
   [[nodiscard]] QString backendName() const;
 
  signals:
-  void stageStarted(nesy::pipeline::Stage stage, int round);
+  void stageStarted(nesy::session::Stage stage, int round);
   // `fraction` in [0, 1], or < 0 when unknown. Coalesced: a burst delivers its latest.
-  void progress(nesy::pipeline::Stage stage, double fraction, const QString& text);
-  void diagnostic(nesy::pipeline::Stage stage, const nesy::session::Diagnostic& diagnostic);
+  void progress(nesy::session::Stage stage, double fraction, const QString& text);
+  void diagnostic(nesy::session::Stage stage, const nesy::session::Diagnostic& diagnostic);
   void attemptRecorded(const nesy::session::Attempt& attempt);
-  void stageFinished(nesy::pipeline::Stage stage, const nesy::session::Attempt& attempt);
+  void stageFinished(nesy::session::Stage stage, const nesy::session::Attempt& attempt);
   void logEntry(const nesy::session::LogEntry& entry);
   // The running attempt's reply as it streams in: all of it so far, not the latest piece.
   // Coalesced like progress: a burst of pieces is one signal with what they added. Each
@@ -115,9 +109,9 @@ class PipelineController : public QObject {
   // of these, is the answer — a stream that breaks off is recorded as a failure.
   void replyStreamed(const nesy::widgets::ReplyStream& stream);
   void busyChanged(bool busy);
-  // The operator's step started by runStage/replan/… is over; `stage` is the step's
-  // (Formulate for formulate + check). pipeline() is readable again.
-  void stageDone(nesy::pipeline::Stage stage, bool ok);
+  // The operator's action started by run() is over; `stage` is the one it reports as
+  // (pipeline::reported_stage: Formulate for formulate + check). pipeline() is readable again.
+  void stageDone(nesy::session::Stage stage, bool ok);
   // A stage threw (a bug in core, not a stage failure): the message.
   void failed(const QString& message);
 
@@ -126,7 +120,7 @@ class PipelineController : public QObject {
   using Job = std::function<bool(pipeline::Pipeline&)>;
 
   // `takesGoal`: the job reads the goal (describe, formulate, run), so a changed one applies.
-  bool submit(pipeline::Stage stage, Job job, bool takesGoal = false);
+  bool submit(session::Stage stage, Job job, bool takesGoal = false);
   // Builds the pipeline for `goal_` (at construction).
   void rebuild();
   // Applies a changed goal_ before a job: returns what the job must redo first.

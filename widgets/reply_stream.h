@@ -8,13 +8,13 @@
 #include <optional>
 #include <string>
 
-#include "pipeline/stage.h"
 #include "session/session.h"
+#include "session/stage.h"
 
 namespace nesy::widgets {
 
 struct ReplyStream {
-  pipeline::Stage stage = pipeline::Stage::Describe;
+  session::Stage stage = session::Stage::Describe;
   int round = 0;                   // the attempt's round in its loop (stage_started's)
   std::string text;                // the answer so far
   std::string reasoning;           // the reasoning so far, where the server streams it apart

@@ -27,20 +27,86 @@ const QString kSuffix = QStringLiteral("nesy");
 
 }  // namespace
 
+// The dialogs' texts stay SessionDocument's for the translation (its context in the .ts).
+DocumentPrompts::Unsaved DialogPrompts::askUnsaved(bool unappliedEdits) {
+  QMessageBox box(QMessageBox::Question, SessionDocument::tr("Unsaved Session"),
+                  unappliedEdits ? SessionDocument::tr(
+                                       "Edits typed into the editors are not applied, and the session is not saved. "
+                                       "Apply the edits and save the session first?")
+                                 : SessionDocument::tr("The session has changes that are not saved. Save them first?"),
+                  QMessageBox::NoButton, parent_);
+  box.setObjectName(QStringLiteral("unsavedChangesBox"));
+  box.setStandardButtons(QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+  box.setDefaultButton(QMessageBox::Save);
+  switch (box.exec()) {
+    case QMessageBox::Save:
+      return Unsaved::Save;
+    case QMessageBox::Discard:
+      return Unsaved::Discard;
+    default:
+      return Unsaved::Cancel;
+  }
+}
+
+QString DialogPrompts::chooseOpenPath(const QString& folder) {
+  QFileDialog dialog(parent_, SessionDocument::tr("Open Session"), folder,
+                     SessionDocument::tr("NeSyPlan sessions (*.nesy);;All files (*)"));
+  dialog.setObjectName(QStringLiteral("openSessionDialog"));
+  dialog.setOption(QFileDialog::DontUseNativeDialog);  // the same dialog everywhere
+  dialog.setFileMode(QFileDialog::ExistingFile);
+  if (dialog.exec() != QDialog::Accepted || dialog.selectedFiles().isEmpty()) return {};
+  return dialog.selectedFiles().constFirst();
+}
+
+QString DialogPrompts::chooseSavePath(const QString& suggested) {
+  QFileDialog dialog(parent_, SessionDocument::tr("Save Session As"), suggested,
+                     SessionDocument::tr("NeSyPlan sessions (*.nesy)"));
+  dialog.setObjectName(QStringLiteral("saveSessionDialog"));
+  dialog.setOption(QFileDialog::DontUseNativeDialog);
+  dialog.setAcceptMode(QFileDialog::AcceptSave);
+  dialog.setDefaultSuffix(kSuffix);
+  if (dialog.exec() != QDialog::Accepted || dialog.selectedFiles().isEmpty()) return {};
+  return dialog.selectedFiles().constFirst();
+}
+
+// Titled and named by the step that failed: a test finds the box by its name.
+void DialogPrompts::showFailure(Failure failure, const QString& message) {
+  const auto [title, name] = [failure]() -> std::pair<QString, QString> {
+    switch (failure) {
+      case Failure::Start:
+        return {SessionDocument::tr("New Session"), QStringLiteral("startFailedBox")};
+      case Failure::Open:
+        return {SessionDocument::tr("Open Session"), QStringLiteral("openFailedBox")};
+      case Failure::Resume:
+        return {SessionDocument::tr("Open Session"), QStringLiteral("resumeFailedBox")};
+      case Failure::Reconfigure:
+        return {SessionDocument::tr("Settings"), QStringLiteral("settingsFailedBox")};
+      case Failure::Save:
+        return {SessionDocument::tr("Save Session"), QStringLiteral("saveFailedBox")};
+    }
+    return {};
+  }();
+  QMessageBox box(QMessageBox::Warning, title, message, QMessageBox::Ok, parent_);
+  box.setObjectName(name);
+  box.exec();
+}
+
 SessionDocument::SessionDocument(MainWindow& window, ControllerFactory factory, QSettings& settings,
                                  QString recoveryDir, QObject* parent)
     : QObject(parent),
       window_(window),
       factory_(std::move(factory)),
       settings_(settings),
-      recoveryDir_(std::move(recoveryDir)) {
+      recoveryDir_(std::move(recoveryDir)),
+      prompts_(std::make_unique<DialogPrompts>(&window_)) {
   ActionRegistry& registry = window_.actionRegistry();
   connect(registry.action(ActionId::New), &QAction::triggered, this, [this] {
     if (startScene_ && maybeSave()) start(*startScene_);
   });
   connect(registry.action(ActionId::Open), &QAction::triggered, this, [this] {
     if (!maybeSave()) return;
-    if (const QString path = askOpenPath(); !path.isEmpty()) open(path, false);
+    if (const QString path = prompts_->chooseOpenPath(QFileInfo(path_).absolutePath()); !path.isEmpty())
+      open(path, false);
   });
   connect(registry.action(ActionId::Save), &QAction::triggered, this, &SessionDocument::save);
   connect(registry.action(ActionId::SaveAs), &QAction::triggered, this, [this] {
@@ -61,11 +127,17 @@ SessionDocument::SessionDocument(MainWindow& window, ControllerFactory factory, 
 
 SessionDocument::~SessionDocument() = default;
 
+void SessionDocument::setPrompts(std::unique_ptr<DocumentPrompts> prompts) {
+  prompts_ = prompts ? std::move(prompts) : std::make_unique<DialogPrompts>(&window_);
+}
+
 bool SessionDocument::install(std::unique_ptr<PipelineController> controller) {
   if (!controller) return false;
   wiring_.reset();
+  // Its commands hold the controller they were made on, which goes now.
+  undoStack_.clear();
   controller_ = std::move(controller);
-  wiring_ = std::make_unique<OperatorController>(window_, *controller_);
+  wiring_ = std::make_unique<OperatorController>(window_, *controller_, undoStack_);
   // Anything the pipeline records is new work; the operator's typing becomes work when applied.
   connect(controller_.get(), &PipelineController::attemptRecorded, this, [this] { setModified(true); });
   connect(controller_.get(), &PipelineController::logEntry, this, [this] { setModified(true); });
@@ -83,7 +155,7 @@ bool SessionDocument::start(const world::Scene& scene, const QString& goal) {
   QString error;
   std::unique_ptr<PipelineController> controller = factory_(scene, error);
   if (!controller) {
-    QMessageBox::warning(&window_, tr("New Session"), tr("Cannot start a session: %1").arg(error));
+    prompts_->showFailure(DocumentPrompts::Failure::Start, tr("Cannot start a session: %1").arg(error));
     return false;
   }
   if (!goal.isEmpty()) controller->setGoal(goal);
@@ -97,17 +169,14 @@ bool SessionDocument::open(const QString& path, bool askFirst) {
   if (askFirst && !maybeSave()) return false;
   session::SessionLoad load = session::load_session(path.toStdString());
   if (!load.ok()) {
-    QMessageBox box(QMessageBox::Warning, tr("Open Session"),
-                    tr("The session could not be opened:\n%1").arg(QString::fromStdString(load.error)), QMessageBox::Ok,
-                    &window_);
-    box.setObjectName(QStringLiteral("openFailedBox"));
-    box.exec();
+    prompts_->showFailure(DocumentPrompts::Failure::Open,
+                          tr("The session could not be opened:\n%1").arg(QString::fromStdString(load.error)));
     return false;
   }
   QString error;
   std::unique_ptr<PipelineController> controller = factory_(load.session->scene, error);
   if (!controller) {
-    QMessageBox::warning(&window_, tr("Open Session"), tr("Cannot resume %1: %2").arg(path, error));
+    prompts_->showFailure(DocumentPrompts::Failure::Resume, tr("Cannot resume %1: %2").arg(path, error));
     return false;
   }
   if (!startScene_) startScene_ = load.session->scene;
@@ -132,7 +201,7 @@ bool SessionDocument::reconfigure() {
   QString error;
   std::unique_ptr<PipelineController> controller = factory_(current.scene, error);
   if (!controller) {
-    QMessageBox::warning(&window_, tr("Settings"), tr("The new settings cannot be used: %1").arg(error));
+    prompts_->showFailure(DocumentPrompts::Failure::Reconfigure, tr("The new settings cannot be used: %1").arg(error));
     return false;
   }
   controller->resume(std::move(current));
@@ -155,9 +224,7 @@ bool SessionDocument::saveAs(const QString& target) {
   if (QFileInfo(path).suffix().isEmpty()) path += QLatin1Char('.') + kSuffix;
   QString error;
   if (!write(path, error)) {
-    QMessageBox box(QMessageBox::Warning, tr("Save Session"), error, QMessageBox::Ok, &window_);
-    box.setObjectName(QStringLiteral("saveFailedBox"));
-    box.exec();
+    prompts_->showFailure(DocumentPrompts::Failure::Save, error);
     return false;
   }
   setPath(path);
@@ -186,51 +253,28 @@ bool SessionDocument::maybeSave() {
   // Text typed into an editor and not applied is work too: it would go with the window.
   const bool unapplied = wiring_ && wiring_->hasUnappliedEdits();
   if (!modified_ && !unapplied) return true;
-  QMessageBox box(QMessageBox::Question, tr("Unsaved Session"),
-                  unapplied ? tr("Edits typed into the editors are not applied, and the session is not saved. "
-                                 "Apply the edits and save the session first?")
-                            : tr("The session has changes that are not saved. Save them first?"),
-                  QMessageBox::NoButton, &window_);
-  box.setObjectName(QStringLiteral("unsavedChangesBox"));
-  box.setStandardButtons(QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
-  box.setDefaultButton(QMessageBox::Save);
-  switch (box.exec()) {
-    case QMessageBox::Save:
+  switch (prompts_->askUnsaved(unapplied)) {
+    case DocumentPrompts::Unsaved::Save:
       if (unapplied) wiring_->applyEdits();
       return save();
-    case QMessageBox::Discard:
+    case DocumentPrompts::Unsaved::Discard:
       discardRecovery();
       return true;
-    default:
+    case DocumentPrompts::Unsaved::Cancel:
       return false;
   }
-}
-
-QString SessionDocument::askOpenPath() {
-  if (chooser_) return chooser_(false);
-  QFileDialog dialog(&window_, tr("Open Session"), QFileInfo(path_).absolutePath(),
-                     tr("NeSyPlan sessions (*.nesy);;All files (*)"));
-  dialog.setObjectName(QStringLiteral("openSessionDialog"));
-  dialog.setOption(QFileDialog::DontUseNativeDialog);  // the same dialog everywhere
-  dialog.setFileMode(QFileDialog::ExistingFile);
-  if (dialog.exec() != QDialog::Accepted || dialog.selectedFiles().isEmpty()) return {};
-  return dialog.selectedFiles().constFirst();
+  return false;
 }
 
 QString SessionDocument::askSavePath() {
-  if (chooser_) return chooser_(true);
-  QFileDialog dialog(&window_, tr("Save Session As"), path_.isEmpty() ? QDir::homePath() : path_,
-                     tr("NeSyPlan sessions (*.nesy)"));
-  dialog.setObjectName(QStringLiteral("saveSessionDialog"));
-  dialog.setOption(QFileDialog::DontUseNativeDialog);
-  dialog.setAcceptMode(QFileDialog::AcceptSave);
-  dialog.setDefaultSuffix(kSuffix);
-  if (dialog.exec() != QDialog::Accepted || dialog.selectedFiles().isEmpty()) return {};
-  return dialog.selectedFiles().constFirst();
+  return prompts_->chooseSavePath(path_.isEmpty() ? QDir::homePath() : path_);
 }
 
 void SessionDocument::setModified(bool modified) {
   modified_ = modified;
+  // One way only: an undo appends to the session's history, so the stack back at its clean
+  // index is not the session that was saved.
+  if (!modified) undoStack_.setClean();
   window_.setWindowModified(modified);
 }
 

@@ -4,8 +4,8 @@
 
 namespace nesy::widgets {
 
-QString stageDisplayName(pipeline::Stage stage) {
-  using pipeline::Stage;
+QString stageDisplayName(session::Stage stage) {
+  using session::Stage;
   switch (stage) {
     case Stage::Perceive:
       return QCoreApplication::translate("Stage", "perceive");
@@ -29,11 +29,6 @@ QString stageDisplayName(pipeline::Stage stage) {
       return QCoreApplication::translate("Stage", "dispatch");
   }
   return {};
-}
-
-QString stageDisplayName(std::string_view stage) {
-  if (const std::optional<pipeline::Stage> known = pipeline::parse_stage(stage)) return stageDisplayName(*known);
-  return QString::fromUtf8(stage.data(), static_cast<qsizetype>(stage.size()));
 }
 
 }  // namespace nesy::widgets

@@ -101,44 +101,8 @@ int run_plan(const PlanOptions& o) {
     }
   }
   if (o.json) {
-    nlohmann::json j{{"status", planner::to_string(s.status)},
-                     {"plan", s.plan},
-                     {"cost", s.cost},
-                     {"expanded", s.stats.expanded},
-                     {"generated", s.stats.generated},
-                     {"evaluated", s.stats.evaluated},
-                     {"search_time_s", s.stats.search_seconds},
-                     {"search_cpu_s", s.stats.search_cpu_seconds},
-                     {"total_time_s", r.total_seconds},
-                     {"peak_search_memory_bytes", s.stats.peak_memory_bytes},
-                     {"peak_resident_growth_bytes", s.stats.peak_resident_growth_bytes},
-                     {"state_variables", s.stats.state_variables},
-                     {"state_bits", s.stats.state_bits},
-                     {"planner", s.planner}};
-    if (info->built_in) {
-      j["grounding"] = {{"facts", r.grounding.facts},
-                        {"operators", r.grounding.operators},
-                        {"static_facts", r.grounding.static_facts},
-                        {"invariant_groups", r.grounding.groups},
-                        {"seconds", r.grounding.seconds}};
-    }
-    if (r.schedule) {
-      // The plan on two arms: lanes of {step, action, start, end} in step slots.
-      nlohmann::json lanes = nlohmann::json::array();
-      for (const auto& lane : r.schedule->lanes) {
-        nlohmann::json steps = nlohmann::json::array();
-        for (const planner::ScheduledStep& step : lane) {
-          steps.push_back(
-              {{"step", step.step}, {"action", s.plan[step.step]}, {"start", step.start}, {"end", step.end}});
-        }
-        lanes.push_back(std::move(steps));
-      }
-      j["two_arm"] = {{"lanes", lanes}, {"makespan", r.schedule->makespan}};
-    }
-    if (s.stats.initial_h) j["initial_h"] = *s.stats.initial_h;
-    if (s.status == planner::SearchStatus::Limit) j["limit"] = planner::to_string(s.limit);
-    if (!s.explanation.empty()) j["explanation"] = s.explanation;
-    std::cout << j.dump(2) << "\n";
+    // The grounding is reported for the built-in planners only: Fast Downward grounds on its own.
+    std::cout << planner::to_json(r, info->built_in).dump(2) << "\n";
   } else if (s.status == planner::SearchStatus::Solved) {
     for (const std::string& step : s.plan) std::cout << step << "\n";
     std::cout << "; cost = " << s.cost << ", " << s.plan.size() << " steps, " << s.stats.expanded << " expanded, "

@@ -49,7 +49,7 @@ class PrintingObserver final : public pipeline::Observer {
                            a.simulated ? " (simulated)" : "");
     }
     if (a.streamed && !a.simulated) tokens += fmt::format(", first token {:.2f} s", a.first_token_seconds);
-    out_ << fmt::format("#{:<3} {:<10} {:<2} {:<40} {:.2f} s{}\n", a.number, a.stage,
+    out_ << fmt::format("#{:<3} {:<10} {:<2} {:<40} {:.2f} s{}\n", a.number, session::to_string(a.stage),
                         a.round > 0 ? fmt::format("r{}", a.round) : std::string(), what, a.seconds, tokens);
     if (!a.failure_message.empty()) out_ << "      " << a.failure_message << "\n";
     if (!a.injected_fault.empty()) out_ << "      (the simulator injected: " << a.injected_fault << ")\n";
@@ -65,7 +65,7 @@ class PrintingObserver final : public pipeline::Observer {
 // Whether execution ran at all (it may have stopped part-way).
 bool executed(const session::Session& s) {
   return std::any_of(s.attempts.begin(), s.attempts.end(), [](const session::Attempt& a) {
-    return a.stage == "dispatch" && a.failure != pipeline::kNotApproved;
+    return a.stage == session::Stage::Dispatch && a.failure != pipeline::kNotApproved;
   });
 }
 
@@ -119,7 +119,8 @@ int run(const RunOptions& o) {
   if (o.json) {
     nlohmann::json attempts = nlohmann::json::array();
     for (const session::Attempt& a : s.attempts) {
-      nlohmann::json j{{"stage", a.stage}, {"round", a.round}, {"failure", nullptr}, {"seconds", a.seconds}};
+      nlohmann::json j{
+          {"stage", session::to_string(a.stage)}, {"round", a.round}, {"failure", nullptr}, {"seconds", a.seconds}};
       if (!a.failure.empty()) j["failure"] = a.failure;
       if (!a.failure_message.empty()) j["message"] = a.failure_message;
       if (a.prompt_tokens + a.completion_tokens > 0) j["tokens"] = a.prompt_tokens + a.completion_tokens;

@@ -15,9 +15,8 @@ namespace nesy::pipeline {
 namespace {
 
 // The checks that judge an LLM stage's artifact, up to the next answer of the same loop.
-bool judges(const std::string& llm_stage, const std::string& stage) {
-  if (llm_stage == "formulate") return stage == "check" || stage == "plan";
-  return stage == "check-code" || stage == "dry-run";
+bool judges(session::Stage llm_stage, session::Stage stage) {
+  return stage != llm_stage && session::loop_of(stage) == llm_stage;
 }
 
 }  // namespace
@@ -35,13 +34,14 @@ BenchRun bench_run_of(const session::Session& s) {
     const session::Attempt& a = s.attempts[i];
     run.attempts.push_back({a.stage, a.failure, a.injected_fault, {}});
     run.tokens += a.prompt_tokens + a.completion_tokens;
-    const bool llm_answer = (a.stage == "formulate" || a.stage == "translate") && !a.model.empty();
+    const bool llm_answer =
+        (a.stage == session::Stage::Formulate || a.stage == session::Stage::Translate) && !a.model.empty();
     if (llm_answer && a.round > 0) ++run.replans;
     if (a.failure == kStuck) stuck = true;
     if (!llm_answer) continue;
-    std::string& first = a.stage == "formulate" ? first_formulate_fault : first_translate_fault;
+    std::string& first = a.stage == session::Stage::Formulate ? first_formulate_fault : first_translate_fault;
     if (first == "?") first = a.injected_fault;
-    (a.stage == "formulate" ? last_formulate_fault : last_translate_fault) = a.injected_fault;
+    (a.stage == session::Stage::Formulate ? last_formulate_fault : last_translate_fault) = a.injected_fault;
     if (a.injected_fault.empty()) continue;
 
     // Where did this answer's fault go: the first check after it that failed, or execution.
@@ -63,7 +63,7 @@ BenchRun bench_run_of(const session::Session& s) {
       for (std::size_t j = i + 1; j < s.attempts.size(); ++j) {
         const session::Attempt& b = s.attempts[j];
         if (b.stage == a.stage) break;  // the next answer of the same loop replaced it
-        if (b.stage == "dispatch" && b.failure != kNotApproved) executed = true;
+        if (b.stage == session::Stage::Dispatch && b.failure != kNotApproved) executed = true;
         if (judges(a.stage, b.stage) && !b.failure.empty()) {
           detected = b.failure;
           break;

@@ -23,7 +23,7 @@ namespace nesy::pipeline {
 
 // One stage run, as the benchmark sees it.
 struct BenchAttempt {
-  std::string stage;           // "formulate", "check", "plan", "translate", "check-code", "dry-run", …
+  session::Stage stage = session::Stage::Formulate;
   std::string failure;         // a docs/pipeline.md code, "" when the stage succeeded
   std::string injected_fault;  // LLM stages with the simulator: the fault in the answer, "" none
   std::string detected;        // an answer with a fault: the failure code that caught it, "" none

@@ -6,6 +6,7 @@ nesy_floor(NAME exec
     dispatch_result.cpp
     dispatch_steps.cpp
     execution_trace.cpp
+    plan_timeline.cpp
     rtde_protocol.cpp
     simulated_executor.cpp
     ur_connection.cpp

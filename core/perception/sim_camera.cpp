@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "perception/camera_geometry.h"
+#include "world/table_box.h"
 
 namespace nesy::perception {
 
@@ -34,8 +35,6 @@ const std::array<ColourEntry, 10> kColourTable{{
 // Top faces brighten by this fraction per metre above a block standing on the table: +3 %
 // per 5 cm block, enough for a detector to tell stack levels apart, not enough to change a hue.
 constexpr double kHeightShadePerMetre = 0.6;
-constexpr double kTableThickness = 0.03;
-constexpr double kTablePadding = 0.15;      // table edge beyond the sections, basket and arm bases
 constexpr double kMarkingHalfSize = 0.035;  // section outline: 7 cm square around the 5 cm footprint
 constexpr double kBasketWall = 0.008;
 constexpr double kBasketFloor = 0.002;  // above the table, so the floor never ties with it in depth
@@ -253,29 +252,6 @@ void rasterise(const Face& face, int index, const CameraGeometry& camera, Buffer
   }
 }
 
-struct TableExtent {
-  double x_min, x_max, y_min, y_max;
-};
-
-// The cell has no table outline, so the table is what its furniture needs: the sections,
-// the basket and the arm bases, padded.
-TableExtent table_extent(const world::Cell& cell) {
-  TableExtent e{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
-                std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
-  const auto include = [&](double x, double y, double half) {
-    e.x_min = std::min(e.x_min, x - half);
-    e.x_max = std::max(e.x_max, x + half);
-    e.y_min = std::min(e.y_min, y - half);
-    e.y_max = std::max(e.y_max, y + half);
-  };
-  for (const world::TableSection& s : cell.sections) include(s.pose.position.x, s.pose.position.y, kMarkingHalfSize);
-  include(cell.basket.pose.position.x, cell.basket.pose.position.y,
-          std::max(cell.basket.size.x, cell.basket.size.y) / 2);
-  for (const world::Arm& a : cell.arms) include(a.base.position.x, a.base.position.y, 0);
-  if (!std::isfinite(e.x_min)) e = {-0.5, 0.5, -0.5, 0.5};  // an empty cell: a 1 m table at the origin
-  return {e.x_min - kTablePadding, e.x_max + kTablePadding, e.y_min - kTablePadding, e.y_max + kTablePadding};
-}
-
 world::Pose at(double x, double y, double z) {
   return {{x, y, z}, {}};
 }
@@ -473,10 +449,10 @@ RenderedFrame SimulatedCamera::render(const world::World& world, const RenderReq
     floor.bgr = shaded(kFloorColour, 1);
     faces.push_back(std::move(floor));
   }
-  const TableExtent table = table_extent(cell);
-  list.box(
-      at((table.x_min + table.x_max) / 2, (table.y_min + table.y_max) / 2, cell.table_height - kTableThickness / 2),
-      {table.x_max - table.x_min, table.y_max - table.y_min, kTableThickness}, kTableColour, 0, 0, false, faces);
+  // The table the collision world checks motion against (world::table_box), so that an
+  // image shows table only where the robot has one.
+  const world::TableBox table = world::table_box(cell);
+  list.box(world::Pose{table.centre(), {}}, table.size(), kTableColour, 0, 0, false, faces);
   const std::size_t first_object = faces.size();
 
   // Objects bottom-up by their top (the painter's order the tie rule relies on).

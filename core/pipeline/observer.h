@@ -7,10 +7,12 @@
 #include <string>
 
 #include "llm/chat.h"
-#include "pipeline/stage.h"
 #include "session/session.h"
+#include "session/stage.h"
 
 namespace nesy::pipeline {
+
+using session::Stage;  // the stages are the session's (session/stage.h)
 
 class Observer {
  public:

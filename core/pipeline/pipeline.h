@@ -1,6 +1,6 @@
 #pragma once
 
-// The orchestrator (docs/pipeline.md, issue 8): the ten stages over the components, each
+// The orchestrator (docs/pipeline.md): the ten stages over the components, each
 // runnable alone (the GUI's buttons) or all in order with the replanning policy (the CLI,
 // the benchmark). Every stage run is one session::Attempt; observers hear of each; the
 // session stays consistent whenever it stops, cancellation included.
@@ -33,14 +33,15 @@
 #include "llm/prompt_template.h"
 #include "pddl/ast.h"
 #include "pddl/source_text.h"
+#include "pipeline/attempt_ref.h"
 #include "pipeline/observer.h"
 #include "pipeline/pipeline_settings.h"
 #include "pipeline/scene_perception.h"
-#include "pipeline/stage.h"
 #include "pipeline/watched_execution.h"
 #include "planner/deorder.h"
 #include "robot/robot_model.h"
 #include "session/session.h"
+#include "session/stage.h"
 #include "world/issue.h"
 #include "world/scene_file.h"
 
@@ -191,8 +192,10 @@ class Pipeline {
     llm::TemplateValues fix;    // the fix prompt's values (later rounds)
   };
 
-  session::Attempt& begin(Stage stage, int round = 0);
-  bool finish(session::Attempt& attempt, const std::string& failure = {}, const std::string& message = {});
+  // Every stage run is an attempt begun here and finished once; the handle stays valid while
+  // stages nested in it record theirs.
+  AttemptRef begin(Stage stage, int round = 0);
+  bool finish(AttemptRef attempt, const std::string& failure = {}, const std::string& message = {});
   bool missing(Stage stage, const std::string& what);
   // The refusal of a stage that would read the camera's last look after a dispatch moved
   // the cell (look_stale()).
@@ -203,10 +206,10 @@ class Pipeline {
   void log(const std::string& kind, const std::string& text, const std::string& arm = {});
   void progress(Stage stage, double fraction, const std::string& text);
   // `max_tokens` 0: the settings' limit.
-  std::optional<llm::Response> ask(session::Attempt& attempt, std::vector<llm::Message> messages,
-                                   const std::string& purpose, const pddl::Plan* plan, int max_tokens = 0);
+  std::optional<llm::Response> ask(AttemptRef attempt, std::vector<llm::Message> messages, const std::string& purpose,
+                                   const pddl::Plan* plan, int max_tokens = 0);
   bool take_turn(Loop& loop, const LoopTurn& turn);
-  bool take_answer(Loop& loop, const LoopTurn& turn, session::Attempt& attempt, const llm::Response& reply);
+  bool take_answer(Loop& loop, const LoopTurn& turn, AttemptRef attempt, const llm::Response& reply);
   bool run_problem_loop();
   bool run_program_loop();
   bool use_program(const std::string& program, bool from_fallback);
@@ -223,9 +226,9 @@ class Pipeline {
   // starts where the arms stand); an arm that cannot be read keeps what was known. Logged.
   void read_arm_positions();
   // After a dispatch that stopped part-way: the world and the arms as observed, and what
-  // planning goes on from there (docs/dispatch.md "After a fault"). `index`: the dispatch
-  // attempt, still open.
-  bool after_partial_dispatch(std::size_t index, const exec::DispatchResult& result,
+  // planning goes on from there (docs/dispatch.md "After a fault"). `attempt`: the dispatch's,
+  // still open.
+  bool after_partial_dispatch(AttemptRef attempt, const exec::DispatchResult& result,
                               const exec::DispatchObservation& seen);
   void invalidate_after(Stage stage);
   // operator_goal_ for session_.goal against the cell now.

@@ -5,17 +5,10 @@
 
 #include "llm/extract.h"
 #include "pipeline/pipeline.h"
+#include "session/attempt_queries.h"
 
 namespace nesy::pipeline {
 namespace {
-
-bool is_problem_side(const std::string& stage) {
-  return stage == "formulate" || stage == "check" || stage == "plan";
-}
-
-bool is_program_side(const std::string& stage) {
-  return stage == "translate" || stage == "check-code" || stage == "dry-run";
-}
 
 // The attempt the stage's loop counts: an answer of the model (not cancelled, not lost in
 // transport: those do not advance a loop's round, see take_turn).
@@ -54,7 +47,7 @@ void Pipeline::resume(session::Session saved) {
   // The cell is where a dispatch left it. Without one it is the scene as it began: a run
   // without execution records its dry run's end as final_world, which no arm produced.
   const bool dispatched = std::any_of(session_.attempts.begin(), session_.attempts.end(),
-                                      [](const session::Attempt& a) { return a.stage == "dispatch"; });
+                                      [](const session::Attempt& a) { return a.stage == Stage::Dispatch; });
   if (session_.final_world && dispatched) world_ = *session_.final_world;
   // The look derived above is of the scene as it began; a dispatch moved the cell since.
   look_stale_ = dispatched && world_ != in_.scene.world;
@@ -75,8 +68,8 @@ void Pipeline::rebuild_loops() {
   problem_loop_ = {};
   program_loop_ = {};
   for (const session::Attempt& a : session_.attempts) {
-    if (a.stage == "describe" && a.edited_by_operator) problem_loop_ = {};
-    const bool formulate = a.stage == "formulate", translate = a.stage == "translate";
+    if (a.stage == Stage::Describe && a.edited_by_operator) problem_loop_ = {};
+    const bool formulate = a.stage == Stage::Formulate, translate = a.stage == Stage::Translate;
     if (!formulate && !translate) continue;
     Loop& loop = formulate ? problem_loop_ : program_loop_;
     if (a.edited_by_operator) {
@@ -96,17 +89,13 @@ void Pipeline::rebuild_loops() {
           fmt::format("the reply contained no {}: {}", formulate ? "problem file" : "program", a.failure_message);
   }
   // The last failure of each side, when it came after the loop's last answer.
-  const auto last_of = [this](bool (*side)(const std::string&)) -> const session::Attempt* {
-    for (auto it = session_.attempts.rbegin(); it != session_.attempts.rend(); ++it)
-      if (side(it->stage)) return &*it;
-    return nullptr;
-  };
-  if (const session::Attempt* a = last_of(is_problem_side); a != nullptr && a->stage == "plan" && !a->failure.empty())
+  if (const session::Attempt* a = session::last_attempt_in_loop(session_, Stage::Formulate);
+      a != nullptr && a->stage == Stage::Plan && !a->failure.empty())
     problem_loop_.feedback = a->failure == "problem.semantic.unreachable"
                                  ? "The planner proved that no plan reaches the goal:\n" + a->failure_message
                                  : "The planner stopped without a plan: " + a->failure_message;
-  if (const session::Attempt* a = last_of(is_program_side);
-      a != nullptr && a->stage == "dry-run" && !a->failure.empty())
+  if (const session::Attempt* a = session::last_attempt_in_loop(session_, Stage::Translate);
+      a != nullptr && a->stage == Stage::DryRun && !a->failure.empty())
     program_loop_.feedback = a->artifact;  // the steps done and the traceback, as sent then
 }
 
@@ -118,14 +107,14 @@ void Pipeline::derive_after_load() {
   const std::string frame = session_.frame_png, saved_plan = session_.plan;
   const std::optional<std::vector<session::DetectionRecord>> edited = session_.edited_detections;
   const std::vector<session::Approval> approvals = session_.approvals;  // plan() would invalidate them
-  const auto succeeded = [this, attempts](const char* stage) {
+  const auto succeeded = [this, attempts](Stage stage) {
     for (std::size_t i = attempts; i-- > 0;)
       if (session_.attempts[i].stage == stage) return session_.attempts[i].failure.empty();
     return false;
   };
   // The simulated camera is deterministic: the same world gives the same detections.
   if (std::any_of(session_.attempts.begin(), session_.attempts.end(),
-                  [](const session::Attempt& a) { return a.stage == "perceive" && a.failure.empty(); }))
+                  [](const session::Attempt& a) { return a.stage == Stage::Perceive && a.failure.empty(); }))
     perceive();
   // The operator's renames and deletes, over what the camera sees again.
   if (edited && perception_) {
@@ -134,7 +123,7 @@ void Pipeline::derive_after_load() {
   }
   session_.edited_detections = edited;
   if (!session_.problem.empty()) check();
-  if (problem_ && !saved_plan.empty() && succeeded("plan")) {
+  if (problem_ && !saved_plan.empty() && succeeded(Stage::Plan)) {
     plan();
     if (session_.plan != saved_plan) {  // another plan than the one saved: the operator plans again
       plan_.reset();

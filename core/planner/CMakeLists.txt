@@ -15,5 +15,5 @@ nesy_floor(NAME planner
     state_packer.cpp
     state_registry.cpp
   FLOORS pddl platform
-  PUBLIC absl::flat_hash_map absl::flat_hash_set absl::hash
+  PUBLIC absl::flat_hash_map absl::flat_hash_set absl::hash nlohmann_json::nlohmann_json
 )

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <nlohmann/json.hpp>
+#include <utility>
 
 #include "planner/h2_mutexes.h"
 
@@ -65,6 +67,34 @@ PlanResult plan(const pddl::Domain& domain, const pddl::Problem& problem, const 
     result.schedule = schedule_two_arms(*g.task, result.search.operators);
   }
   return finish();
+}
+
+nlohmann::json to_json(const PlanResult& result, bool grounding) {
+  nlohmann::json j = to_json(result.search);
+  j["total_time_s"] = result.total_seconds;
+  if (grounding) {
+    j["grounding"] = {{"facts", result.grounding.facts},
+                      {"operators", result.grounding.operators},
+                      {"static_facts", result.grounding.static_facts},
+                      {"invariant_groups", result.grounding.groups},
+                      {"seconds", result.grounding.seconds}};
+  }
+  if (result.schedule) {
+    // The plan on two arms: lanes of {step, action, start, end} in step slots.
+    nlohmann::json lanes = nlohmann::json::array();
+    for (const auto& lane : result.schedule->lanes) {
+      nlohmann::json steps = nlohmann::json::array();
+      for (const ScheduledStep& step : lane) {
+        steps.push_back({{"step", step.step},
+                         {"action", result.search.plan.at(step.step)},
+                         {"start", step.start},
+                         {"end", step.end}});
+      }
+      lanes.push_back(std::move(steps));
+    }
+    j["two_arm"] = {{"lanes", lanes}, {"makespan", result.schedule->makespan}};
+  }
+  return j;
 }
 
 }  // namespace nesy::planner

@@ -4,6 +4,7 @@
 // SearchResult out. Grounds, reports relaxed-unreachable goals as a proof of
 // unsolvability (with what is missing for each), then searches.
 
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 
 #include "pddl/ast.h"
@@ -25,6 +26,12 @@ struct PlanResult {
 };
 
 [[nodiscard]] PlanResult plan(const pddl::Domain& domain, const pddl::Problem& problem, const SearchOptions& options);
+
+// The search result's JSON (to_json(SearchResult)) plus the run's: total_time_s, the two-arm
+// schedule when there is one ({lanes of {step, action, start, end}, makespan}) and, with
+// `grounding`, the grounding's sizes and time. Fast Downward grounds on its own, so a run
+// through it leaves `grounding` out rather than print zeros.
+[[nodiscard]] nlohmann::json to_json(const PlanResult& result, bool grounding);
 
 // The explanation for unreachable goals, as the LLM receives it.
 [[nodiscard]] std::string explain(const std::vector<UnreachableGoal>& goals);

@@ -4,6 +4,7 @@
 // plan, proven unsolvable (with the reason the LLM receives), or stopped at a limit.
 
 #include <cstdint>
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -49,5 +50,11 @@ struct SearchResult {
 
   explicit operator bool() const { return status == SearchStatus::Solved; }
 };
+
+// The result as `nesyplan plan --json` prints it (README "Command line"): status, plan, cost,
+// the statistics (times in seconds, memory in bytes), planner; initial_h when the heuristic
+// was evaluated, limit when one stopped the search, explanation when there is one. Here, not
+// in the CLI, so that every front end that reports a search writes the same object.
+[[nodiscard]] nlohmann::json to_json(const SearchResult& result);
 
 }  // namespace nesy::planner

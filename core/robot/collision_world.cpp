@@ -16,6 +16,7 @@
 
 #include "robot/pose_conversion.h"
 #include "world/seeded_random.h"
+#include "world/table_box.h"
 
 namespace nesy::robot {
 
@@ -268,21 +269,14 @@ void CollisionWorld::set_world(const world::World& w) {
     arm->tcp_to_block = Eigen::Isometry3d::Identity();
   }
   const world::Cell& cell = w.cell;
-  // The table: everything the cell puts on it (sections, basket, arm bases) plus a margin,
-  // its top at the table height.
-  constexpr double kMargin = 0.15, kThickness = 0.04;
-  Eigen::AlignedBox2d extent;
-  for (const world::TableSection& s : cell.sections)
-    extent.extend(Eigen::Vector2d(s.pose.position.x, s.pose.position.y));
-  const Eigen::Vector2d basket(cell.basket.pose.position.x, cell.basket.pose.position.y);
-  const Eigen::Vector2d half_basket(cell.basket.size.x / 2, cell.basket.size.y / 2);
-  extent.extend(basket + half_basket);
-  extent.extend(basket - half_basket);
-  for (const auto& arm : arms_) extent.extend(arm->mount.translation().head<2>());
-  const Eigen::Vector2d size = extent.sizes() + Eigen::Vector2d::Constant(2 * kMargin);
+  // The table the view and the simulated camera show too (world::table_box). Every arm's
+  // mount is passed: one the cell does not place stands where the model puts it.
+  std::vector<world::Vec3> mounts;
+  for (const auto& arm : arms_) mounts.push_back(to_vec3(arm->mount.translation()));
+  const world::TableBox table_box = world::table_box(cell, mounts);
   Eigen::Isometry3d table = Eigen::Isometry3d::Identity();
-  table.translation() << extent.center(), cell.table_height - kThickness / 2;
-  add_box("table", {size.x(), size.y(), kThickness}, table);
+  table.translation() = to_eigen(table_box.centre());
+  add_box("table", to_eigen(table_box.size()), table);
 
   // The basket: four walls standing on the table (its floor is the table).
   constexpr double kWall = 0.005;

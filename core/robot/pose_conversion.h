@@ -13,6 +13,10 @@ inline Eigen::Vector3d to_eigen(const world::Vec3& v) {
   return {v.x, v.y, v.z};
 }
 
+inline world::Vec3 to_vec3(const Eigen::Vector3d& v) {
+  return {v.x(), v.y(), v.z()};
+}
+
 // A zero or non-finite quaternion cannot come from a checked scene file; it is normalised
 // here so that a slightly denormalised one (seven printed digits) still gives a rotation.
 inline Eigen::Isometry3d to_eigen(const world::Pose& p) {

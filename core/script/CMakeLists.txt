@@ -6,8 +6,17 @@ nesy_floor(NAME script
     effect_check.cpp
     error.cpp
     interpreter.cpp
+    interpreter_calls.cpp
+    interpreter_expressions.cpp
+    interpreter_indexing.cpp
+    interpreter_operators.cpp
+    interpreter_statements.cpp
     lexer.cpp
     parser.cpp
+    parser_errors.cpp
+    parser_expressions.cpp
+    parser_statements.cpp
+    parser_strings.cpp
     plan_state.cpp
     program.cpp
     range.cpp

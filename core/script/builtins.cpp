@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "script/interpreter.h"
+#include "script/interpreter_internal.h"
 #include "script/range.h"
 
 namespace nesy::script {
@@ -16,14 +17,8 @@ namespace nesy::script {
 namespace {
 
 using Style = Signature::Style;
-
-bool is_int(const Value& v) {
-  return std::holds_alternative<std::int64_t>(v) || std::holds_alternative<bool>(v);
-}
-std::int64_t as_int(const Value& v) {
-  if (const auto* b = std::get_if<bool>(&v)) return *b ? 1 : 0;
-  return std::get<std::int64_t>(v);
-}
+using detail::as_int;
+using detail::is_int;
 
 Value builtin_print(Interpreter& in, CallArgs& args) {
   std::string sep = " ";

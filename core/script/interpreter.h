@@ -68,31 +68,37 @@ class Interpreter {
     const std::unordered_set<std::string>* local_names = nullptr;
   };
 
+  // interpreter.cpp: the step and wall-clock budgets, str() within the string budget.
   void tick();
+  std::string to_str(const Value& v);
+  // interpreter_statements.cpp (with iterate()).
   Flow exec_block(const ast::Block& block);
   Flow exec(const ast::Stmt& s);
   Flow exec_inner(const ast::Stmt& s);
   void exec_for(const ast::Stmt& s, Flow& flow);
+  void assign(const ast::Expr& target, const Value& value);
+  void store_name(const std::string& name, const Value& value);
+  // interpreter_expressions.cpp.
   Value eval(const ast::Expr& e);
   Value eval_name(const ast::Expr& e);
-  Value eval_call(const ast::Expr& e);
   Value eval_attribute(const ast::Expr& e);
   Value eval_compare(const ast::Expr& e);
   Value eval_fstring(const ast::Expr& e);
+  std::vector<std::string> visible_names() const;
+  // interpreter_calls.cpp.
+  Value eval_call(const ast::Expr& e);
   Value call_function(FunctionObject* f, CallArgs& args);
   Value call_method(MethodObject* m, CallArgs& args);
-  void assign(const ast::Expr& target, const Value& value);
-  void store_name(const std::string& name, const Value& value);
-  Value subscript(const Value& container, const Value& index);
-  void store_subscript(const Value& container, const Value& index, const Value& value);
-  Value slice(const Value& container, const ast::Expr& slice_expr);
+  const std::unordered_set<std::string>& locals_of(const ast::Stmt& def);
+  // interpreter_operators.cpp (with less() and equals()).
   Value binary(std::string_view op, const Value& a, const Value& b);
   Value augmented(std::string_view op, const Value& target, const Value& rhs);
   Value unary(std::string_view op, const Value& v);
   bool contains(const Value& container, const Value& item);
-  const std::unordered_set<std::string>& locals_of(const ast::Stmt& def);
-  std::vector<std::string> visible_names() const;
-  std::string to_str(const Value& v);
+  // interpreter_indexing.cpp.
+  Value subscript(const Value& container, const Value& index);
+  void store_subscript(const Value& container, const Value& index, const Value& value);
+  Value slice(const Value& container, const ast::Expr& slice_expr);
 
   Budgets budgets_;
   Heap heap_;

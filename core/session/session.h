@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "session/stage.h"
 #include "world/scene_file.h"
 #include "world/world.h"
 
@@ -35,9 +36,8 @@ struct Diagnostic {
 // One run of one stage (docs/pipeline.md's ten). A replanning round is a new attempt of the
 // stage that is repeated, with the feedback it was given.
 struct Attempt {
-  int number = 0;        // 1-based, in the order attempts were made over the session
-  std::string stage;     // "perceive", "describe", "formulate", "check", "plan", "translate",
-                         // "check-code", "dry-run", "approve", "dispatch"
+  int number = 0;  // 1-based, in the order attempts were made over the session
+  Stage stage = Stage::Perceive;
   int round = 0;         // 0 the first try of its loop, n after n replans
   std::string prompt;    // LLM stages: the user message sent (images are not repeated here)
   std::string feedback;  // what failed before, as sent to the LLM ("" on a first try)

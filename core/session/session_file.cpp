@@ -132,8 +132,8 @@ Attempt read_attempt(const JsonNode& n) {
           "edited_by_operator"});
   Attempt a;
   a.number = n.at("number").count();
-  a.stage = n.at("stage").one_of({"perceive", "describe", "formulate", "check", "plan", "translate", "check-code",
-                                  "dry-run", "approve", "dispatch"});
+  a.stage = *parse_stage(n.at("stage").one_of({"perceive", "describe", "formulate", "check", "plan", "translate",
+                                               "check-code", "dry-run", "approve", "dispatch"}));
   a.round = n.at("round").count();
   a.prompt = n.at("prompt").string();
   a.feedback = n.at("feedback").string();
@@ -428,7 +428,7 @@ OrderedJson write_attempt(const Attempt& a) {
   for (const Diagnostic& d : a.diagnostics) diagnostics.push_back(write_diagnostic(d));
   OrderedJson j;
   j["number"] = a.number;
-  j["stage"] = a.stage;
+  j["stage"] = to_string(a.stage);
   j["round"] = a.round;
   j["prompt"] = a.prompt;
   j["feedback"] = a.feedback;

@@ -11,6 +11,7 @@ nesy_floor(NAME world
     scenario.cpp
     scene_file.cpp
     section_move.cpp
+    table_box.cpp
     world.cpp
   FLOORS pddl platform
   PUBLIC nlohmann_json::nlohmann_json

@@ -37,3 +37,12 @@ add_test(NAME architecture_upward_include_fails
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_probes.cmake)
 # It runs the build tool in this build tree: never beside another test that does.
 set_tests_properties(architecture_upward_include_fails PROPERTIES LABELS unit RUN_SERIAL TRUE TIMEOUT 300)
+
+# docs/testing.md's label table against the tests of this build, and docs/architecture.md's
+# map against the folders it describes.
+add_test(NAME architecture_testing_labels
+         COMMAND ${CMAKE_COMMAND} -DCTEST=${CMAKE_CTEST_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DDOC=${PROJECT_SOURCE_DIR}/docs/testing.md -P ${CMAKE_CURRENT_SOURCE_DIR}/check_test_labels.cmake)
+add_test(NAME architecture_map COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                                       -P ${CMAKE_CURRENT_SOURCE_DIR}/check_architecture_map.cmake)
+set_tests_properties(architecture_testing_labels architecture_map PROPERTIES LABELS unit)

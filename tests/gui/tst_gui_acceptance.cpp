@@ -15,7 +15,6 @@
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QPlainTextEdit>
-#include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTextBlock>
@@ -26,10 +25,9 @@
 #include <chrono>
 #include <thread>
 
+#include "exec/plan_timeline.h"
+#include "gui/gui_fixture.h"
 #include "llm/chat.h"
-#include "pipeline/plan_timeline.h"
-#include "support/gui_station.h"
-#include "support/gui_test_helpers.h"
 #include "widgets/docks/camera_dock.h"
 #include "widgets/docks/diagnostics_dock.h"
 #include "widgets/docks/goal_dock.h"
@@ -88,7 +86,7 @@ void checkShownIsTrue(GuiStation& s) {
   if (!p.current_plan()) {
     QVERIFY(actions.isEmpty());
   } else if (p.dry_run_trace()) {  // waiting, or dispatched: what the arms do or did
-    const auto executed = pipeline::executed_timeline(*p.current_plan(), *p.dry_run_trace());
+    const auto executed = nesy::exec::executed_timeline(*p.current_plan(), *p.dry_run_trace());
     QCOMPARE(timeline->laneNames().size(), 2);
     QCOMPARE(actions.size(), static_cast<qsizetype>(executed.size()));
     for (qsizetype i = 0; i < actions.size(); ++i) {
@@ -129,7 +127,7 @@ void checkShownIsTrue(GuiStation& s) {
   // What may run: Dispatch only on an unspent approval of exactly what is there; Approve
   // only a dry run not yet dispatched.
   QCOMPARE(s.action(ActionId::Dispatch)->isEnabled(), p.dispatch_approved());
-  QCOMPARE(s.action(ActionId::Approve)->isEnabled(), p.can_run(pipeline::Stage::Approve));
+  QCOMPARE(s.action(ActionId::Approve)->isEnabled(), p.can_run(nesy::session::Stage::Approve));
   if (p.look_stale()) {
     QVERIFY(!s.action(ActionId::Formulate)->isEnabled());
     QVERIFY(!s.action(ActionId::Plan)->isEnabled());
@@ -144,16 +142,10 @@ void checkShownIsTrue(GuiStation& s) {
   QVERIFY2(!message.trimmed().endsWith(QLatin1Char(':')), qPrintable(message));
 }
 
-QString status(const GuiStation& s) {
-  return s.window.operatorStatusBar()->currentMessage();
-}
-
-// A click on the action's button in the action bar, then the stage to its end.
+// A click on the action's button in the action bar, the stage to its end, then the check.
 void click(GuiStation& s, ActionId id) {
-  QToolButton* b = s.button(id);
-  QVERIFY2(b != nullptr && b->isEnabled(), qPrintable(s.action(id)->objectName() + QStringLiteral(" is disabled")));
-  QTest::mouseClick(b, Qt::LeftButton);
-  s.waitIdle();
+  s.click(id);
+  if (QTest::currentTestFailed()) return;
   checkShownIsTrue(s);
 }
 
@@ -167,21 +159,12 @@ void clickAndConfirm(GuiStation& s, ActionId id, const char* dialog) {
   QVERIFY2(seen, dialog);
 }
 
-void typeGoal(GuiStation& s, const QString& goal) {
-  QLineEdit* field = s.window.goalDock()->lineEdit();
-  QTest::mouseClick(field, Qt::LeftButton);
-  QTest::keyClick(field, Qt::Key_A, Qt::ControlModifier);
-  QTest::keyClick(field, Qt::Key_Delete);
-  QTest::keyClicks(field, goal);
-  QCOMPARE(field->text(), goal);
-}
-
 // Describe → Dry-run from a typed goal; every stage must succeed.
 void walkToDryRun(GuiStation& s, const QString& goal) {
-  typeGoal(s, goal);
+  s.typeGoal(goal);
   for (ActionId id : {ActionId::Describe, ActionId::Formulate, ActionId::Plan, ActionId::Translate, ActionId::DryRun}) {
     click(s, id);
-    QVERIFY2(s.session().attempts.back().failure.empty(), qPrintable(status(s)));
+    QVERIFY2(s.session().attempts.back().failure.empty(), qPrintable(s.status()));
   }
 }
 
@@ -219,10 +202,7 @@ class TestGuiAcceptance : public QObject {
 
  private slots:
   void initTestCase() {
-    nesy::test::quiet_offscreen_warnings();
-    QStandardPaths::setTestModeEnabled(true);
-    QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates));
-    nesy::test::shared_robot_model();
+    nesy::test::init_gui_suite();
     QVERIFY(dir_.isValid());
   }
 
@@ -245,8 +225,8 @@ class TestGuiAcceptance : public QObject {
     checkShownIsTrue(s);
     walkToDryRun(s, goal);
     approveAndDispatch(s);
-    QVERIFY2(s.session().goal_reached, qPrintable(status(s)));
-    QCOMPARE(status(s), QStringLiteral("Dispatch done: the goal is reached."));
+    QVERIFY2(s.session().goal_reached, qPrintable(s.status()));
+    QCOMPARE(s.status(), QStringLiteral("Dispatch done: the goal is reached."));
 
     // The approval is spent: neither the button nor its shortcut dispatches again.
     QVERIFY(!s.action(ActionId::Dispatch)->isEnabled());
@@ -292,12 +272,12 @@ class TestGuiAcceptance : public QObject {
       checkShownIsTrue(s);
     };
     key(Qt::Key_Return);  // Describe
-    QCOMPARE(s.session().attempts.back().stage, std::string("describe"));
+    QCOMPARE(s.session().attempts.back().stage, nesy::session::Stage::Describe);
     key(Qt::Key_Return);  // Formulate (then check)
-    QCOMPARE(s.session().attempts.back().stage, std::string("check"));
+    QCOMPARE(s.session().attempts.back().stage, nesy::session::Stage::Check);
     for (int k : {Qt::Key_3, Qt::Key_4, Qt::Key_5}) {
       key(k, Qt::ControlModifier);
-      QVERIFY2(s.session().attempts.back().failure.empty(), qPrintable(status(s)));
+      QVERIFY2(s.session().attempts.back().failure.empty(), qPrintable(s.status()));
     }
     QVERIFY(s.pipeline().dry_run_trace().has_value());
     // A confirmation: Enter alone cancels; Shift+Tab to the go button, Space presses it.
@@ -320,7 +300,7 @@ class TestGuiAcceptance : public QObject {
         &seen);
     key(Qt::Key_6, Qt::ControlModifier);
     QVERIFY(seen);
-    QCOMPARE(status(s), QStringLiteral("Not approved."));
+    QCOMPARE(s.status(), QStringLiteral("Not approved."));
     QVERIFY(!s.pipeline().dispatch_approved());
     seen = false;
     confirmWithKeys("approvalSummary", &seen);
@@ -331,8 +311,8 @@ class TestGuiAcceptance : public QObject {
     confirmWithKeys("dispatchConfirmation", &seen);
     key(Qt::Key_7, Qt::ControlModifier);
     QVERIFY(seen);
-    QVERIFY2(s.session().goal_reached, qPrintable(status(s)));
-    QCOMPARE(status(s), QStringLiteral("Dispatch done: the goal is reached."));
+    QVERIFY2(s.session().goal_reached, qPrintable(s.status()));
+    QCOMPARE(s.status(), QStringLiteral("Dispatch done: the goal is reached."));
   }
 
   // Goals as operators type them, not as the scene's catalogue words them: read by the
@@ -362,7 +342,7 @@ class TestGuiAcceptance : public QObject {
     nesy::test::show_and_settle(s.window);
     walkToDryRun(s, goal);
     approveAndDispatch(s);
-    QVERIFY2(s.session().goal_reached, qPrintable(status(s)));
+    QVERIFY2(s.session().goal_reached, qPrintable(s.status()));
     for (const QString& w : wanted) {
       const QStringList parts = w.split(QLatin1Char(' '));
       const nesy::world::Block* b = s.pipeline().world().block(parts[0].toStdString());
@@ -379,15 +359,15 @@ class TestGuiAcceptance : public QObject {
     GuiStation s(dir_.path());
     QVERIFY(s.document.start(nesy::test::shipped_scene("stack")));
     nesy::test::show_and_settle(s.window);
-    typeGoal(s, QStringLiteral("stack the purple block on the red one"));
+    s.typeGoal(QStringLiteral("stack the purple block on the red one"));
     click(s, ActionId::Describe);
     click(s, ActionId::Formulate);
     QCOMPARE(s.session().attempts.back().failure, std::string(llm::kNotUnderstood));
-    QVERIFY2(status(s).startsWith(QStringLiteral("formulate failed (llm.not-understood): ")), qPrintable(status(s)));
-    QVERIFY2(status(s).contains(QStringLiteral("'purple'")), qPrintable(status(s)));
+    QVERIFY2(s.status().startsWith(QStringLiteral("formulate failed (llm.not-understood): ")), qPrintable(s.status()));
+    QVERIFY2(s.status().contains(QStringLiteral("'purple'")), qPrintable(s.status()));
     QVERIFY(!s.action(ActionId::Replan)->isEnabled());
     QCOMPARE(std::count_if(s.session().attempts.begin(), s.session().attempts.end(),
-                           [](const auto& a) { return a.stage == "formulate"; }),
+                           [](const auto& a) { return a.stage == nesy::session::Stage::Formulate; }),
              1);
   }
 
@@ -398,19 +378,19 @@ class TestGuiAcceptance : public QObject {
     GuiStation s(dir_.path(), slowFactory());
     QVERIFY(s.document.start(nesy::test::shipped_scene("stack")));
     nesy::test::show_and_settle(s.window);
-    typeGoal(s, QString::fromLatin1(nesy::test::kStackRedGreenBlue));
+    s.typeGoal(QString::fromLatin1(nesy::test::kStackRedGreenBlue));
 
     const auto stopped = [&s](const char* stage) {
-      QVERIFY2(status(s).contains(QStringLiteral("stopped by the operator")), qPrintable(status(s)));
+      QVERIFY2(s.status().contains(QStringLiteral("stopped by the operator")), qPrintable(s.status()));
       QCOMPARE(s.session().attempts.back().failure, std::string(pipeline::kCancelledCode));
-      QVERIFY2(status(s).startsWith(QString::fromLatin1(stage)), qPrintable(status(s)));
+      QVERIFY2(s.status().startsWith(QString::fromLatin1(stage)), qPrintable(s.status()));
     };
     for (ActionId id : {ActionId::Describe, ActionId::Formulate}) {
       QTest::mouseClick(s.button(id), Qt::LeftButton);
       cancelWhenRunning(s);
       stopped(id == ActionId::Describe ? "describe" : "formulate");
       click(s, id);  // carrying on
-      QVERIFY2(s.session().attempts.back().failure.empty(), qPrintable(status(s)));
+      QVERIFY2(s.session().attempts.back().failure.empty(), qPrintable(s.status()));
     }
     click(s, ActionId::Plan);
     QTest::mouseClick(s.button(ActionId::Translate), Qt::LeftButton);
@@ -437,7 +417,7 @@ class TestGuiAcceptance : public QObject {
     QVERIFY(view->playing());
     QTest::keyClick(&s.window, Qt::Key_Escape);
     QVERIFY(!view->playing());
-    QVERIFY2(status(s).startsWith(QStringLiteral("Playback stopped")), qPrintable(status(s)));
+    QVERIFY2(s.status().startsWith(QStringLiteral("Playback stopped")), qPrintable(s.status()));
     checkShownIsTrue(s);
 
     // The dispatch: stopped as soon as it reports; what moved is what the window shows.
@@ -462,7 +442,7 @@ class TestGuiAcceptance : public QObject {
       click(s, ActionId::DryRun);
     }
     approveAndDispatch(s);
-    QVERIFY2(s.session().goal_reached, qPrintable(status(s)));
+    QVERIFY2(s.session().goal_reached, qPrintable(s.status()));
   }
 
   // A long search (an operator's pasted twelve-block problem) stopped by STOP.
@@ -473,7 +453,7 @@ class TestGuiAcceptance : public QObject {
     GuiStation s(dir_.path(), slowFactory(settings));
     QVERIFY(s.document.start(nesy::test::shipped_scene("stack")));
     nesy::test::show_and_settle(s.window);
-    typeGoal(s, QString::fromLatin1(nesy::test::kStackRedGreenBlue));
+    s.typeGoal(QString::fromLatin1(nesy::test::kStackRedGreenBlue));
     click(s, ActionId::Describe);
     click(s, ActionId::Formulate);
     QPlainTextEdit* editor = s.window.problemPddlDock()->editor();
@@ -490,7 +470,7 @@ class TestGuiAcceptance : public QObject {
     QTest::mouseClick(s.window.operatorStatusBar()->progressPanel()->cancelButton(), Qt::LeftButton);
     s.waitIdle();
     checkShownIsTrue(s);
-    QVERIFY2(status(s).startsWith(QStringLiteral("plan stopped by the operator")), qPrintable(status(s)));
+    QVERIFY2(s.status().startsWith(QStringLiteral("plan stopped by the operator")), qPrintable(s.status()));
     QVERIFY(!s.pipeline().current_plan().has_value());
   }
 
@@ -501,7 +481,7 @@ class TestGuiAcceptance : public QObject {
     GuiStation s(dir_.path());
     QVERIFY(s.document.start(nesy::test::shipped_scene("stack")));
     nesy::test::show_and_settle(s.window);
-    typeGoal(s, QString::fromLatin1(nesy::test::kStackRedGreenBlue));
+    s.typeGoal(QString::fromLatin1(nesy::test::kStackRedGreenBlue));
     click(s, ActionId::Describe);
     click(s, ActionId::Formulate);
     QVERIFY(s.pipeline().problem_checked());
@@ -520,8 +500,8 @@ class TestGuiAcceptance : public QObject {
     checkShownIsTrue(s);
 
     click(s, ActionId::Plan);
-    QVERIFY2(status(s).startsWith(QStringLiteral("check failed (")), qPrintable(status(s)));
-    QVERIFY(status(s).contains(QStringLiteral("redx")));
+    QVERIFY2(s.status().startsWith(QStringLiteral("check failed (")), qPrintable(s.status()));
+    QVERIFY(s.status().contains(QStringLiteral("redx")));
     QVERIFY(!s.action(ActionId::Plan)->isEnabled());  // a failed check waits for a fix
 
     clickAfter(editor, QStringLiteral("(on-table redx"));
@@ -529,7 +509,7 @@ class TestGuiAcceptance : public QObject {
     QTRY_VERIFY(s.window.problemPddlDock()->findings().empty());
     checkShownIsTrue(s);
     click(s, ActionId::Plan);
-    QVERIFY2(s.pipeline().current_plan().has_value(), qPrintable(status(s)));
+    QVERIFY2(s.pipeline().current_plan().has_value(), qPrintable(s.status()));
   }
 
   // Save As, New (nothing of the old session is left in any dock), typed work that is not
@@ -537,7 +517,7 @@ class TestGuiAcceptance : public QObject {
   void newSaveAsQuitReopen() {
     const QString file = dir_.filePath(QStringLiteral("walked.nesy"));
     GuiStation s(dir_.path());
-    s.document.setFileChooser([&file](bool) { return file; });
+    s.prompts().path = [&file](bool) { return file; };
     QVERIFY(s.document.start(nesy::test::shipped_scene("stack")));
     nesy::test::show_and_settle(s.window);
     walkToDryRun(s, QString::fromLatin1(nesy::test::kStackRedGreenBlue));
@@ -585,7 +565,7 @@ class TestGuiAcceptance : public QObject {
 
     // A new window reopens it (Ctrl+O): the saved session, whole.
     GuiStation r(dir_.path());
-    r.document.setFileChooser([&file](bool) { return file; });
+    r.prompts().path = [&file](bool) { return file; };
     QVERIFY(r.document.start(nesy::test::shipped_scene("stack")));
     nesy::test::show_and_settle(r.window);
     r.window.activateWindow();

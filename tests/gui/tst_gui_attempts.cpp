@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "gui/gui_fixture.h"
 #include "llm/fault.h"
 #include "llm/simulated_backend.h"
 #include "pipeline/pipeline.h"
@@ -22,6 +23,7 @@
 #include "widgets/views/attempt_detail_view.h"
 #include "widgets/views/text_diff_view.h"
 
+using nesy::test::column_texts;
 using nesy::widgets::AttemptDetailView;
 using nesy::widgets::AttemptsDock;
 namespace llm = nesy::llm;
@@ -46,7 +48,7 @@ const char* const kProblemV2 =
 session::Attempt attempt(int number, const std::string& stage, int round) {
   session::Attempt a;
   a.number = number;
-  a.stage = stage;
+  a.stage = *nesy::session::parse_stage(stage);
   a.round = round;
   a.seconds = 0.01 * number;
   return a;
@@ -114,12 +116,6 @@ std::vector<session::Attempt> handMadeHistory() {
   return out;
 }
 
-QStringList column(const QTreeWidget* list, int col) {
-  QStringList out;
-  for (int i = 0; i < list->topLevelItemCount(); ++i) out << list->topLevelItem(i)->text(col);
-  return out;
-}
-
 QString seconds(double s) {
   return QLocale().toString(s, 'f', 2) + QStringLiteral(" s");
 }
@@ -137,15 +133,15 @@ class TestGuiAttempts : public QObject {
     const QTreeWidget* list = dock.list();
     QCOMPARE(dock.count(), 8);
     QCOMPARE(list->topLevelItemCount(), 8);
-    QCOMPARE(column(list, AttemptsDock::NumberColumn), (QStringList{"1", "2", "3", "4", "5", "6", "7", "8"}));
-    QCOMPARE(column(list, AttemptsDock::StageColumn),
+    QCOMPARE(column_texts(list, AttemptsDock::NumberColumn), (QStringList{"1", "2", "3", "4", "5", "6", "7", "8"}));
+    QCOMPARE(column_texts(list, AttemptsDock::StageColumn),
              (QStringList{"describe", "formulate", "check", "formulate", "check", "plan", "translate", "translate"}));
-    QCOMPARE(column(list, AttemptsDock::RoundColumn), (QStringList{"0", "0", "0", "1", "1", "1", "0", "1"}));
-    QCOMPARE(column(list, AttemptsDock::OutcomeColumn),
+    QCOMPARE(column_texts(list, AttemptsDock::RoundColumn), (QStringList{"0", "0", "0", "1", "1", "1", "0", "1"}));
+    QCOMPARE(column_texts(list, AttemptsDock::OutcomeColumn),
              (QStringList{"ok", "ok", "problem.syntax", "ok", "ok", "cancelled", "edited by operator", "llm.format"}));
     QCOMPARE(list->topLevelItem(2)->text(AttemptsDock::DetailColumn), QStringLiteral("unbalanced ')' at 3:3"));
     // Tokens are prompt + completion, blank for stages that asked no LLM.
-    QCOMPARE(column(list, AttemptsDock::TokensColumn), (QStringList{"340", "620", "", "830", "", "", "", "420"}));
+    QCOMPARE(column_texts(list, AttemptsDock::TokensColumn), (QStringList{"340", "620", "", "830", "", "", "", "420"}));
     QVERIFY(list->topLevelItem(1)->toolTip(AttemptsDock::TokensColumn).contains(QStringLiteral("500")));
     // Latency: the LLM call's, else the stage's wall time.
     QCOMPARE(list->topLevelItem(1)->text(AttemptsDock::LatencyColumn), seconds(1.25));
@@ -383,10 +379,11 @@ class TestGuiAttempts : public QObject {
     dock.setAttempts(attempts);
     const QTreeWidget* list = dock.list();
     QCOMPARE(dock.count(), 6);
-    QCOMPARE(column(list, AttemptsDock::StageColumn),
+    QCOMPARE(column_texts(list, AttemptsDock::StageColumn),
              (QStringList{"perceive", "describe", "formulate", "check", "formulate", "check"}));
-    QCOMPARE(column(list, AttemptsDock::OutcomeColumn), (QStringList{"ok", "ok", "ok", "problem.syntax", "ok", "ok"}));
-    QCOMPARE(column(list, AttemptsDock::RoundColumn), (QStringList{"0", "0", "0", "0", "1", "1"}));
+    QCOMPARE(column_texts(list, AttemptsDock::OutcomeColumn),
+             (QStringList{"ok", "ok", "ok", "problem.syntax", "ok", "ok"}));
+    QCOMPARE(column_texts(list, AttemptsDock::RoundColumn), (QStringList{"0", "0", "0", "0", "1", "1"}));
     QVERIFY(!list->topLevelItem(4)->text(AttemptsDock::TokensColumn).isEmpty());
     QVERIFY(list->topLevelItem(2)->text(AttemptsDock::ModelColumn).contains(QStringLiteral("(simulated)")));
     QVERIFY(list->topLevelItem(2)->toolTip(AttemptsDock::ModelColumn).contains(QStringLiteral("unbalanced-parens")));

@@ -31,10 +31,10 @@
 #include <fstream>
 #include <memory>
 
+#include "gui/gui_fixture.h"
 #include "perception/frame_sources.h"
 #include "perception/sim_camera.h"
 #include "pipeline/scene_perception.h"
-#include "support/gui_test_helpers.h"
 #include "widgets/docks/camera_dock.h"
 #include "widgets/live_camera_feed.h"
 #include "widgets/views/camera_frame_view.h"
@@ -51,25 +51,6 @@ namespace pipeline = nesy::pipeline;
 namespace world = nesy::world;
 
 namespace {
-
-// Runs the event loop (no sleeps between batches) until `done` or `ms` passed.
-template <typename Done>
-bool spinUntil(Done done, int ms) {
-  QElapsedTimer clock;
-  clock.start();
-  while (!done() && clock.elapsed() < ms) {
-    QEventLoop loop;
-    QTimer::singleShot(5, &loop, &QEventLoop::quit);
-    loop.exec();
-  }
-  return done();
-}
-
-void spin(int ms) {
-  QEventLoop loop;
-  QTimer::singleShot(ms, &loop, &QEventLoop::quit);
-  loop.exec();
-}
 
 // Mean absolute difference per channel of two same-sized images.
 double meanDifference(const QImage& a, const QImage& b) {
@@ -455,7 +436,7 @@ class TestCameraDock : public QObject {
     LiveCameraFeed feed;
     QSignalSpy frames(&feed, &LiveCameraFeed::frameReady);
     feed.start(30);
-    spin(100);
+    nesy::test::spin(100);
     QCOMPARE(frames.count(), 0);  // no source yet: nothing
     feed.stop();
     feed.setWorld(world_);
@@ -466,7 +447,7 @@ class TestCameraDock : public QObject {
     QElapsedTimer clock;
     clock.start();
     feed.start(30);
-    QVERIFY(spinUntil([&] { return frames.count() >= 10; }, 60000));
+    QVERIFY(nesy::test::spin_until([&] { return frames.count() >= 10; }, 60000));
     const qint64 elapsed = clock.elapsed();
     meter.stop();
     qInfo("live feed: %d frames in %lld ms, measured %.1f fps, %d ticks dropped; largest UI gap %lld ms",
@@ -493,14 +474,14 @@ class TestCameraDock : public QObject {
     // A new world while running: later frames show it.
     feed.setWorld(empty);
     const int before = static_cast<int>(frames.count());
-    QVERIFY(spinUntil([&] { return frames.count() >= before + 3; }, 30000));
+    QVERIFY(nesy::test::spin_until([&] { return frames.count() >= before + 3; }, 30000));
     const QImage now = frames.last().at(0).value<QImage>();
     QVERIFY(meanDifference(now, emptyRender) < meanDifference(now, stackRender));
 
     feed.stop();
     QVERIFY(!feed.isRunning());
     const int stoppedAt = static_cast<int>(frames.count());
-    spin(300);
+    nesy::test::spin(300);
     QCOMPARE(static_cast<int>(frames.count()), stoppedAt);
   }
 
@@ -516,7 +497,7 @@ class TestCameraDock : public QObject {
     QCOMPARE(dock.mode(), CameraDock::Mode::Live);
     QVERIFY(dock.liveFeed()->isRunning());
     QCOMPARE(dock.pages()->currentWidget(), static_cast<QWidget*>(dock.liveView()));
-    QVERIFY(spinUntil([&] { return !dock.liveView()->frame().isNull(); }, 30000));
+    QVERIFY(nesy::test::spin_until([&] { return !dock.liveView()->frame().isNull(); }, 30000));
     dock.hide();
     QVERIFY(!dock.liveFeed()->isRunning());
     dock.show();
@@ -547,7 +528,7 @@ class TestCameraDock : public QObject {
     QSignalSpy frames(&feed, &LiveCameraFeed::frameReady);
     QSignalSpy failed(&feed, &LiveCameraFeed::sourceFailed);
     feed.start(30);
-    QVERIFY(spinUntil([&] { return failed.count() > 0; }, 30000));
+    QVERIFY(nesy::test::spin_until([&] { return failed.count() > 0; }, 30000));
     QCOMPARE(frames.count(), 2);
     QCOMPARE(frames.at(0).at(0).value<QImage>().size(), QSize(1280, 720));
     QVERIFY(!feed.isRunning());
@@ -562,7 +543,7 @@ class TestCameraDock : public QObject {
     QVERIFY(feed.isSimulated());
     frames.clear();
     feed.start(30);
-    QVERIFY(spinUntil([&] { return frames.count() >= 1; }, 30000));
+    QVERIFY(nesy::test::spin_until([&] { return frames.count() >= 1; }, 30000));
     QCOMPARE(frames.at(0).at(0).value<QImage>().width(), LiveCameraFeed::kSimulatedWidth);
   }
 
@@ -636,7 +617,8 @@ class TestCameraDock : public QObject {
     // Frames come past the file's end: it starts over instead of stopping the feed.
     QSignalSpy frames(feed, &LiveCameraFeed::frameReady);
     QSignalSpy failed(feed, &LiveCameraFeed::sourceFailed);
-    QVERIFY(spinUntil([&] { return frames.count() >= 3 * kVideoFrames + 1 || failed.count() > 0; }, 60000));
+    QVERIFY(
+        nesy::test::spin_until([&] { return frames.count() >= 3 * kVideoFrames + 1 || failed.count() > 0; }, 60000));
     QCOMPARE(failed.count(), 0);
     QVERIFY(frames.count() > 3 * kVideoFrames);
     QVERIFY(feed->isRunning());
@@ -653,7 +635,7 @@ class TestCameraDock : public QObject {
     QCOMPARE(settings.value(QStringLiteral("camera/liveSource")).toString(), QString());
     QCOMPARE(dock.sourceLabel()->text(), feed->sourceDescription());
     frames.clear();
-    QVERIFY(spinUntil([&] { return frames.count() >= 1; }, 30000));
+    QVERIFY(nesy::test::spin_until([&] { return frames.count() >= 1; }, 30000));
     QCOMPARE(frames.last().at(0).value<QImage>().width(), LiveCameraFeed::kSimulatedWidth);
   }
 
@@ -733,7 +715,7 @@ class TestCameraDock : public QObject {
     });
     poll.start();
     QTest::keyClick(&dock, Qt::Key_S, Qt::AltModifier);
-    QVERIFY(spinUntil([&] { return menuShown; }, 5000));
+    QVERIFY(nesy::test::spin_until([&] { return menuShown; }, 5000));
   }
 
   void theRememberedSourceIsReopenedAtStart() {

@@ -18,26 +18,22 @@
 #include <QDialogButtonBox>
 #include <QFileInfo>
 #include <QHash>
-#include <QLibraryInfo>
 #include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPlainTextEdit>
-#include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QToolButton>
-#include <QTranslator>
 #include <QTreeWidget>
 #include <algorithm>
 #include <chrono>
 #include <thread>
 
+#include "gui/gui_fixture.h"
 #include "pddl/diagnostic.h"
 #include "pddl/parse.h"
 #include "pipeline/run_summary.h"
-#include "support/gui_station.h"
-#include "support/gui_test_helpers.h"
 #include "support/ui_text_walk.h"
 #include "widgets/docks/attempts_dock.h"
 #include "widgets/docks/camera_dock.h"
@@ -231,7 +227,7 @@ class ProgressWatch : public QObject {
   ProgressWatch(GuiStation& s, KoreanWalk& walk) : s_(s), walk_(walk) {
     s.window.operatorStatusBar()->progressPanel()->installEventFilter(this);
     connect(&s.controller(), &nesy::widgets::PipelineController::progress, this,
-            [this](pipeline::Stage, double, const QString& text) { walk_.noteCoreText(text); });
+            [this](nesy::session::Stage, double, const QString& text) { walk_.noteCoreText(text); });
   }
   [[nodiscard]] int shown() const { return shown_; }
 
@@ -252,16 +248,10 @@ class ProgressWatch : public QObject {
   int shown_ = 0;
 };
 
-QString status(const GuiStation& s) {
-  return s.window.operatorStatusBar()->currentMessage();
-}
-
 // A click on the action's button in the action bar, the stage to its end, then the walk.
 void click(GuiStation& s, KoreanWalk& walk, ActionId id) {
-  QToolButton* b = s.button(id);
-  QVERIFY2(b != nullptr && b->isEnabled(), qPrintable(s.action(id)->objectName() + QStringLiteral(" is disabled")));
-  QTest::mouseClick(b, Qt::LeftButton);
-  s.waitIdle();
+  s.click(id);
+  if (QTest::currentTestFailed()) return;
   walk.window(QStringLiteral("after ") + s.action(id)->objectName());
 }
 
@@ -281,14 +271,6 @@ void clickAndConfirm(GuiStation& s, KoreanWalk& walk, ActionId id, const char* d
       &seen);
   click(s, walk, id);
   QVERIFY2(seen, dialog);
-}
-
-void typeGoal(GuiStation& s, const QString& goal) {
-  QLineEdit* field = s.window.goalDock()->lineEdit();
-  QTest::mouseClick(field, Qt::LeftButton);
-  QTest::keyClick(field, Qt::Key_A, Qt::ControlModifier);
-  QTest::keyClick(field, Qt::Key_Delete);
-  QTest::keyClicks(field, goal);
 }
 
 // Each menu of the menu bar opened with a click, walked (its submenus too), closed with Esc.
@@ -339,26 +321,17 @@ class TestKoreanWalk : public QObject {
 
  private slots:
   void initTestCase() {
-    nesy::test::quiet_offscreen_warnings();
-    QStandardPaths::setTestModeEnabled(true);
-    nesy::test::shared_robot_model();
-    QVERIFY(dir_.isValid());
     // As nesyplan-operator --lang ko: the locale, NeSyPlan's translation and Qt's.
-    const QLocale korean(QLocale::Korean, QLocale::SouthKorea);
-    QLocale::setDefault(korean);
-    QVERIFY(nesy::widgets::loadTranslation(translator_, korean));
-    QVERIFY(QCoreApplication::installTranslator(&translator_));
-    QVERIFY2(nesy::widgets::loadQtTranslation(qtTranslator_, korean),
-             qPrintable(QStringLiteral("no qtbase_ko.qm in %1: install qt6-translations-l10n "
-                                       "(packaging/install-deps.sh)")
-                            .arg(QLibraryInfo::path(QLibraryInfo::TranslationsPath))));
-    QVERIFY(QCoreApplication::installTranslator(&qtTranslator_));
+    nesy::test::GuiSuite suite;
+    suite.locale = QLocale(QLocale::Korean, QLocale::SouthKorea);
+    nesy::test::init_gui_suite(suite);
+    QVERIFY(dir_.isValid());
+    const QString missing = korean_.load();
+    QVERIFY2(missing.isEmpty(), qPrintable(missing));
+    QVERIFY(korean_.install());
   }
 
-  void cleanupTestCase() {
-    QCoreApplication::removeTranslator(&qtTranslator_);
-    QCoreApplication::removeTranslator(&translator_);
-  }
+  void cleanupTestCase() { korean_.remove(); }
 
   // The word check catches what it is for, and lets data through.
   void checkFlagsEnglishWords() {
@@ -393,8 +366,7 @@ class TestKoreanWalk : public QObject {
   // says to look: the status message, the progress panel, the menus, the attempts' stages,
   // a message box's standard buttons (Qt's).
   void walkFindsEnglishWithoutTheTranslations() {
-    QCoreApplication::removeTranslator(&qtTranslator_);
-    QCoreApplication::removeTranslator(&translator_);
+    korean_.remove();
     QStringList found;
     {
       GuiStation s(dir_.path());
@@ -405,7 +377,7 @@ class TestKoreanWalk : public QObject {
       ProgressWatch progress(s, walk);
       walk.window(QStringLiteral("start"));
       walkMenus(s, walk, QStringLiteral("start"));
-      typeGoal(s, QString::fromLatin1(nesy::test::kStackRedGreenBlue));
+      s.typeGoal(QString::fromLatin1(nesy::test::kStackRedGreenBlue));
       click(s, walk, ActionId::Describe);
       QTest::mouseClick(s.window.problemPddlDock()->editor()->viewport(), Qt::LeftButton);
       QTest::keyClicks(s.window.problemPddlDock()->editor(), QStringLiteral("(define"));
@@ -417,8 +389,7 @@ class TestKoreanWalk : public QObject {
       found = walk.findings();
       QVERIFY2(found.size() > 300, qPrintable(QString::number(found.size())));
     }
-    QVERIFY(QCoreApplication::installTranslator(&translator_));
-    QVERIFY(QCoreApplication::installTranslator(&qtTranslator_));
+    QVERIFY(korean_.install());
     for (const char* what :
          {"status message: \"describe done.\"", "progressStage text: \"describe\"",
           "attemptsList cell 0,1: \"perceive\"", "menu &File", "status message: \"Ready\"", "text: \"Discard\"",
@@ -440,13 +411,13 @@ class TestKoreanWalk : public QObject {
     QVERIFY(walk.seen().contains(QStringLiteral("준비됨")));
     walkMenus(s, walk, QStringLiteral("start"));
 
-    typeGoal(s, QString::fromLatin1(nesy::test::kStackRedGreenBlue));
+    s.typeGoal(QString::fromLatin1(nesy::test::kStackRedGreenBlue));
     for (ActionId id :
          {ActionId::Describe, ActionId::Formulate, ActionId::Plan, ActionId::Translate, ActionId::DryRun}) {
       click(s, walk, id);
-      QVERIFY2(s.session().attempts.back().failure.empty(), qPrintable(status(s)));
+      QVERIFY2(s.session().attempts.back().failure.empty(), qPrintable(s.status()));
     }
-    QVERIFY2(status(s) == QStringLiteral("모의 실행 단계 완료."), qPrintable(status(s)));
+    QVERIFY2(s.status() == QStringLiteral("모의 실행 단계 완료."), qPrintable(s.status()));
     QVERIFY(walk.seen().contains(QStringLiteral("왼팔")));  // the timeline's lanes, after the dry run
 
     // A step of the plan clicked on the timeline, then the dry run played and stopped (Esc).
@@ -474,8 +445,8 @@ class TestKoreanWalk : public QObject {
 
     clickAndConfirm(s, walk, ActionId::Approve, "approvalSummary");
     clickAndConfirm(s, walk, ActionId::Dispatch, "dispatchConfirmation");
-    QVERIFY2(s.session().goal_reached, qPrintable(status(s)));
-    QCOMPARE(status(s), QStringLiteral("전송 완료: 목표에 도달했습니다."));
+    QVERIFY2(s.session().goal_reached, qPrintable(s.status()));
+    QCOMPARE(s.status(), QStringLiteral("전송 완료: 목표에 도달했습니다."));
     QVERIFY(!s.window.cameraDock()->staleBanner()->isHidden());  // walked above, in Korean
     walkMenus(s, walk, QStringLiteral("dispatched"));
 
@@ -504,21 +475,21 @@ class TestKoreanWalk : public QObject {
     KoreanWalk walk(s, scene);
     ProgressWatch progress(s, walk);
 
-    typeGoal(s, QStringLiteral("stack the purple block on the red one"));
+    s.typeGoal(QStringLiteral("stack the purple block on the red one"));
     click(s, walk, ActionId::Describe);
     click(s, walk, ActionId::Formulate);
-    QVERIFY2(status(s).startsWith(QStringLiteral("정식화 단계 실패 (llm.not-understood): ")), qPrintable(status(s)));
+    QVERIFY2(s.status().startsWith(QStringLiteral("정식화 단계 실패 (llm.not-understood): ")), qPrintable(s.status()));
 
     // Stopped by the operator (Esc) while the model is asked.
-    typeGoal(s, QString::fromLatin1(nesy::test::kStackRedGreenBlue));
+    s.typeGoal(QString::fromLatin1(nesy::test::kStackRedGreenBlue));
     QTest::mouseClick(s.button(ActionId::Formulate), Qt::LeftButton);
     QTRY_VERIFY(!s.window.operatorStatusBar()->progressPanel()->isHidden());
     QTest::keyClick(&s.window, Qt::Key_Escape);
     s.waitIdle();
     walk.window(QStringLiteral("formulate stopped"));
-    QVERIFY2(status(s).startsWith(QStringLiteral("운영자가 정식화 단계를 정지했습니다")), qPrintable(status(s)));
+    QVERIFY2(s.status().startsWith(QStringLiteral("운영자가 정식화 단계를 정지했습니다")), qPrintable(s.status()));
     click(s, walk, ActionId::Formulate);
-    QVERIFY2(s.pipeline().problem_checked(), qPrintable(status(s)));
+    QVERIFY2(s.pipeline().problem_checked(), qPrintable(s.status()));
 
     // A typo in the problem: the live check's error listed, then Edit and Plan's check fails.
     QPlainTextEdit* editor = s.window.problemPddlDock()->editor();
@@ -536,7 +507,7 @@ class TestKoreanWalk : public QObject {
     QVERIFY(walk.seen().contains(QStringLiteral("오류")));  // the diagnostics list's severity
     click(s, walk, ActionId::Edit);
     click(s, walk, ActionId::Plan);
-    QVERIFY2(status(s).startsWith(QStringLiteral("검사 단계 실패 (")), qPrintable(status(s)));
+    QVERIFY2(s.status().startsWith(QStringLiteral("검사 단계 실패 (")), qPrintable(s.status()));
     walkMenus(s, walk, QStringLiteral("after the failed check"));  // Undo names the edit
 
     QVERIFY2(walk.findings().isEmpty(), qPrintable(report(walk)));
@@ -640,8 +611,7 @@ class TestKoreanWalk : public QObject {
 
  private:
   QTemporaryDir dir_;
-  QTranslator translator_;
-  QTranslator qtTranslator_;
+  nesy::test::KoreanTranslations korean_;
 };
 
 QTEST_MAIN(TestKoreanWalk)

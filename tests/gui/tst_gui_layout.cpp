@@ -21,7 +21,6 @@
 #include <QProcess>
 #include <QScrollBar>
 #include <QSignalSpy>
-#include <QStandardPaths>
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
@@ -30,8 +29,8 @@
 #include <memory>
 #include <string>
 
+#include "gui/gui_fixture.h"
 #include "pipeline/scene_perception.h"
-#include "support/gui_test_helpers.h"
 #include "support/pipeline_test_helpers.h"
 #include "widgets/action_bar.h"
 #include "widgets/action_registry.h"
@@ -55,6 +54,8 @@
 #include "widgets/views/triangle_renderer.h"
 #include "world/scene_file.h"
 
+using nesy::test::activate;
+using nesy::test::settle;
 using nesy::widgets::ActionId;
 using nesy::widgets::ActionRegistry;
 using nesy::widgets::CameraFrameView;
@@ -98,18 +99,6 @@ Captured perceived(const std::string& scene) {
   return c;
 }
 
-void activate(QWidget& window) {
-  window.activateWindow();
-  QVERIFY(QTest::qWaitForWindowActive(&window));
-}
-
-void settle() {
-  for (int i = 0; i < 4; ++i) {
-    QCoreApplication::sendPostedEvents();
-    QCoreApplication::processEvents();
-  }
-}
-
 }  // namespace
 
 class TestGuiLayout : public QObject {
@@ -117,11 +106,10 @@ class TestGuiLayout : public QObject {
 
  private slots:
   void initTestCase() {
-    nesy::test::quiet_offscreen_warnings();
-    QStandardPaths::setTestModeEnabled(true);
-    QCoreApplication::setOrganizationName(QStringLiteral("NeSyPlanTests"));
-    QCoreApplication::setApplicationName(QStringLiteral("tst_gui_layout"));
-    QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates));
+    nesy::test::GuiSuite suite;
+    suite.application = QStringLiteral("tst_gui_layout");
+    suite.robot_model = false;
+    nesy::test::init_gui_suite(suite);
   }
 
   void smallScreens_data() {

@@ -13,7 +13,6 @@
 #include <QSet>
 #include <QSettings>
 #include <QSignalSpy>
-#include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QToolButton>
@@ -23,8 +22,8 @@
 #include <memory>
 
 #include "about/resource_path.h"
+#include "gui/gui_fixture.h"
 #include "session/session_file.h"
-#include "support/gui_test_helpers.h"
 #include "widgets/action_bar.h"
 #include "widgets/action_registry.h"
 #include "widgets/docks/attempts_dock.h"
@@ -115,11 +114,10 @@ class TestMainWindow : public QObject {
 
  private slots:
   void initTestCase() {
-    nesy::test::quiet_offscreen_warnings();
-    QStandardPaths::setTestModeEnabled(true);
-    QCoreApplication::setOrganizationName(QStringLiteral("NeSyPlanTests"));
-    QCoreApplication::setApplicationName(QStringLiteral("tst_gui_main_window"));
-    QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates));
+    nesy::test::GuiSuite suite;
+    suite.application = QStringLiteral("tst_gui_main_window");
+    suite.robot_model = false;
+    nesy::test::init_gui_suite(suite);
   }
 
   void docksExistWithNamesTitlesAndAreas_data() {

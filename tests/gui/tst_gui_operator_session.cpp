@@ -8,6 +8,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QDialogButtonBox>
+#include <QFile>
 #include <QFileDialog>
 #include <QLabel>
 #include <QLineEdit>
@@ -23,15 +24,16 @@
 #include <QTimer>
 #include <QToolButton>
 #include <QTreeWidget>
+#include <QUndoStack>
 #include <functional>
 #include <memory>
+#include <vector>
 
+#include "exec/plan_timeline.h"
+#include "gui/gui_fixture.h"
 #include "llm/fault.h"
 #include "llm/simulated_backend.h"
-#include "pipeline/plan_timeline.h"
 #include "session/session_file.h"
-#include "support/gui_station.h"
-#include "support/gui_test_helpers.h"
 #include "support/pipeline_test_helpers.h"
 #include "widgets/action_bar.h"
 #include "widgets/action_registry.h"
@@ -53,6 +55,7 @@
 #include "widgets/views/scene_view_3d.h"
 
 using nesy::widgets::ActionId;
+using nesy::widgets::DocumentPrompts;
 using nesy::widgets::MainWindow;
 using nesy::widgets::PipelineController;
 using nesy::widgets::SessionDocument;
@@ -62,63 +65,22 @@ namespace session = nesy::session;
 
 namespace {
 
-const char* const kGoal = "stack red at the bottom, green in the middle, blue on top, on the right side";
-constexpr int kStageTimeoutMs = 300000;  // a hang guard (ASan builds are slow), not an expectation
+const char* const kGoal = nesy::test::kStackOnTheRight;
 
-// The simulated LLM always drops a ')' from its first problem and always repairs it.
-SessionDocument::ControllerFactory syntaxFaultFactory() {
-  return [](const nesy::world::Scene& scene, QString&) {
-    llm::SimulatedConfig config;
-    config.seed = 1;
-    config.rates = llm::FaultRates();
-    config.rates.set(llm::FaultKind::UnbalancedParens, 1.0);
-    config.repair_probability = 1.0;
-    pipeline::PipelineInput input;
-    input.scene = scene;
-    input.llm = std::make_shared<llm::SimulatedBackend>(config);
-    input.robot = nesy::test::shared_robot_model();
-    return std::make_unique<PipelineController>(std::move(input));
-  };
-}
+// One operator station whose simulated LLM always drops a ')' from its first problem and
+// always repairs it.
+struct Station : nesy::test::GuiStation {
+  explicit Station(const QString& dir) : GuiStation(dir, nesy::test::simulated_factory(syntaxFaults())) {}
 
-// One operator station: a window and its session document, with settings and the recovery
-// folder in `dir`.
-struct Station {
-  Station(const QString& dir, SessionDocument::ControllerFactory factory = syntaxFaultFactory())
-      : settings(dir + QStringLiteral("/settings.ini"), QSettings::IniFormat),
-        document(window, std::move(factory), settings, dir + QStringLiteral("/recovery")) {}
-
-  [[nodiscard]] QAction* action(ActionId id) const { return window.actionRegistry().action(id); }
-  [[nodiscard]] QToolButton* button(ActionId id) const {
-    return qobject_cast<QToolButton*>(window.actionBar()->widgetForAction(action(id)));
+  static llm::FaultRates syntaxFaults() {
+    llm::FaultRates rates;
+    rates.set(llm::FaultKind::UnbalancedParens, 1.0);
+    return rates;
   }
-  [[nodiscard]] PipelineController& controller() const { return *document.controller(); }
-  [[nodiscard]] const session::Session& session() const { return controller().pipeline().session(); }
-  void click(ActionId id) {
-    QVERIFY2(button(id)->isEnabled(), qPrintable(action(id)->objectName()));
-    QTest::mouseClick(button(id), Qt::LeftButton);
-    QTRY_VERIFY_WITH_TIMEOUT(!controller().isBusy(), kStageTimeoutMs);
-  }
-
-  MainWindow window;
-  QSettings settings;
-  SessionDocument document;
 };
 
-// Keyboard shortcuts go to the active window.
-void activate(MainWindow& window) {
-  window.activateWindow();
-  QVERIFY(QTest::qWaitForWindowActive(&window));
-}
-
-// Runs `handle` on the modal dialog named `objectName` once it is up (the caller then
-// opens it with exec()); `seen` tells whether it ever came.
-void whenModal(const QString& objectName, std::function<void(QWidget*)> handle, bool* seen = nullptr) {
-  nesy::test::when_modal(objectName, std::move(handle), seen);
-}
-
 // The real file dialog comes up named, in Qt's own (not the platform's) form; the test
-// closes it and answers through the document's file chooser instead: whether a typed
+// closes it and answers through the document's prompts instead: whether a typed
 // Return accepts depends on how far the dialog's threaded file-system model has got.
 void cancelFileDialog(QWidget* widget, QFileDialog::AcceptMode mode) {
   auto* dialog = qobject_cast<QFileDialog*>(widget);
@@ -126,12 +88,6 @@ void cancelFileDialog(QWidget* widget, QFileDialog::AcceptMode mode) {
   QVERIFY(dialog->testOption(QFileDialog::DontUseNativeDialog));
   QCOMPARE(dialog->acceptMode(), mode);
   dialog->reject();
-}
-
-void clickMessageBoxButton(QWidget* widget, QMessageBox::StandardButton which) {
-  auto* box = qobject_cast<QMessageBox*>(widget);
-  QVERIFY(box != nullptr);
-  QTest::mouseClick(box->button(which), Qt::LeftButton);
 }
 
 int lineOf(const QTextEdit::ExtraSelection& selection) {
@@ -147,10 +103,7 @@ class TestGuiOperatorSession : public QObject {
 
  private slots:
   void initTestCase() {
-    nesy::test::quiet_offscreen_warnings();
-    QStandardPaths::setTestModeEnabled(true);
-    QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates));
-    nesy::test::shared_robot_model();
+    nesy::test::init_gui_suite();
     QVERIFY(dir_.isValid());
   }
 
@@ -169,15 +122,15 @@ class TestGuiOperatorSession : public QObject {
       QTest::keyClicks(goal, QString::fromLatin1(kGoal));
       // Enter goes on with the goal: nothing is described yet, so Describe runs.
       QTest::keyClick(goal, Qt::Key_Return);
-      QTRY_VERIFY_WITH_TIMEOUT(!s.controller().isBusy(), kStageTimeoutMs);
-      QCOMPARE(s.session().attempts.back().stage, std::string("describe"));
+      QTRY_VERIFY_WITH_TIMEOUT(!s.controller().isBusy(), nesy::test::kGuiStageTimeoutMs);
+      QCOMPARE(s.session().attempts.back().stage, nesy::session::Stage::Describe);
       QVERIFY(!s.session().description.empty());
       QVERIFY(s.window.isWindowModified());
 
       // Formulate: the simulator's problem lacks a ')'; the check says where.
       s.click(ActionId::Formulate);
       const session::Attempt& check = s.session().attempts.back();
-      QCOMPARE(check.stage, std::string("check"));
+      QCOMPARE(check.stage, nesy::session::Stage::Check);
       QCOMPARE(check.failure, std::string("problem.syntax"));
       QVERIFY(!check.diagnostics.empty());
       const session::Diagnostic& d = check.diagnostics.front();
@@ -208,7 +161,7 @@ class TestGuiOperatorSession : public QObject {
       // Replan: the fix prompt carries the diagnostics; the repaired problem checks.
       QVERIFY(s.action(ActionId::Replan)->isEnabled());
       s.click(ActionId::Replan);
-      QCOMPARE(s.session().attempts.back().stage, std::string("check"));
+      QCOMPARE(s.session().attempts.back().stage, nesy::session::Stage::Check);
       QVERIFY(s.session().attempts.back().failure.empty());
       QVERIFY(editor->markSelections().isEmpty());
 
@@ -224,8 +177,8 @@ class TestGuiOperatorSession : public QObject {
       QVERIFY(s.session().attempts.back().failure.empty());
       // After it, each step on the lane of the arm that executed it in the dry run.
       QCOMPARE(s.window.planTimelineDock()->view()->laneNames().size(), 2);
-      const auto executed = nesy::pipeline::executed_timeline(*s.controller().pipeline().current_plan(),
-                                                              *s.controller().pipeline().dry_run_trace());
+      const auto executed = nesy::exec::executed_timeline(*s.controller().pipeline().current_plan(),
+                                                          *s.controller().pipeline().dry_run_trace());
       QCOMPARE(timeline.size(), static_cast<qsizetype>(executed.size()));
       for (qsizetype i = 0; i < timeline.size(); ++i)
         QCOMPARE(timeline[i].lane, executed[static_cast<std::size_t>(i)].arm == "right" ? 1 : 0);
@@ -233,7 +186,7 @@ class TestGuiOperatorSession : public QObject {
       // handler would leave the dialog open).
       bool summarised = false;
       QString summary;
-      whenModal(
+      nesy::test::when_modal(
           QStringLiteral("approvalSummary"),
           [&summary](QWidget* w) {
             auto* box = qobject_cast<QMessageBox*>(w);
@@ -246,13 +199,13 @@ class TestGuiOperatorSession : public QObject {
       s.click(ActionId::Approve);
       QVERIFY(summarised);
       QVERIFY2(summary.contains(QStringLiteral("8 steps")), qPrintable(summary));
-      QCOMPARE(s.session().attempts.back().stage, std::string("approve"));
+      QCOMPARE(s.session().attempts.back().stage, nesy::session::Stage::Approve);
       QCOMPARE(s.session().approvals.size(), std::size_t{1});
 
       // Dispatch asks first, naming the target.
       bool asked = false;
       QString question;
-      whenModal(
+      nesy::test::when_modal(
           QStringLiteral("dispatchConfirmation"),
           [&question](QWidget* w) {
             auto* box = qobject_cast<QMessageBox*>(w);
@@ -265,24 +218,24 @@ class TestGuiOperatorSession : public QObject {
       s.click(ActionId::Dispatch);
       QVERIFY(asked);
       QVERIFY2(question.contains(QStringLiteral("simulated cell")), qPrintable(question));
-      QCOMPARE(s.session().attempts.back().stage, std::string("dispatch"));
+      QCOMPARE(s.session().attempts.back().stage, nesy::session::Stage::Dispatch);
       QVERIFY(s.session().attempts.back().failure.empty());
       QVERIFY(s.session().goal_reached);
       QVERIFY(s.session().final_world.has_value());
 
       // Save: Ctrl+S on an untitled session asks where.
       QVERIFY(s.window.isWindowModified());
-      activate(s.window);  // the confirmation dialog had the focus
+      s.activate();  // the confirmation dialog had the focus
       bool askedWhere = false;
-      whenModal(
+      nesy::test::when_modal(
           QStringLiteral("saveSessionDialog"), [](QWidget* w) { cancelFileDialog(w, QFileDialog::AcceptSave); },
           &askedWhere);
       QTest::keyClick(&s.window, Qt::Key_S, Qt::ControlModifier);
       QVERIFY(askedWhere);
       QVERIFY(s.window.isWindowModified());  // cancelled: nothing written
       QVERIFY(!QFileInfo::exists(file));
-      s.document.setFileChooser([file](bool saving) { return saving ? file : QString(); });
-      activate(s.window);
+      s.prompts().path = [file](bool saving) { return saving ? file : QString(); };
+      s.activate();
       QTest::keyClick(&s.window, Qt::Key_S, Qt::ControlModifier);
       QTRY_VERIFY(!s.window.isWindowModified());
       QCOMPARE(s.document.path(), file);
@@ -296,19 +249,19 @@ class TestGuiOperatorSession : public QObject {
     Station r(dir_.path());
     QVERIFY(r.document.start(nesy::test::shipped_scene("stack")));
     nesy::test::show_and_settle(r.window);
-    activate(r.window);
+    r.activate();
     bool askedWhich = false;
-    whenModal(
+    nesy::test::when_modal(
         QStringLiteral("openSessionDialog"), [](QWidget* w) { cancelFileDialog(w, QFileDialog::AcceptOpen); },
         &askedWhich);
     QTest::keyClick(&r.window, Qt::Key_O, Qt::ControlModifier);
     QVERIFY(askedWhich);
     QVERIFY(r.document.path().isEmpty());
-    r.document.setFileChooser([file](bool saving) { return saving ? QString() : file; });
-    activate(r.window);
+    r.prompts().path = [file](bool saving) { return saving ? QString() : file; };
+    r.activate();
     QTest::keyClick(&r.window, Qt::Key_O, Qt::ControlModifier);
     QTRY_COMPARE(r.document.path(), file);
-    QTRY_VERIFY_WITH_TIMEOUT(!r.controller().isBusy(), kStageTimeoutMs);
+    QTRY_VERIFY_WITH_TIMEOUT(!r.controller().isBusy(), nesy::test::kGuiStageTimeoutMs);
     QCOMPARE(r.session().attempts, saved.attempts);
     QCOMPARE(r.session().description, saved.description);
     QCOMPARE(r.session().problem, saved.problem);
@@ -334,7 +287,7 @@ class TestGuiOperatorSession : public QObject {
     QVERIFY(!r.action(ActionId::Dispatch)->isEnabled());
     QVERIFY(r.action(ActionId::Describe)->isEnabled());
     QTest::mouseClick(r.button(ActionId::Describe), Qt::LeftButton);
-    QTRY_VERIFY_WITH_TIMEOUT(!r.controller().isBusy(), kStageTimeoutMs);
+    QTRY_VERIFY_WITH_TIMEOUT(!r.controller().isBusy(), nesy::test::kGuiStageTimeoutMs);
     QVERIFY(!r.window.cameraDock()->isStale());
     QVERIFY(r.action(ActionId::Formulate)->isEnabled());
   }
@@ -347,18 +300,130 @@ class TestGuiOperatorSession : public QObject {
     s.click(ActionId::Describe);
     QVERIFY(s.window.isWindowModified());
     bool asked = false;
-    whenModal(
-        QStringLiteral("unsavedChangesBox"), [](QWidget* w) { clickMessageBoxButton(w, QMessageBox::Cancel); }, &asked);
+    nesy::test::when_modal(
+        QStringLiteral("unsavedChangesBox"), [](QWidget* w) { nesy::test::click_box_button(w, QMessageBox::Cancel); },
+        &asked);
     QVERIFY(!s.window.close());
     QVERIFY(asked);
     QVERIFY(s.window.isVisible());
     asked = false;
-    whenModal(
-        QStringLiteral("unsavedChangesBox"), [](QWidget* w) { clickMessageBoxButton(w, QMessageBox::Discard); },
+    nesy::test::when_modal(
+        QStringLiteral("unsavedChangesBox"), [](QWidget* w) { nesy::test::click_box_button(w, QMessageBox::Discard); },
         &asked);
     QVERIFY(s.window.close());
     QVERIFY(asked);
     QVERIFY(s.document.pendingRecovery().isEmpty());  // discarded work leaves no recovery file
+  }
+
+  // New with unsaved work asks through the document's prompts, no dialog in between: Cancel
+  // keeps the session as it is, Discard starts a fresh one; typed, unapplied text is said.
+  void newWithUnsavedWorkAsksThePrompts() {
+    Station s(dir_.path());
+    QVERIFY(s.document.start(nesy::test::shipped_scene("stack")));
+    nesy::test::show_and_settle(s.window);
+    s.click(ActionId::Describe);
+    QVERIFY(s.document.isModified());
+    const std::vector<session::Attempt> before = s.session().attempts;
+    QList<bool> asked;   // unapplied edits, as each question said
+    bool modal = false;  // whether a dialog was up while it was asked
+    DocumentPrompts::Unsaved answer = DocumentPrompts::Unsaved::Cancel;
+    s.prompts().unsaved = [&asked, &modal, &answer](bool unapplied) {
+      asked << unapplied;
+      modal = modal || QApplication::activeModalWidget() != nullptr;
+      return answer;
+    };
+
+    s.action(ActionId::New)->trigger();
+    QCOMPARE(asked, QList<bool>{false});
+    QCOMPARE(s.session().attempts, before);
+    QVERIFY(s.document.isModified());
+    QVERIFY(s.window.isWindowModified());
+
+    s.window.problemPddlDock()->editor()->appendPlainText(QStringLiteral("; typed, not applied"));
+    s.action(ActionId::New)->trigger();
+    QCOMPARE(asked, (QList<bool>{false, true}));
+    QCOMPARE(s.session().attempts, before);
+
+    answer = DocumentPrompts::Unsaved::Discard;
+    s.action(ActionId::New)->trigger();
+    QCOMPARE(asked, (QList<bool>{false, true, true}));
+    s.waitIdle();
+    QVERIFY(s.session().attempts.empty());
+    QVERIFY(!s.document.isModified());
+    QVERIFY(s.window.problemPddlDock()->editor()->toPlainText().isEmpty());
+    // Nothing to ask about now.
+    s.action(ActionId::New)->trigger();
+    QCOMPARE(asked.size(), 3);
+    QVERIFY(!modal);
+  }
+
+  // A session that cannot be written or read is reported through the prompts, and nothing
+  // changes: the path, the unsaved mark, the session.
+  void failuresAreToldThroughThePrompts() {
+    Station s(dir_.path());
+    QVERIFY(s.document.start(nesy::test::shipped_scene("stack")));
+    nesy::test::show_and_settle(s.window);
+    s.click(ActionId::Describe);
+    QList<DocumentPrompts::Failure> failures;
+    QStringList messages;
+    s.prompts().failure = [&failures, &messages](DocumentPrompts::Failure f, const QString& m) {
+      failures << f;
+      messages << m;
+    };
+    QVERIFY(!s.document.saveAs(dir_.filePath(QStringLiteral("no-such-folder/x.nesy"))));
+    QCOMPARE(failures, QList<DocumentPrompts::Failure>{DocumentPrompts::Failure::Save});
+    QVERIFY(!messages.constFirst().isEmpty());
+    QVERIFY(s.document.path().isEmpty());
+    QVERIFY(s.document.isModified());
+
+    const QString damaged = dir_.filePath(QStringLiteral("damaged.nesy"));
+    {
+      QFile file(damaged);
+      QVERIFY(file.open(QIODevice::WriteOnly));
+      file.write("{ not a session");
+    }
+    const std::size_t attempts = s.session().attempts.size();
+    QVERIFY(!s.document.open(damaged, false));
+    QCOMPARE(failures.size(), 2);
+    QCOMPARE(failures.at(1), DocumentPrompts::Failure::Open);
+    QVERIFY2(messages.at(1).contains(QStringLiteral("damaged.nesy")), qPrintable(messages.at(1)));
+    QVERIFY(s.document.path().isEmpty());
+    QCOMPARE(s.session().attempts.size(), attempts);
+  }
+
+  // The undo stack is the document's: the wiring pushes onto it, saving marks it clean, and
+  // a new session empties it (its commands spoke to the controller that went).
+  void theUndoStackIsTheDocuments() {
+    Station s(dir_.path());
+    QVERIFY(s.document.start(nesy::test::shipped_scene("stack")));
+    nesy::test::show_and_settle(s.window);
+    QUndoStack& stack = s.document.undoStack();
+    QCOMPARE(stack.count(), 0);
+    s.click(ActionId::Describe);
+    QPlainTextEdit* editor = s.window.sceneDescriptionDock()->editor();
+    editor->moveCursor(QTextCursor::End);
+    QTest::keyClicks(editor, QStringLiteral(" The basket is empty."));
+    s.click(ActionId::Edit);
+    nesy::test::settle();  // the edit's queued notices delivered: a later one would mark it again
+    QCOMPARE(stack.count(), 1);
+    QVERIFY(!stack.isClean());
+    QCOMPARE(s.action(ActionId::Undo)->isEnabled(), stack.canUndo());
+
+    const QString file = dir_.filePath(QStringLiteral("undo-clean.nesy"));
+    QVERIFY(s.document.saveAs(file));
+    QVERIFY(stack.isClean());
+    QVERIFY(!s.document.isModified());
+    // Undone after the save: the history grew, so the session is not the saved one.
+    s.action(ActionId::Undo)->trigger();
+    QVERIFY(!stack.isClean());
+    QTRY_VERIFY(s.document.isModified());
+
+    s.prompts().unsaved = [](bool) { return DocumentPrompts::Unsaved::Discard; };
+    s.action(ActionId::New)->trigger();
+    s.waitIdle();
+    QCOMPARE(stack.count(), 0);
+    QVERIFY(!s.action(ActionId::Undo)->isEnabled());
+    QVERIFY(!s.action(ActionId::Redo)->isEnabled());
   }
 
   // The autosave is offered after a run that did not end cleanly, and restores the session.
@@ -378,7 +443,7 @@ class TestGuiOperatorSession : public QObject {
     QVERIFY(r.document.start(nesy::test::shipped_scene("stack")));
     QVERIFY(!r.document.pendingRecovery().isEmpty());
     QVERIFY(r.document.recover());
-    QTRY_VERIFY_WITH_TIMEOUT(!r.controller().isBusy(), kStageTimeoutMs);
+    QTRY_VERIFY_WITH_TIMEOUT(!r.controller().isBusy(), nesy::test::kGuiStageTimeoutMs);
     QCOMPARE(r.session().attempts, attempts);
     QVERIFY(r.document.isModified());
     QVERIFY(r.document.path().isEmpty());  // it was never saved: still untitled
@@ -416,10 +481,10 @@ class TestGuiOperatorSession : public QObject {
     // (Enter also starts the next stage on it: waited for.)
     goal->setText(QStringLiteral("first goal"));
     QTest::keyClick(goal, Qt::Key_Return);
-    QTRY_VERIFY_WITH_TIMEOUT(!s.controller().isBusy(), kStageTimeoutMs);
+    QTRY_VERIFY_WITH_TIMEOUT(!s.controller().isBusy(), nesy::test::kGuiStageTimeoutMs);
     goal->setText(QStringLiteral("second goal"));
     QTest::keyClick(goal, Qt::Key_Return);
-    QTRY_VERIFY_WITH_TIMEOUT(!s.controller().isBusy(), kStageTimeoutMs);
+    QTRY_VERIFY_WITH_TIMEOUT(!s.controller().isBusy(), nesy::test::kGuiStageTimeoutMs);
     s.action(ActionId::Undo)->trigger();
     QCOMPARE(goal->text(), QStringLiteral("first goal"));
     QCOMPARE(s.controller().goal(), QStringLiteral("first goal"));
@@ -470,7 +535,7 @@ class TestGuiOperatorSession : public QObject {
     QTRY_COMPARE(s.controller().pipeline().world().cell.section(section)->pose.position.x, x1);
     QCOMPARE(s.controller().pipeline().world().cell.section(section)->pose.position.y, y0);
     QCOMPARE(s.window.sceneView()->world().cell.section(section)->pose.position.x, x1);
-    QCOMPARE(s.session().attempts.back().stage, std::string("perceive"));
+    QCOMPARE(s.session().attempts.back().stage, nesy::session::Stage::Perceive);
     QVERIFY(s.session().attempts.back().edited_by_operator);
     QVERIFY(s.action(ActionId::Undo)->text().contains(QStringLiteral("Move section")));
     QVERIFY(!dock->messageLabel()->isVisible());
@@ -486,7 +551,7 @@ class TestGuiOperatorSession : public QObject {
     QCOMPARE(s.controller().pipeline().world().cell.section(section)->pose.position.x, x1);
 
     // Undo: back where it stood, in the pipeline, the dock and the 3D view; redo again.
-    activate(s.window);
+    s.activate();
     QTest::keyClick(&s.window, Qt::Key_Z, Qt::ControlModifier);
     QCOMPARE(s.controller().pipeline().world().cell.section(section)->pose.position.x, x0);
     QCOMPARE(table->item(row, nesy::widgets::SectionsDock::XColumn)->data(Qt::EditRole).toDouble(), x0);
@@ -511,22 +576,22 @@ class TestGuiOperatorSession : public QObject {
     QCOMPARE(s.session().attempts.back().failure, std::string("problem.syntax"));
     int broken = 0;
     for (const session::Attempt& a : s.session().attempts)
-      if (a.stage == "formulate") broken = a.number;
+      if (a.stage == nesy::session::Stage::Formulate) broken = a.number;
     const std::string brokenText = s.session().problem;
 
     // Feedback: shown before it is sent, edited, sent.
     nesy::widgets::AttemptsDock* attempts = s.window.attemptsDock();
     QVERIFY(attempts->hasPendingFeedback());
-    QCOMPARE(attempts->pendingFeedback(), s.controller().pendingFeedback(pipeline::Stage::Formulate));
+    QCOMPARE(attempts->pendingFeedback(), s.controller().pendingFeedback(session::Stage::Formulate));
     const QString mine = QStringLiteral("Count the parentheses of :init again; one is missing.");
     attempts->pendingFeedbackEditor()->setPlainText(mine);
     QVERIFY(attempts->useFeedbackButton()->isEnabled());
     // click(), not a mouse event at its place: the bottom dock may put it under the window's edge.
     attempts->useFeedbackButton()->click();
-    QCOMPARE(s.controller().pendingFeedback(pipeline::Stage::Formulate), mine);
+    QCOMPARE(s.controller().pendingFeedback(session::Stage::Formulate), mine);
     s.click(ActionId::Replan);
     const auto& all = s.session().attempts;
-    QCOMPARE(all[all.size() - 2].stage, std::string("formulate"));
+    QCOMPARE(all[all.size() - 2].stage, nesy::session::Stage::Formulate);
     QCOMPARE(QString::fromStdString(all[all.size() - 2].feedback), mine);
     QVERIFY(all.back().failure.empty());
     const std::string repaired = s.session().problem;
@@ -556,7 +621,7 @@ class TestGuiOperatorSession : public QObject {
     QCOMPARE(s.controller().pipeline().perception()->detections.size(), seen - 1);
     QCOMPARE(static_cast<std::size_t>(frame->boxes().size()), seen - 1);
     QCOMPARE(frame->boxes().at(0).label, second);
-    QCOMPARE(s.session().attempts.back().stage, std::string("perceive"));
+    QCOMPARE(s.session().attempts.back().stage, nesy::session::Stage::Perceive);
     QVERIFY(s.action(ActionId::Undo)->text().contains(QStringLiteral("Delete detection")));
     s.action(ActionId::Undo)->trigger();
     QCOMPARE(s.controller().pipeline().perception()->detections.size(), seen);
@@ -602,7 +667,8 @@ class TestGuiOperatorSession : public QObject {
     for (const char* g : {"one", "two", "three"}) {
       goal->setText(QString::fromLatin1(g));
       QTest::keyClick(goal, Qt::Key_Return);
-      QTRY_VERIFY_WITH_TIMEOUT(!s.controller().isBusy(), kStageTimeoutMs);  // Enter started the next stage
+      QTRY_VERIFY_WITH_TIMEOUT(!s.controller().isBusy(),
+                               nesy::test::kGuiStageTimeoutMs);  // Enter started the next stage
     }
     goal->setText(QStringLiteral("draft"));
     QTest::keyClick(goal, Qt::Key_Up);

@@ -10,7 +10,6 @@
 #include <QLineEdit>
 #include <QPlainTextEdit>
 #include <QSet>
-#include <QStandardPaths>
 #include <QTest>
 #include <QTimer>
 #include <QToolButton>
@@ -21,11 +20,11 @@
 #include <string>
 #include <vector>
 
+#include "exec/plan_timeline.h"
+#include "gui/gui_fixture.h"
 #include "llm/fault.h"
 #include "llm/http_backend.h"
 #include "llm/simulated_backend.h"
-#include "pipeline/plan_timeline.h"
-#include "support/gui_test_helpers.h"
 #include "support/http_test_server.h"
 #include "support/pipeline_test_helpers.h"
 #include "widgets/action_bar.h"
@@ -45,9 +44,8 @@
 #include "widgets/views/camera_frame_view.h"
 #include "widgets/views/plan_timeline_view.h"
 
+using nesy::test::column_texts;
 using nesy::widgets::ActionId;
-using nesy::widgets::MainWindow;
-using nesy::widgets::OperatorController;
 using nesy::widgets::PipelineController;
 namespace llm = nesy::llm;
 namespace pipeline = nesy::pipeline;
@@ -55,35 +53,9 @@ namespace session = nesy::session;
 
 namespace {
 
-const char* const kGoal = "stack red at the bottom, green in the middle, blue on top, on the right side";
-constexpr int kStageTimeoutMs = 300000;  // a hang guard (ASan builds are slow), not an expectation
+const char* const kGoal = nesy::test::kStackOnTheRight;
 
-// The window, a controller and their wiring, torn down wiring first, then the controller
-// (which cancels and joins its worker), then the window.
-struct Station {
-  explicit Station(pipeline::PipelineInput input)
-      : controller(std::make_unique<PipelineController>(std::move(input))),
-        wiring(std::make_unique<OperatorController>(window, *controller)) {
-    // The approval and dispatch dialogs are tested in tst_gui_operator_session.
-    wiring->setConfirmation([](pipeline::Stage, const QString&) { return true; });
-  }
-  ~Station() {
-    wiring.reset();
-    controller.reset();
-  }
-  Station(const Station&) = delete;
-  Station& operator=(const Station&) = delete;
-
-  [[nodiscard]] QAction* action(ActionId id) const { return window.actionRegistry().action(id); }
-  [[nodiscard]] QToolButton* button(ActionId id) const {
-    return qobject_cast<QToolButton*>(window.actionBar()->widgetForAction(action(id)));
-  }
-  [[nodiscard]] const session::Session& session() const { return controller->pipeline().session(); }
-
-  MainWindow window;
-  std::unique_ptr<PipelineController> controller;
-  std::unique_ptr<OperatorController> wiring;
-};
+using Station = nesy::test::WiredStation;
 
 std::shared_ptr<llm::Backend> simulated(const llm::FaultRates& rates, double repair = 0.4) {
   llm::SimulatedConfig config;
@@ -105,19 +77,6 @@ QStringList enabledStages(const Station& s) {
   return names;
 }
 
-QStringList column(const QTreeWidget* list, int col) {
-  QStringList out;
-  for (int i = 0; i < list->topLevelItemCount(); ++i) out << list->topLevelItem(i)->text(col);
-  return out;
-}
-
-// Runs the event loop (a real one: no sleeps between event batches) for `ms`.
-void spin(int ms) {
-  QEventLoop loop;
-  QTimer::singleShot(ms, &loop, &QEventLoop::quit);
-  loop.exec();
-}
-
 // Runs the event loop until the controller is idle or `ms` passed; true when idle.
 bool spinUntilIdle(PipelineController& controller, int ms) {
   if (!controller.isBusy()) return true;
@@ -136,12 +95,7 @@ class TestGuiPipeline : public QObject {
   Q_OBJECT
 
  private slots:
-  void initTestCase() {
-    nesy::test::quiet_offscreen_warnings();
-    QStandardPaths::setTestModeEnabled(true);
-    QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates));
-    nesy::test::shared_robot_model();  // loaded once, before any clock runs
-  }
+  void initTestCase() { nesy::test::init_gui_suite(); }
 
   // (a) Describe → … → Dispatch through the action bar's buttons, zero fault rates.
   void actionBarWalksTheStackSceneToItsGoal() {
@@ -176,7 +130,7 @@ class TestGuiPipeline : public QObject {
       QVERIFY2(s.controller->isBusy(), qPrintable(name));
       QVERIFY(enabledStages(s).isEmpty());
       QVERIFY(s.action(ActionId::Stop)->isEnabled());
-      QTRY_VERIFY_WITH_TIMEOUT(!s.controller->isBusy(), kStageTimeoutMs);
+      QTRY_VERIFY_WITH_TIMEOUT(!s.controller->isBusy(), nesy::test::kGuiStageTimeoutMs);
       QVERIFY2(s.session().attempts.back().failure.empty(), s.session().attempts.back().failure_message.c_str());
     }
 
@@ -212,8 +166,8 @@ class TestGuiPipeline : public QObject {
       QVERIFY(a.end > a.start);
     }
     QCOMPARE(s.window.planTimelineDock()->view()->laneNames().size(), 2);
-    const auto executed = nesy::pipeline::executed_timeline(*s.controller->pipeline().current_plan(),
-                                                            *s.controller->pipeline().dry_run_trace());
+    const auto executed = nesy::exec::executed_timeline(*s.controller->pipeline().current_plan(),
+                                                        *s.controller->pipeline().dry_run_trace());
     QCOMPARE(timeline.size(), static_cast<qsizetype>(executed.size()));
     for (qsizetype i = 0; i < timeline.size(); ++i)
       QCOMPARE(timeline[i].lane, executed[static_cast<std::size_t>(i)].arm == "right" ? 1 : 0);
@@ -221,14 +175,14 @@ class TestGuiPipeline : public QObject {
     QVERIFY(texts.contains(QStringLiteral("(unstack blue red)")));
     QVERIFY(texts.contains(QStringLiteral("(stack blue green)")));
     // The check was clean: no error in the diagnostics dock.
-    QVERIFY(!column(s.window.diagnosticsDock()->list(), nesy::widgets::DiagnosticsDock::SeverityColumn)
+    QVERIFY(!column_texts(s.window.diagnosticsDock()->list(), nesy::widgets::DiagnosticsDock::SeverityColumn)
                  .contains(QStringLiteral("error")));
 
     // The attempts dock: every attempt, in order.
     const QTreeWidget* attempts = s.window.attemptsDock()->list();
     const QStringList stages = {"perceive",  "describe",   "formulate", "check",   "plan",
                                 "translate", "check-code", "dry-run",   "approve", "dispatch"};
-    QCOMPARE(column(attempts, nesy::widgets::AttemptsDock::StageColumn), stages);
+    QCOMPARE(column_texts(attempts, nesy::widgets::AttemptsDock::StageColumn), stages);
     QCOMPARE(static_cast<int>(session.attempts.size()), static_cast<int>(stages.size()));
     for (int i = 0; i < attempts->topLevelItemCount(); ++i) {
       const QTreeWidgetItem* row = attempts->topLevelItem(i);
@@ -263,13 +217,13 @@ class TestGuiPipeline : public QObject {
     QTest::keyClicks(s.window.goalDock()->lineEdit(), QString::fromLatin1(kGoal));
 
     QTest::mouseClick(s.button(ActionId::Describe), Qt::LeftButton);
-    QTRY_VERIFY_WITH_TIMEOUT(!s.controller->isBusy(), kStageTimeoutMs);
+    QTRY_VERIFY_WITH_TIMEOUT(!s.controller->isBusy(), nesy::test::kGuiStageTimeoutMs);
     QVERIFY(s.action(ActionId::Formulate)->isEnabled());
     QTest::mouseClick(s.button(ActionId::Formulate), Qt::LeftButton);
-    QTRY_VERIFY_WITH_TIMEOUT(!s.controller->isBusy(), kStageTimeoutMs);
+    QTRY_VERIFY_WITH_TIMEOUT(!s.controller->isBusy(), nesy::test::kGuiStageTimeoutMs);
 
     const auto& attempts = s.session().attempts;
-    QCOMPARE(attempts.back().stage, std::string("check"));
+    QCOMPARE(attempts.back().stage, nesy::session::Stage::Check);
     QCOMPARE(attempts.back().failure, std::string("problem.syntax"));
     const std::string faulty = attempts[attempts.size() - 2].artifact;
     QCOMPARE(attempts[attempts.size() - 2].injected_fault, std::string("unbalanced-parens"));
@@ -279,8 +233,8 @@ class TestGuiPipeline : public QObject {
     const QTreeWidget* diagnostics = s.window.diagnosticsDock()->list();
     using nesy::widgets::DiagnosticsDock;
     const int row = static_cast<int>(
-        column(diagnostics, DiagnosticsDock::CodeColumn).indexOf(QStringLiteral("pddl.syntax.unbalanced")));
-    QVERIFY2(row >= 0, qPrintable(column(diagnostics, DiagnosticsDock::CodeColumn).join(QLatin1Char(','))));
+        column_texts(diagnostics, DiagnosticsDock::CodeColumn).indexOf(QStringLiteral("pddl.syntax.unbalanced")));
+    QVERIFY2(row >= 0, qPrintable(column_texts(diagnostics, DiagnosticsDock::CodeColumn).join(QLatin1Char(','))));
     const QTreeWidgetItem* item = diagnostics->topLevelItem(row);
     QCOMPARE(item->text(DiagnosticsDock::SeverityColumn), QStringLiteral("error"));
     const int line = item->data(DiagnosticsDock::LocationColumn, Qt::UserRole).toInt();
@@ -289,15 +243,15 @@ class TestGuiPipeline : public QObject {
     // Replan: fix-problem with the diagnostics; the simulator repairs (probability 1).
     QTest::mouseClick(s.button(ActionId::Replan), Qt::LeftButton);
     QVERIFY(s.controller->isBusy());
-    QTRY_VERIFY_WITH_TIMEOUT(!s.controller->isBusy(), kStageTimeoutMs);
-    QCOMPARE(attempts.back().stage, std::string("check"));
+    QTRY_VERIFY_WITH_TIMEOUT(!s.controller->isBusy(), nesy::test::kGuiStageTimeoutMs);
+    QCOMPARE(attempts.back().stage, nesy::session::Stage::Check);
     QVERIFY2(attempts.back().failure.empty(), attempts.back().failure_message.c_str());
     QCOMPARE(attempts.back().round, 1);
     const session::Attempt& fixed = attempts[attempts.size() - 2];
-    QCOMPARE(fixed.stage, std::string("formulate"));
+    QCOMPARE(fixed.stage, nesy::session::Stage::Formulate);
     QCOMPARE(fixed.round, 1);
     QVERIFY(fixed.feedback.find("unbalanced") != std::string::npos || fixed.feedback.find("')'") != std::string::npos);
-    QVERIFY(!column(diagnostics, DiagnosticsDock::SeverityColumn).contains(QStringLiteral("error")));
+    QVERIFY(!column_texts(diagnostics, DiagnosticsDock::SeverityColumn).contains(QStringLiteral("error")));
     QVERIFY(s.action(ActionId::Plan)->isEnabled());
     QVERIFY(!s.action(ActionId::Replan)->isEnabled());
     QCOMPARE(s.window.problemPddlDock()->editor()->toPlainText(), QString::fromStdString(fixed.artifact));
@@ -317,7 +271,7 @@ class TestGuiPipeline : public QObject {
 
     // The attempts dock shows the failure and the replan round.
     const QTreeWidget* list = s.window.attemptsDock()->list();
-    const QStringList outcomes = column(list, nesy::widgets::AttemptsDock::OutcomeColumn);
+    const QStringList outcomes = column_texts(list, nesy::widgets::AttemptsDock::OutcomeColumn);
     QVERIFY(outcomes.contains(QStringLiteral("problem.syntax")));
     QCOMPARE(list->topLevelItem(list->topLevelItemCount() - 2)->text(nesy::widgets::AttemptsDock::RoundColumn),
              QStringLiteral("1"));
@@ -346,7 +300,7 @@ class TestGuiPipeline : public QObject {
     meter.stop();
 
     const session::Attempt& describe = s.session().attempts.back();
-    QCOMPARE(describe.stage, std::string("describe"));
+    QCOMPARE(describe.stage, nesy::session::Stage::Describe);
     QVERIFY2(describe.failure.empty(), describe.failure_message.c_str());
     QVERIFY2(describe.llm_seconds >= 2.9, qPrintable(QString::number(describe.llm_seconds)));
     QCOMPARE(server.request_count(), std::size_t{1});
@@ -375,12 +329,12 @@ class TestGuiPipeline : public QObject {
     meter.start();
     QTest::mouseClick(s.button(ActionId::Plan), Qt::LeftButton);
     QVERIFY(s.controller->isBusy());
-    spin(1500);
+    nesy::test::spin(1500);
     if (!s.controller->isBusy()) {
       const session::Attempt& last = s.session().attempts.back();
       QFAIL(qPrintable(QStringLiteral("the search ended before STOP: %1 %2 %3")
-                           .arg(QString::fromStdString(last.stage), QString::fromStdString(last.failure),
-                                QString::fromStdString(last.failure_message))));
+                           .arg(QString::fromStdString(std::string(nesy::session::to_string(last.stage))),
+                                QString::fromStdString(last.failure), QString::fromStdString(last.failure_message))));
     }
     QVERIFY(s.action(ActionId::Stop)->isEnabled());
     QVERIFY(enabledStages(s).isEmpty());
@@ -396,14 +350,14 @@ class TestGuiPipeline : public QObject {
 
     const auto& attempts = s.session().attempts;
     QCOMPARE(attempts.size(), std::size_t{3});
-    QCOMPARE(attempts[0].stage, std::string("formulate"));
+    QCOMPARE(attempts[0].stage, nesy::session::Stage::Formulate);
     QVERIFY(attempts[0].edited_by_operator);
-    QCOMPARE(attempts[1].stage, std::string("check"));
+    QCOMPARE(attempts[1].stage, nesy::session::Stage::Check);
     QVERIFY2(attempts[1].failure.empty(), attempts[1].failure_message.c_str());
-    QCOMPARE(attempts[2].stage, std::string("plan"));
+    QCOMPARE(attempts[2].stage, nesy::session::Stage::Plan);
     QVERIFY(attempts[2].cancelled);
     QCOMPARE(attempts[2].failure, std::string(pipeline::kCancelledCode));
-    QCOMPARE(column(s.window.attemptsDock()->list(), nesy::widgets::AttemptsDock::OutcomeColumn).last(),
+    QCOMPARE(column_texts(s.window.attemptsDock()->list(), nesy::widgets::AttemptsDock::OutcomeColumn).last(),
              QStringLiteral("cancelled"));
     // The session goes on after a Stop: the checked problem is still there, so Plan may run
     // again (and Describe start over); a cancelled search is not the model's to fix.

@@ -7,7 +7,6 @@
 #include <QPlainTextEdit>
 #include <QProgressBar>
 #include <QSignalSpy>
-#include <QStandardPaths>
 #include <QTest>
 #include <QToolButton>
 #include <QVBoxLayout>
@@ -16,8 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "gui/gui_fixture.h"
 #include "llm/simulated_backend.h"
-#include "support/gui_test_helpers.h"
 #include "support/pipeline_test_helpers.h"
 #include "widgets/action_bar.h"
 #include "widgets/action_registry.h"
@@ -29,9 +28,6 @@
 #include "widgets/progress_panel.h"
 
 using nesy::widgets::ActionId;
-using nesy::widgets::MainWindow;
-using nesy::widgets::OperatorController;
-using nesy::widgets::PipelineController;
 using nesy::widgets::ProgressPanel;
 namespace llm = nesy::llm;
 namespace pipeline = nesy::pipeline;
@@ -39,30 +35,7 @@ namespace session = nesy::session;
 
 namespace {
 
-// The window, a controller and their wiring (as in tst_gui_pipeline), torn down wiring
-// first, then the controller (which cancels and joins its worker), then the window.
-struct Station {
-  explicit Station(pipeline::PipelineInput input)
-      : controller(std::make_unique<PipelineController>(std::move(input))),
-        wiring(std::make_unique<OperatorController>(window, *controller)) {}
-  ~Station() {
-    wiring.reset();
-    controller.reset();
-  }
-  Station(const Station&) = delete;
-  Station& operator=(const Station&) = delete;
-
-  [[nodiscard]] QAction* action(ActionId id) const { return window.actionRegistry().action(id); }
-  [[nodiscard]] QToolButton* button(ActionId id) const {
-    return qobject_cast<QToolButton*>(window.actionBar()->widgetForAction(action(id)));
-  }
-  [[nodiscard]] ProgressPanel* panel() const { return window.operatorStatusBar()->progressPanel(); }
-  [[nodiscard]] const session::Session& session() const { return controller->pipeline().session(); }
-
-  MainWindow window;
-  std::unique_ptr<PipelineController> controller;
-  std::unique_ptr<OperatorController> wiring;
-};
+using Station = nesy::test::WiredStation;
 
 pipeline::PipelineInput stackInput() {
   llm::SimulatedConfig config;
@@ -88,12 +61,7 @@ class TestGuiProgress : public QObject {
   Q_OBJECT
 
  private slots:
-  void initTestCase() {
-    nesy::test::quiet_offscreen_warnings();
-    QStandardPaths::setTestModeEnabled(true);
-    QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates));
-    nesy::test::shared_robot_model();  // loaded once, before any clock runs
-  }
+  void initTestCase() { nesy::test::init_gui_suite(); }
 
   // (a) The panel alone: idle hidden, a stage shown with a busy bar until it reports, a
   // percentage, a busy bar again for an unknown fraction, hidden after finish().
@@ -201,7 +169,7 @@ class TestGuiProgress : public QObject {
 
     const auto& attempts = s.session().attempts;
     QVERIFY(!attempts.empty());
-    QCOMPARE(attempts.back().stage, std::string("plan"));
+    QCOMPARE(attempts.back().stage, nesy::session::Stage::Plan);
     QVERIFY(attempts.back().cancelled);
     QCOMPARE(attempts.back().failure, std::string(pipeline::kCancelledCode));
   }

@@ -16,7 +16,6 @@
 #include <QScreen>
 #include <QScrollBar>
 #include <QSettings>
-#include <QStandardPaths>
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
@@ -25,10 +24,10 @@
 #include <chrono>
 #include <thread>
 
+#include "gui/gui_fixture.h"
 #include "llm/chat.h"
 #include "llm/provider.h"
-#include "support/gui_station.h"
-#include "support/gui_test_helpers.h"
+#include "session/attempt_queries.h"
 #include "widgets/docks/attempts_dock.h"
 #include "widgets/docks/goal_dock.h"
 #include "widgets/docks/plan_timeline_dock.h"
@@ -134,25 +133,9 @@ class BreakingLlm final : public llm::Backend {
   [[nodiscard]] std::string name() const override { return "http"; }
 };
 
-void typeGoal(GuiStation& s, const QString& goal) {
-  QLineEdit* field = s.window.goalDock()->lineEdit();
-  QTest::mouseClick(field, Qt::LeftButton);
-  QTest::keyClicks(field, goal);
-  QCOMPARE(field->text(), goal);
-}
-
-void press(GuiStation& s, ActionId id) {
-  QToolButton* button = s.button(id);
-  QVERIFY(button != nullptr && button->isEnabled());
-  QTest::mouseClick(button, Qt::LeftButton);
-}
-
 // The last attempt of `stage` in the session.
 const session::Attempt* lastOf(const GuiStation& s, const std::string& stage) {
-  const auto& attempts = s.session().attempts;
-  for (auto it = attempts.rbegin(); it != attempts.rend(); ++it)
-    if (it->stage == stage) return &*it;
-  return nullptr;
+  return session::last_attempt(s.session(), *session::parse_stage(stage));
 }
 
 AttemptsDock* dock(GuiStation& s) {
@@ -168,10 +151,7 @@ QString shownReply(GuiStation& s) {
 // Attempt `number`'s row, clicked with the mouse (and so selected and shown).
 QTreeWidgetItem* clickRow(GuiStation& s, int number) {
   QTreeWidget* list = dock(s)->list();
-  QTreeWidgetItem* row = nullptr;
-  for (int i = 0; i < list->topLevelItemCount(); ++i)
-    if (list->topLevelItem(i)->data(AttemptsDock::NumberColumn, Qt::UserRole).toInt() == number)
-      row = list->topLevelItem(i);
+  QTreeWidgetItem* row = nesy::test::attempt_row(dock(s), number);
   if (row == nullptr) return nullptr;
   dock(s)->raise();
   list->scrollToItem(row);
@@ -192,10 +172,7 @@ class TestGuiStreaming : public QObject {
 
  private slots:
   void initTestCase() {
-    nesy::test::quiet_offscreen_warnings();
-    QStandardPaths::setTestModeEnabled(true);
-    QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates));
-    nesy::test::shared_robot_model();
+    nesy::test::init_gui_suite();
     QVERIFY(dir_.isValid());
   }
 
@@ -211,12 +188,12 @@ class TestGuiStreaming : public QObject {
     GuiStation s(dir_.path(), streamingFactory());
     QVERIFY(s.document.start(nesy::test::shipped_scene("stack")));
     nesy::test::show_and_settle(s.window, size);
-    typeGoal(s, QString::fromLatin1(nesy::test::kStackRedGreenBlue));
+    s.typeGoal(QString::fromLatin1(nesy::test::kStackRedGreenBlue));
 
     nesy::widgets::OperatorStatusBar* bar = s.window.operatorStatusBar();
     for (const auto& [id, stage] :
          {std::pair{ActionId::Describe, "describe"}, std::pair{ActionId::Formulate, "formulate"}}) {
-      press(s, id);
+      s.press(id);
       waitForLiveText(s);
       if (QTest::currentTestFailed()) return;
       const QString first = shownReply(s);
@@ -282,7 +259,7 @@ class TestGuiStreaming : public QObject {
       QCOMPARE(dock(s)->count(), static_cast<int>(s.session().attempts.size()));
     }
     // Plan: the timeline is in front again, whatever the stream brought forward.
-    press(s, ActionId::Plan);
+    s.press(ActionId::Plan);
     s.waitIdle();
     QVERIFY(s.pipeline().current_plan().has_value());
     QVERIFY(!s.window.planTimelineDock()->visibleRegion().isEmpty());
@@ -304,12 +281,12 @@ class TestGuiStreaming : public QObject {
     GuiStation s(dir_.path(), streamingFactory());
     QVERIFY(s.document.start(nesy::test::shipped_scene("stack")));
     nesy::test::show_and_settle(s.window);
-    typeGoal(s, QString::fromLatin1(nesy::test::kStackRedGreenBlue));
+    s.typeGoal(QString::fromLatin1(nesy::test::kStackRedGreenBlue));
     if (id == ActionId::Formulate) {
-      press(s, ActionId::Describe);
+      s.press(ActionId::Describe);
       s.waitIdle();
     }
-    press(s, id);
+    s.press(id);
     waitForLiveText(s);
     if (QTest::currentTestFailed()) return;
     // Some way into the reply, as an operator would stop it.
@@ -340,7 +317,7 @@ class TestGuiStreaming : public QObject {
              qPrintable(detail(s)->replyView()->placeholderText()));
     QVERIFY(s.window.operatorStatusBar()->progressPanel()->isHidden());
     // The session goes on: the stage runs again, whole.
-    press(s, id);
+    s.press(id);
     s.waitIdle();
     QVERIFY(lastOf(s, name)->failure.empty());
   }
@@ -353,7 +330,7 @@ class TestGuiStreaming : public QObject {
                  }));
     QVERIFY(s.document.start(nesy::test::shipped_scene("stack")));
     nesy::test::show_and_settle(s.window);
-    press(s, ActionId::Describe);
+    s.press(ActionId::Describe);
     waitForLiveText(s);
     if (QTest::currentTestFailed()) return;
     s.waitIdle();
@@ -378,7 +355,7 @@ class TestGuiStreaming : public QObject {
                  }));
     QVERIFY(s.document.start(nesy::test::shipped_scene("stack")));
     nesy::test::show_and_settle(s.window);
-    press(s, ActionId::Describe);
+    s.press(ActionId::Describe);
     s.waitIdle();
     const session::Attempt* a = lastOf(s, "describe");
     QVERIFY(a != nullptr && a->failure.empty());
@@ -420,7 +397,7 @@ class TestGuiStreaming : public QObject {
                  }));
     QVERIFY(s.document.start(nesy::test::shipped_scene("stack")));
     nesy::test::show_and_settle(s.window);
-    press(s, ActionId::Describe);
+    s.press(ActionId::Describe);
     QTRY_VERIFY_WITH_TIMEOUT(detail(s)->showsLiveReply() && detail(s)->tabText(AttemptDetailView::ReasoningTab) ==
                                                                 QStringLiteral("Reasoning (streaming…)"),
                              20000);

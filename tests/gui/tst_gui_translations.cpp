@@ -10,13 +10,11 @@
 #include <QRegularExpression>
 #include <QSet>
 #include <QSettings>
-#include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
-#include <QTranslator>
 #include <QXmlStreamReader>
 
-#include "support/gui_test_helpers.h"
+#include "gui/gui_fixture.h"
 #include "support/ui_text_walk.h"
 #include "widgets/main_window.h"
 #include "widgets/settings_dialog.h"
@@ -141,23 +139,19 @@ class TestTranslations : public QObject {
 
  private slots:
   void initTestCase() {
-    nesy::test::quiet_offscreen_warnings();
-    QStandardPaths::setTestModeEnabled(true);
-    QCoreApplication::setOrganizationName(QStringLiteral("NeSyPlanTests"));
-    QCoreApplication::setApplicationName(QStringLiteral("tst_gui_translations"));
-    // The .qm compiled into nesyplan_widgets, loaded the way nesyplan-operator --lang ko does.
-    QVERIFY(nesy::widgets::loadTranslation(translator_, QLocale(QLocale::Korean, QLocale::SouthKorea)));
-    QVERIFY(QCoreApplication::installTranslator(&translator_));
-    // And Qt's (qtbase_ko.qm, qt6-translations-l10n): the dialogs' standard buttons are walked too.
-    QVERIFY2(nesy::widgets::loadQtTranslation(qtTranslator_, QLocale(QLocale::Korean, QLocale::SouthKorea)),
-             "no qtbase_ko.qm: install qt6-translations-l10n (packaging/install-deps.sh)");
-    QVERIFY(QCoreApplication::installTranslator(&qtTranslator_));
+    nesy::test::GuiSuite suite;
+    suite.locale.reset();  // the machine's: only the translation below is Korean
+    suite.application = QStringLiteral("tst_gui_translations");
+    suite.robot_model = false;
+    nesy::test::init_gui_suite(suite);
+    // The .qm compiled into nesyplan_widgets, loaded the way nesyplan-operator --lang ko does,
+    // and Qt's (qtbase_ko.qm, qt6-translations-l10n): the dialogs' standard buttons are walked too.
+    const QString missing = korean_.load();
+    QVERIFY2(missing.isEmpty(), qPrintable(missing));
+    QVERIFY(korean_.install());
   }
 
-  void cleanupTestCase() {
-    QCoreApplication::removeTranslator(&qtTranslator_);
-    QCoreApplication::removeTranslator(&translator_);
-  }
+  void cleanupTestCase() { korean_.remove(); }
 
   // The checks themselves catch what they are for (else they could pass on anything).
   void checksFlagWhatTheyShould() {
@@ -200,13 +194,13 @@ class TestTranslations : public QObject {
   // Without the translation the same walk finds the English window's strings: it sees what the
   // operator sees, menus, docks, tabs, headers and tooltips included.
   void walkFindsEnglishWithoutTheTranslation() {
-    QCoreApplication::removeTranslator(&translator_);
+    QCoreApplication::removeTranslator(&korean_.ours());
     QStringList english;
     {
       nesy::widgets::MainWindow window;
       english = untranslatedIn(visibleStrings(&window));
     }
-    QVERIFY(QCoreApplication::installTranslator(&translator_));
+    QVERIFY(QCoreApplication::installTranslator(&korean_.ours()));
     for (const char* text : {"Describe", "&File", "Camera", "Severity", "Play the dry run (Space)", "Ca&ptured"})
       QVERIFY2(english.filter(QStringLiteral(": ") + QLatin1String(text)).size() >= 1, text);
   }
@@ -287,8 +281,7 @@ class TestTranslations : public QObject {
  private:
   // Qt's own widgets and standard buttons too: Qt's Korean is loaded.
   static constexpr nesy::test::WalkOptions kWithQtStrings{true, false};
-  QTranslator translator_;
-  QTranslator qtTranslator_;
+  nesy::test::KoreanTranslations korean_;
 };
 
 QTEST_MAIN(TestTranslations)

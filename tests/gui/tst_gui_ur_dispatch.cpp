@@ -12,7 +12,6 @@
 #include <QLineEdit>
 #include <QSettings>
 #include <QSignalSpy>
-#include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QToolButton>
@@ -28,9 +27,10 @@
 
 #include "exec/dispatch_steps.h"
 #include "exec/urscript.h"
+#include "gui/gui_fixture.h"
 #include "pipeline/pipeline_parts.h"
+#include "session/attempt_queries.h"
 #include "support/fake_ur_controller.h"
-#include "support/gui_test_helpers.h"
 #include "support/pipeline_test_helpers.h"
 #include "widgets/action_bar.h"
 #include "widgets/action_registry.h"
@@ -50,7 +50,6 @@ using nesy::test::Fault;
 using nesy::test::FaultKind;
 using nesy::widgets::ActionId;
 using nesy::widgets::AttemptsDock;
-using nesy::widgets::MainWindow;
 using nesy::widgets::OperatorSettings;
 using nesy::widgets::PipelineController;
 using nesy::widgets::SessionDocument;
@@ -60,7 +59,7 @@ namespace session = nesy::session;
 
 namespace {
 
-const char* const kGoal = "stack red at the bottom, green in the middle, blue on top, on the right side";
+const char* const kGoal = nesy::test::kStackOnTheRight;
 // A hang guard, not an expectation: each stage (a whole dispatch included) takes seconds.
 constexpr int kStageTimeoutMs = 60000;
 // The controllers' clocks run this much faster than the wall clock: the demo's programs,
@@ -139,10 +138,9 @@ SessionDocument::ControllerFactory settingsFactory(QSettings& settings) {
 // One operator station: settings choosing the UR executor with both fakes' addresses (and
 // the simulated LLM without faults), the window, its session document; every confirmation
 // the window asks for is answered yes and kept.
-struct Station {
-  Station(const QString& dir, const Arms& arms)
-      : settings(dir + QStringLiteral("/settings.ini"), QSettings::IniFormat),
-        document(window, settingsFactory(settings), settings, dir + QStringLiteral("/recovery")) {
+struct Station : nesy::test::GuiStation {
+  Station(const QString& dir, const Arms& arms) : GuiStation(dir, settingsFactory) {
+    stageTimeoutMs = kStageTimeoutMs;
     OperatorSettings chosen;
     chosen.parts.sim_faults = "none";
     chosen.parts.executor = "ur";
@@ -152,30 +150,11 @@ struct Station {
     settings.sync();
   }
 
-  [[nodiscard]] QAction* action(ActionId id) const { return window.actionRegistry().action(id); }
-  [[nodiscard]] QToolButton* button(ActionId id) const {
-    return qobject_cast<QToolButton*>(window.actionBar()->widgetForAction(action(id)));
-  }
-  [[nodiscard]] PipelineController& controller() const { return *document.controller(); }
-  [[nodiscard]] const pipeline::Pipeline& pipe() const { return controller().pipeline(); }
-  [[nodiscard]] const session::Session& session() const { return pipe().session(); }
-  [[nodiscard]] QString status() const { return window.operatorStatusBar()->currentMessage(); }
-
-  // Starts the step with its button; press() returns while it runs, click() when it is done.
-  void press(ActionId id) {
-    QVERIFY2(button(id)->isEnabled(), qPrintable(action(id)->objectName()));
-    QTest::mouseClick(button(id), Qt::LeftButton);
-  }
-  void click(ActionId id) {
-    press(id);
-    QTRY_VERIFY_WITH_TIMEOUT(!controller().isBusy(), kStageTimeoutMs);
-  }
-
   // The window on the stack scene, the confirmations answered through the wiring's hook.
   void start() {
     QVERIFY(document.start(nesy::test::shipped_scene("stack")));
     nesy::test::show_and_settle(window);
-    document.wiring()->setConfirmation([this](pipeline::Stage stage, const QString& text) {
+    document.wiring()->setConfirmation([this](session::Stage stage, const QString& text) {
       asked[stage].push_back(text);
       return true;
     });
@@ -188,49 +167,40 @@ struct Station {
     // Enter goes on with the goal: Describe, nothing being described yet.
     QTest::keyClick(goal, Qt::Key_Return);
     QTRY_VERIFY_WITH_TIMEOUT(!controller().isBusy(), 300000);
-    QCOMPARE(session().attempts.back().stage, std::string("describe"));
+    QCOMPARE(session().attempts.back().stage, nesy::session::Stage::Describe);
     for (const ActionId id : {ActionId::Formulate, ActionId::Plan, ActionId::Translate, ActionId::DryRun}) {
       click(id);
       if (QTest::currentTestFailed()) return;
       QVERIFY2(session().attempts.back().failure.empty(), session().attempts.back().failure_message.c_str());
     }
-    QVERIFY(pipe().dry_run_trace().has_value());
+    QVERIFY(pipeline().dry_run_trace().has_value());
+  }
+
+  // start(), runToDryRun(), approve(): the dispatch waits for its button.
+  void startToApproved() {
+    start();
+    if (QTest::currentTestFailed()) return;
+    runToDryRun();
+    if (QTest::currentTestFailed()) return;
+    approve();
   }
 
   void approve() {
-    const std::size_t before = asked[pipeline::Stage::Approve].size();
+    const std::size_t before = asked[session::Stage::Approve].size();
     click(ActionId::Approve);
-    QCOMPARE(asked[pipeline::Stage::Approve].size(), before + 1);
-    QCOMPARE(session().attempts.back().stage, std::string("approve"));
+    QCOMPARE(asked[session::Stage::Approve].size(), before + 1);
+    QCOMPARE(session().attempts.back().stage, nesy::session::Stage::Approve);
     QVERIFY(session().attempts.back().failure.empty());
-    QVERIFY(pipe().dispatch_approved());
+    QVERIFY(pipeline().dispatch_approved());
     QVERIFY(action(ActionId::Dispatch)->isEnabled());
   }
 
-  MainWindow window;
-  QSettings settings;
-  SessionDocument document;
-  std::map<pipeline::Stage, QStringList> asked;
+  std::map<session::Stage, QStringList> asked;
 };
 
 std::size_t countLog(const session::Session& s, const std::string& kind) {
   return static_cast<std::size_t>(
       std::count_if(s.log.begin(), s.log.end(), [&kind](const session::LogEntry& e) { return e.kind == kind; }));
-}
-
-const session::Attempt* lastAttemptOf(const session::Session& s, const std::string& stage) {
-  for (auto it = s.attempts.rbegin(); it != s.attempts.rend(); ++it)
-    if (it->stage == stage) return &*it;
-  return nullptr;
-}
-
-// The attempts dock's row for attempt `number` (nullptr when it has none).
-QTreeWidgetItem* attemptRow(const AttemptsDock* dock, int number) {
-  QTreeWidget* list = dock->list();
-  for (int i = 0; i < list->topLevelItemCount(); ++i)
-    if (list->topLevelItem(i)->data(AttemptsDock::NumberColumn, Qt::UserRole).toInt() == number)
-      return list->topLevelItem(i);
-  return nullptr;
 }
 
 bool isStop(const std::string& script) {
@@ -267,9 +237,7 @@ class TestGuiUrDispatch : public QObject {
 
  private slots:
   void initTestCase() {
-    nesy::test::quiet_offscreen_warnings();
-    QStandardPaths::setTestModeEnabled(true);
-    QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates));
+    nesy::test::init_gui_suite();
     QString error;
     park_ = parkPoses(error);
     QVERIFY2(park_.size() == kArms.size(), qPrintable(error));
@@ -287,7 +255,7 @@ class TestGuiUrDispatch : public QObject {
     if (QTest::currentTestFailed()) return;
 
     // The settings' executor and addresses, as the pipeline got them.
-    const auto& cell = s.pipe().settings().ur_cell;
+    const auto& cell = s.pipeline().settings().ur_cell;
     QVERIFY(cell.has_value());
     QCOMPARE(cell->arms.size(), std::size_t{2});
     for (const std::string& arm : kArms) {
@@ -300,7 +268,7 @@ class TestGuiUrDispatch : public QObject {
     s.runToDryRun();
     if (QTest::currentTestFailed()) return;
     // The dry run read both controllers and starts each arm where its controller has it.
-    const exec::ExecutionTrace& trace = *s.pipe().dry_run_trace();
+    const exec::ExecutionTrace& trace = *s.pipeline().dry_run_trace();
     for (const exec::StartPose& start : exec::start_poses(trace)) {
       const auto q = arms.of(start.arm).state().actual_q;
       for (std::size_t j = 0; j < 6; ++j) QVERIFY2(std::abs(q[j] - start.q[j]) < 1e-6, start.arm.c_str());
@@ -317,8 +285,8 @@ class TestGuiUrDispatch : public QObject {
     s.click(ActionId::Dispatch);
 
     // Asked once, naming both arms at their host, script port and RTDE port.
-    QCOMPARE(s.asked[pipeline::Stage::Dispatch].size(), 1);
-    const QString question = s.asked[pipeline::Stage::Dispatch].front();
+    QCOMPARE(s.asked[session::Stage::Dispatch].size(), 1);
+    const QString question = s.asked[session::Stage::Dispatch].front();
     for (const std::string& arm : kArms) {
       const QString where = QStringLiteral("%1 arm at 127.0.0.1:%2 (RTDE %3)")
                                 .arg(QString::fromStdString(arm))
@@ -331,7 +299,7 @@ class TestGuiUrDispatch : public QObject {
     // Both controllers ran their programs, every one to its end; the arms end where the
     // plan ends; every step was sent and confirmed.
     const session::Session& done = s.session();
-    QCOMPARE(done.attempts.back().stage, std::string("dispatch"));
+    QCOMPARE(done.attempts.back().stage, nesy::session::Stage::Dispatch);
     QVERIFY2(done.attempts.back().failure.empty(), done.attempts.back().failure_message.c_str());
     QVERIFY(done.goal_reached);
     QVERIFY(done.final_world.has_value());
@@ -358,7 +326,7 @@ class TestGuiUrDispatch : public QObject {
     // The window: idle, the attempt listed as ok, the status says it is done.
     QVERIFY(!s.controller().isBusy());
     QVERIFY(!s.window.operatorStatusBar()->progressPanel()->isVisible());
-    QTreeWidgetItem* row = attemptRow(s.window.attemptsDock(), done.attempts.back().number);
+    QTreeWidgetItem* row = nesy::test::attempt_row(s.window.attemptsDock(), done.attempts.back().number);
     QVERIFY(row != nullptr);
     QCOMPARE(row->text(AttemptsDock::StageColumn), QStringLiteral("dispatch"));
     QCOMPARE(row->text(AttemptsDock::OutcomeColumn), QStringLiteral("ok"));
@@ -367,7 +335,7 @@ class TestGuiUrDispatch : public QObject {
     // The approval is spent: the trajectories start where the arms no longer are, so
     // Dispatch is not offered again, and a dispatch asked for anyway sends nothing.
     QVERIFY(!s.action(ActionId::Dispatch)->isEnabled());
-    QVERIFY(!s.pipe().dispatch_approved());
+    QVERIFY(!s.pipeline().dispatch_approved());
     QCOMPARE(arms.scripts(), steps);
     QVERIFY(s.session().goal_reached);
   }
@@ -381,18 +349,14 @@ class TestGuiUrDispatch : public QObject {
     QVERIFY(dir.isValid());
     Arms arms(park_);
     Station s(dir.path(), arms);
-    s.start();
-    if (QTest::currentTestFailed()) return;
-    s.runToDryRun();
-    if (QTest::currentTestFailed()) return;
-    s.approve();
+    s.startToApproved();
     if (QTest::currentTestFailed()) return;
 
     // The target: the segment after the first grasp (the block is in the gripper). The
     // fault is armed while the arm runs the segment before the grasp; the fake fires it at
     // the first movej of that arm's next program with motions — the carrying segment.
-    const std::vector<exec::DispatchStep> order = exec::dispatch_steps(*s.pipe().dry_run_trace());
-    const auto& gripper = s.pipe().dry_run_trace()->gripper;
+    const std::vector<exec::DispatchStep> order = exec::dispatch_steps(*s.pipeline().dry_run_trace());
+    const auto& gripper = s.pipeline().dry_run_trace()->gripper;
     std::size_t grasp = 0;
     while (grasp < order.size() &&
            !(order[grasp].kind == exec::DispatchStep::Kind::Gripper && gripper[order[grasp].index].closed))
@@ -411,9 +375,9 @@ class TestGuiUrDispatch : public QObject {
         static_cast<std::size_t>(std::count_if(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(before),
                                                [&arm](const exec::DispatchStep& d) { return d.arm == arm; }));
     // How long there is to arm it: that segment and the grasp, on the wall clock.
-    const exec::UrScriptSettings& script = s.pipe().settings().ur_cell->dispatch.script;
+    const exec::UrScriptSettings& script = s.pipeline().settings().ur_cell->dispatch.script;
     const double window =
-        (exec::expected_segment_seconds(s.pipe().dry_run_trace()->segments[order[before].index].motion, script) +
+        (exec::expected_segment_seconds(s.pipeline().dry_run_trace()->segments[order[before].index].motion, script) +
          script.gripper_settle_seconds) /
         kTimeScale;
     qInfo("%zu steps; a protective stop on the %s arm, armed during step %zu (%.0f ms), fires at step %zu",
@@ -440,8 +404,8 @@ class TestGuiUrDispatch : public QObject {
 
     // The stop fired, on that segment; both arms were halted, nothing went out after.
     QCOMPARE(faulty.fired_faults().size(), std::size_t{1});
-    QVERIFY(s.pipe().last_dispatch().has_value());
-    const exec::DispatchResult& result = *s.pipe().last_dispatch();
+    QVERIFY(s.pipeline().last_dispatch().has_value());
+    const exec::DispatchResult& result = *s.pipeline().last_dispatch();
     QVERIFY2(result.fault == exec::DispatchFault::ProtectiveStop, result.message.c_str());
     QCOMPARE(result.failed_step, static_cast<int>(carry));
     for (const std::string& a : kArms) {
@@ -453,11 +417,11 @@ class TestGuiUrDispatch : public QObject {
     // The window shows it: the dispatch attempt failed with the driver's fault, in the
     // session and the attempts dock; the status names the protective stop.
     const session::Session& halted = s.session();
-    const session::Attempt* dispatch = lastAttemptOf(halted, "dispatch");
+    const session::Attempt* dispatch = session::last_attempt(halted, session::Stage::Dispatch);
     QVERIFY(dispatch != nullptr);
     QCOMPARE(dispatch->failure, std::string(exec::kDispatchFaultCode));
     QVERIFY2(dispatch->failure_message.find("PROTECTIVE_STOP") != std::string::npos, dispatch->failure_message.c_str());
-    QTreeWidgetItem* row = attemptRow(s.window.attemptsDock(), dispatch->number);
+    QTreeWidgetItem* row = nesy::test::attempt_row(s.window.attemptsDock(), dispatch->number);
     QVERIFY(row != nullptr);
     QCOMPARE(row->text(AttemptsDock::OutcomeColumn), QString::fromLatin1(exec::kDispatchFaultCode));
     QVERIFY2(row->text(AttemptsDock::DetailColumn).contains(QStringLiteral("PROTECTIVE_STOP")),
@@ -474,16 +438,16 @@ class TestGuiUrDispatch : public QObject {
     // Idle again, with a new dry run from the observed state waiting for approval.
     QVERIFY(!s.controller().isBusy());
     QVERIFY(!s.window.operatorStatusBar()->progressPanel()->isVisible());
-    QCOMPARE(halted.attempts.back().stage, std::string("approve"));
+    QCOMPARE(halted.attempts.back().stage, nesy::session::Stage::Approve);
     QCOMPARE(halted.attempts.back().failure, std::string(pipeline::kNotApproved));
     QVERIFY2(dispatch->failure_message.find("waits for approval") != std::string::npos,
              dispatch->failure_message.c_str());
-    QVERIFY(s.pipe().dry_run_trace().has_value());
-    QVERIFY(!s.pipe().dispatch_approved());
+    QVERIFY(s.pipeline().dry_run_trace().has_value());
+    QVERIFY(!s.pipeline().dispatch_approved());
     QVERIFY(!s.action(ActionId::Dispatch)->isEnabled());
     QVERIFY(s.action(ActionId::Approve)->isEnabled());
     // The new dry run starts where the controllers have the arms now.
-    for (const exec::StartPose& start : exec::start_poses(*s.pipe().dry_run_trace())) {
+    for (const exec::StartPose& start : exec::start_poses(*s.pipeline().dry_run_trace())) {
       const auto q = arms.of(start.arm).state().actual_q;
       for (std::size_t j = 0; j < 6; ++j) QVERIFY2(std::abs(q[j] - start.q[j]) < 1e-6, start.arm.c_str());
     }
@@ -493,13 +457,13 @@ class TestGuiUrDispatch : public QObject {
     s.approve();
     if (QTest::currentTestFailed()) return;
     s.click(ActionId::Dispatch);
-    QCOMPARE(s.asked[pipeline::Stage::Dispatch].size(), 2);
+    QCOMPARE(s.asked[session::Stage::Dispatch].size(), 2);
     const session::Session& resumed = s.session();
-    QCOMPARE(resumed.attempts.back().stage, std::string("dispatch"));
+    QCOMPARE(resumed.attempts.back().stage, nesy::session::Stage::Dispatch);
     QVERIFY2(resumed.attempts.back().failure.empty(), resumed.attempts.back().failure_message.c_str());
     QVERIFY(resumed.goal_reached);
     QVERIFY(arms.scripts() > received);
-    armsEndWhereTheTraceEnds(arms, *s.pipe().dry_run_trace());
+    armsEndWhereTheTraceEnds(arms, *s.pipeline().dry_run_trace());
     QCOMPARE(s.status(), QStringLiteral("Dispatch done: the goal is reached."));
   }
 
@@ -510,13 +474,9 @@ class TestGuiUrDispatch : public QObject {
     QVERIFY(dir.isValid());
     Arms arms(park_);
     Station s(dir.path(), arms);
-    s.start();
+    s.startToApproved();
     if (QTest::currentTestFailed()) return;
-    s.runToDryRun();
-    if (QTest::currentTestFailed()) return;
-    s.approve();
-    if (QTest::currentTestFailed()) return;
-    const std::size_t steps = exec::dispatch_steps(*s.pipe().dry_run_trace()).size();
+    const std::size_t steps = exec::dispatch_steps(*s.pipeline().dry_run_trace()).size();
 
     s.press(ActionId::Dispatch);
     if (QTest::currentTestFailed()) return;
@@ -537,15 +497,15 @@ class TestGuiUrDispatch : public QObject {
     const session::Session& stopped = s.session();
     QVERIFY(countLog(stopped, "sent") < steps);
     QVERIFY(!stopped.goal_reached);
-    QVERIFY(s.pipe().last_dispatch().has_value());
-    QVERIFY(s.pipe().last_dispatch()->fault == exec::DispatchFault::Cancelled);
+    QVERIFY(s.pipeline().last_dispatch().has_value());
+    QVERIFY(s.pipeline().last_dispatch()->fault == exec::DispatchFault::Cancelled);
 
     // The attempt ended cancelled, in the session and the dock.
     const session::Attempt& last = stopped.attempts.back();
-    QCOMPARE(last.stage, std::string("dispatch"));
+    QCOMPARE(last.stage, nesy::session::Stage::Dispatch);
     QVERIFY(last.cancelled);
     QCOMPARE(last.failure, std::string(pipeline::kCancelledCode));
-    QTreeWidgetItem* row = attemptRow(s.window.attemptsDock(), last.number);
+    QTreeWidgetItem* row = nesy::test::attempt_row(s.window.attemptsDock(), last.number);
     QVERIFY(row != nullptr);
     QCOMPARE(row->text(AttemptsDock::OutcomeColumn), QStringLiteral("cancelled"));
 
@@ -555,7 +515,7 @@ class TestGuiUrDispatch : public QObject {
     QVERIFY(std::any_of(stopped.log.begin(), stopped.log.end(), [](const session::LogEntry& e) {
       return e.kind == "fault" && e.text.find("perceive the cell again") != std::string::npos;
     }));
-    QVERIFY(!s.pipe().dry_run_trace().has_value());
+    QVERIFY(!s.pipeline().dry_run_trace().has_value());
     QVERIFY(!s.action(ActionId::Dispatch)->isEnabled());
     QVERIFY(!s.action(ActionId::Approve)->isEnabled());
     QVERIFY(s.action(ActionId::Describe)->isEnabled());

@@ -944,8 +944,8 @@ class TestLlmSimGoals : public QObject {
     std::vector<const session::Attempt*> formulates;
     for (const session::Attempt& a : s.attempts) {
       QVERIFY2(a.failure != pipeline::kStuck && a.failure != llm::kFormatError, a.failure.c_str());
-      QVERIFY(a.stage != "check");
-      if (a.stage == "formulate") formulates.push_back(&a);
+      QVERIFY(a.stage != nesy::session::Stage::Check);
+      if (a.stage == nesy::session::Stage::Formulate) formulates.push_back(&a);
     }
     QCOMPARE(formulates.size(), std::size_t{1});  // not re-asked
     const session::Attempt& f = *formulates.front();

@@ -25,7 +25,8 @@ BenchRun run(int problem, bool replanning, const std::string& failure) {
   r.outcome = failure.empty() ? "success" : "failure";
   r.failure = failure;
   r.column = table_column(failure);
-  r.attempts = {{"formulate", "", "", ""}, {"check", failure.starts_with("problem") ? failure : "", "", ""}};
+  r.attempts = {{nesy::session::Stage::Formulate, "", "", ""},
+                {nesy::session::Stage::Check, failure.starts_with("problem") ? failure : "", "", ""}};
   r.tokens = 1000;
   r.seconds = 0.5;
   r.first_answers_clean = failure.empty();
@@ -74,10 +75,10 @@ ReplanBenchResult stacking() {
   }
   // Problem 2 with replanning: a syntax fault repaired on the first replan.
   BenchRun& repaired = r.with_replanning[1];
-  repaired.attempts = {{"formulate", "", "unbalanced-parens", "problem.syntax"},
-                       {"check", "problem.syntax", "", ""},
-                       {"formulate", "", "", ""},
-                       {"check", "", "", ""}};
+  repaired.attempts = {{nesy::session::Stage::Formulate, "", "unbalanced-parens", "problem.syntax"},
+                       {nesy::session::Stage::Check, "problem.syntax", "", ""},
+                       {nesy::session::Stage::Formulate, "", "", ""},
+                       {nesy::session::Stage::Check, "", "", ""}};
   repaired.replans = 1;
   repaired.tokens = 1500;
   r.confusion["unbalanced-parens"]["problem.syntax"] = 7;
@@ -156,7 +157,8 @@ class TestBenchReport : public QObject {
     ReplanBenchResult r;
     BenchRun odd = run(1, false, "exec.odd,\"code\"");
     odd.column = "";  // the report derives it from the failure
-    odd.attempts = {{"dry-run", "exec.odd,\"code\"", "a;b", ""}, {"dispatch", "", "line\nbreak", ""}};
+    odd.attempts = {{nesy::session::Stage::DryRun, "exec.odd,\"code\"", "a;b", ""},
+                    {nesy::session::Stage::Dispatch, "", "line\nbreak", ""}};
     r.without_replanning.push_back(odd);
     const std::string csv = results_csv(r);
     QCOMPARE(csv.substr(csv.find('\n') + 1),

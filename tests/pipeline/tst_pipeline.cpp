@@ -27,7 +27,7 @@ namespace {
 
 std::vector<std::string> stages_of(const session::Session& s) {
   std::vector<std::string> out;
-  for (const session::Attempt& a : s.attempts) out.push_back(a.stage);
+  for (const session::Attempt& a : s.attempts) out.push_back(std::string(nesy::session::to_string(a.stage)));
   return out;
 }
 
@@ -60,9 +60,9 @@ std::size_t optimal_length(const world::Scene& scene) {
 class Canceller final : public pipeline::Observer {
  public:
   Pipeline* pipeline = nullptr;
-  std::optional<pipeline::Stage> at_stage;
+  std::optional<session::Stage> at_stage;
   int after_primitives = -1;
-  void stage_started(pipeline::Stage stage, int) override {
+  void stage_started(session::Stage stage, int) override {
     if (at_stage == stage) pipeline->cancel();
   }
   void log(const session::LogEntry& e) override {
@@ -103,7 +103,8 @@ class TestPipeline : public QObject {
     const std::vector<std::string> expected{"perceive",  "describe",   "formulate", "check",   "plan",
                                             "translate", "check-code", "dry-run",   "approve", "dispatch"};
     QCOMPARE(stages_of(s), expected);
-    for (const session::Attempt& a : s.attempts) QVERIFY2(a.failure.empty(), (a.stage + ": " + a.failure).c_str());
+    for (const session::Attempt& a : s.attempts)
+      QVERIFY2(a.failure.empty(), (std::string(nesy::session::to_string(a.stage)) + ": " + a.failure).c_str());
     QVERIFY(s.goal_reached);
     QVERIFY(reaches(p.world(), s.scene.tasks.front()));
     QVERIFY(s.final_world && *s.final_world == p.world());
@@ -122,15 +123,17 @@ class TestPipeline : public QObject {
     QVERIFY(!p.dispatch_approved());
     QVERIFY(p.trace_dispatched());
     QVERIFY(p.look_stale());
-    QVERIFY(!p.can_run(pipeline::Stage::Approve) && !p.can_run(pipeline::Stage::Plan));
+    QVERIFY(!p.can_run(session::Stage::Approve) && !p.can_run(session::Stage::Plan));
     QVERIFY(!p.dispatch());
     QCOMPARE(p.session().attempts.back().failure, std::string(pipeline::kNotApproved));
     QVERIFY(!p.plan());
     QCOMPARE(p.session().attempts.back().failure, std::string(pipeline::kStaleLook));
-    QVERIFY(p.perceive() && !p.look_stale() && p.can_run(pipeline::Stage::Formulate));
+    QVERIFY(p.perceive() && !p.look_stale() && p.can_run(session::Stage::Formulate));
     QVERIFY(!s.frame_png.empty());
     for (const session::Attempt& a : s.attempts)
-      if (a.stage == "describe" || a.stage == "formulate" || a.stage == "translate") QVERIFY(a.simulated);
+      if (a.stage == nesy::session::Stage::Describe || a.stage == nesy::session::Stage::Formulate ||
+          a.stage == nesy::session::Stage::Translate)
+        QVERIFY(a.simulated);
   }
 
   void stackingPlanIsThePapersEightSteps() {
@@ -141,7 +144,7 @@ class TestPipeline : public QObject {
                                         "(pickup blue t1)",   "(stack blue green)"};
     QCOMPARE(plan_text(p), fig5);
     // Without execution the run stops after the dry-run, and nothing moved.
-    QCOMPARE(p.session().attempts.back().stage, std::string("dry-run"));
+    QCOMPARE(p.session().attempts.back().stage, nesy::session::Stage::DryRun);
     QCOMPARE(p.world(), p.session().scene.world);
     QVERIFY(p.session().goal_reached);  // in the dry-run's world
     QVERIFY(p.schedule().has_value());
@@ -172,7 +175,7 @@ class TestPipeline : public QObject {
     QVERIFY2(fault->text.find("(on-table blue t3)") != std::string::npos, fault->text.c_str());
     // …formulated a problem whose :init is what it saw, and planned from there.
     const auto replan = std::find_if(s.attempts.begin(), s.attempts.end(), [](const session::Attempt& a) {
-      return a.stage == "formulate" && a.backend == "pipeline (observed state)";
+      return a.stage == nesy::session::Stage::Formulate && a.backend == "pipeline (observed state)";
     });
     QVERIFY(replan != s.attempts.end());
     QVERIFY2(replan->artifact.find("(on-table blue t3)") != std::string::npos, replan->artifact.c_str());
@@ -189,10 +192,10 @@ class TestPipeline : public QObject {
 
   void progressIsReportedForLongStages() {
     struct Progress final : pipeline::Observer {
-      std::map<pipeline::Stage, std::vector<double>> fractions;
-      std::vector<pipeline::Stage> order;
-      void stage_started(pipeline::Stage stage, int) override { order.push_back(stage); }
-      void progress(pipeline::Stage stage, double fraction, const std::string& text) override {
+      std::map<session::Stage, std::vector<double>> fractions;
+      std::vector<session::Stage> order;
+      void stage_started(session::Stage stage, int) override { order.push_back(stage); }
+      void progress(session::Stage stage, double fraction, const std::string& text) override {
         QVERIFY(!text.empty());
         QCOMPARE(stage, order.back());  // always about the stage that is running
         fractions[stage].push_back(fraction);
@@ -202,11 +205,11 @@ class TestPipeline : public QObject {
     in.observer = &observer;
     Pipeline p(std::move(in));
     QCOMPARE(p.run(Execute::Simulated), std::string("success"));
-    for (pipeline::Stage s : {pipeline::Stage::Describe, pipeline::Stage::Formulate, pipeline::Stage::Plan,
-                              pipeline::Stage::Translate, pipeline::Stage::DryRun, pipeline::Stage::Dispatch})
-      QVERIFY2(!observer.fractions[s].empty(), std::string(pipeline::to_string(s)).c_str());
+    for (session::Stage s : {session::Stage::Describe, session::Stage::Formulate, session::Stage::Plan,
+                             session::Stage::Translate, session::Stage::DryRun, session::Stage::Dispatch})
+      QVERIFY2(!observer.fractions[s].empty(), std::string(session::to_string(s)).c_str());
     // The dry-run's fractions climb to 1 with the plan's steps.
-    const std::vector<double>& dry = observer.fractions[pipeline::Stage::DryRun];
+    const std::vector<double>& dry = observer.fractions[session::Stage::DryRun];
     QVERIFY(std::is_sorted(dry.begin(), dry.end()));
     QCOMPARE(dry.back(), 1.0);
   }
@@ -224,11 +227,13 @@ class TestPipeline : public QObject {
             p.dry_run() && p.approve("operator"));
     QVERIFY(!p.dispatch());
     const session::Session& s = p.session();
-    const auto approval = std::find_if(s.attempts.rbegin(), s.attempts.rend(),
-                                       [](const session::Attempt& a) { return a.stage == "approve"; });
+    const auto approval = std::find_if(s.attempts.rbegin(), s.attempts.rend(), [](const session::Attempt& a) {
+      return a.stage == nesy::session::Stage::Approve;
+    });
     QCOMPARE(approval->failure, std::string(pipeline::kNotApproved));
-    const auto dispatch = std::find_if(s.attempts.begin(), s.attempts.end(),
-                                       [](const session::Attempt& a) { return a.stage == "dispatch"; });
+    const auto dispatch = std::find_if(s.attempts.begin(), s.attempts.end(), [](const session::Attempt& a) {
+      return a.stage == nesy::session::Stage::Dispatch;
+    });
     QCOMPARE(dispatch->failure, std::string(pipeline::kNotApproved));
     QCOMPARE(s.approvals.size(), std::size_t{1});  // only the operator's first one
     // The new plan is there, dry-run, waiting; the cell stands where the disturbance left it.
@@ -252,11 +257,11 @@ class TestPipeline : public QObject {
     in.observer = &c;
     Pipeline p(std::move(in));
     c.pipeline = &p;
-    c.at_stage = pipeline::Stage::Plan;
+    c.at_stage = session::Stage::Plan;
     QCOMPARE(p.run(Execute::Simulated), std::string("cancelled"));
     const session::Session& s = p.session();
     QCOMPARE(s.outcome, std::string("cancelled"));
-    QCOMPARE(s.attempts.back().stage, std::string("plan"));
+    QCOMPARE(s.attempts.back().stage, nesy::session::Stage::Plan);
     QVERIFY(s.attempts.back().cancelled);
     QVERIFY(!p.current_plan());
     QCOMPARE(p.world(), s.scene.world);  // nothing moved
@@ -272,7 +277,7 @@ class TestPipeline : public QObject {
     c.after_primitives = 2;  // after the second place
     QCOMPARE(p.run(Execute::Simulated), std::string("cancelled"));
     const session::Session& s = p.session();
-    QCOMPARE(s.attempts.back().stage, std::string("dispatch"));
+    QCOMPARE(s.attempts.back().stage, nesy::session::Stage::Dispatch);
     QVERIFY(s.attempts.back().cancelled);
     // Two picks and two places done: red is on t6, and no further primitive ran.
     const auto primitives = std::count_if(s.log.begin(), s.log.end(), [](const auto& e) {
@@ -312,10 +317,10 @@ class TestPipeline : public QObject {
     QVERIFY(p.perceive() && p.describe());
     p.set_problem("(define (problem broken)");
     QVERIFY(!p.check());
-    QCOMPARE(p.replan_stage(), std::optional(pipeline::Stage::Formulate));
+    QCOMPARE(p.replan_stage(), std::optional(session::Stage::Formulate));
     const bool formulated = p.formulate() && p.check();
-    QVERIFY2(formulated, (p.session().attempts.back().stage + ": " + p.session().attempts.back().failure + " " +
-                          p.session().attempts.back().failure_message)
+    QVERIFY2(formulated, (std::string(nesy::session::to_string(p.session().attempts.back().stage)) + ": " +
+                          p.session().attempts.back().failure + " " + p.session().attempts.back().failure_message)
                              .c_str());
     QVERIFY(p.problem_checked());
     QVERIFY(!p.replan_stage());  // nothing failed last

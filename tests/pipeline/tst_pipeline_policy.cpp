@@ -181,11 +181,12 @@ bool contains(const std::string& haystack, const std::string& needle) {
 std::string show(const session::Session& s) {
   std::string out;
   for (const session::Attempt& a : s.attempts)
-    out += fmt::format("  #{} {} r{} [{}] {}\n", a.number, a.stage, a.round, a.failure, a.failure_message);
+    out += fmt::format("  #{} {} r{} [{}] {}\n", a.number, std::string(nesy::session::to_string(a.stage)), a.round,
+                       a.failure, a.failure_message);
   return out;
 }
 
-std::vector<const session::Attempt*> of_stage(const session::Session& s, const std::string& stage) {
+std::vector<const session::Attempt*> of_stage(const session::Session& s, session::Stage stage) {
   std::vector<const session::Attempt*> out;
   for (const session::Attempt& a : s.attempts)
     if (a.stage == stage) out.push_back(&a);
@@ -203,18 +204,19 @@ class RecordingObserver final : public pipeline::Observer {
     std::string code;
     std::size_t diagnostics = 0;  // recorded/finished: the attempt's count
   };
-  void stage_started(pipeline::Stage stage, int round) override {
-    events.push_back({"started", std::string(pipeline::to_string(stage)), round, 0, {}, 0});
+  void stage_started(session::Stage stage, int round) override {
+    events.push_back({"started", std::string(session::to_string(stage)), round, 0, {}, 0});
   }
-  void diagnostic(pipeline::Stage stage, const session::Diagnostic& d) override {
-    events.push_back({"diagnostic", std::string(pipeline::to_string(stage)), 0, 0, d.code, 0});
+  void diagnostic(session::Stage stage, const session::Diagnostic& d) override {
+    events.push_back({"diagnostic", std::string(session::to_string(stage)), 0, 0, d.code, 0});
   }
   void attempt_recorded(const session::Attempt& a) override {
-    events.push_back({"recorded", a.stage, a.round, a.number, a.failure, a.diagnostics.size()});
+    events.push_back({"recorded", std::string(nesy::session::to_string(a.stage)), a.round, a.number, a.failure,
+                      a.diagnostics.size()});
   }
-  void stage_finished(pipeline::Stage stage, const session::Attempt& a) override {
+  void stage_finished(session::Stage stage, const session::Attempt& a) override {
     events.push_back(
-        {"finished", std::string(pipeline::to_string(stage)), a.round, a.number, a.failure, a.diagnostics.size()});
+        {"finished", std::string(session::to_string(stage)), a.round, a.number, a.failure, a.diagnostics.size()});
   }
   std::vector<Event> events;
 };
@@ -273,9 +275,9 @@ class TestPipelinePolicy : public QObject {
     pipeline::Pipeline sim(input(std::make_shared<llm::SimulatedBackend>(config)));
     QCOMPARE(sim.run(pipeline::Execute::None), std::string("success"));
     QVERIFY(sim.session().goal_reached);
-    const auto formulated = of_stage(sim.session(), "formulate");
-    const auto checked = of_stage(sim.session(), "check");
-    const auto translated = of_stage(sim.session(), "translate");
+    const auto formulated = of_stage(sim.session(), session::Stage::Formulate);
+    const auto checked = of_stage(sim.session(), session::Stage::Check);
+    const auto translated = of_stage(sim.session(), session::Stage::Translate);
     QCOMPARE(formulated.size(), std::size_t(1));
     QCOMPARE(checked.size(), std::size_t(1));
     QCOMPARE(translated.size(), std::size_t(1));
@@ -312,7 +314,7 @@ class TestPipelinePolicy : public QObject {
     QVERIFY(p.formulate());
     QVERIFY(!p.check());
     const session::Attempt check1 = p.session().attempts.back();
-    QCOMPARE(check1.stage, std::string("check"));
+    QCOMPARE(check1.stage, nesy::session::Stage::Check);
     QCOMPARE(check1.failure, std::string("problem.syntax"));
     QVERIFY(!check1.diagnostics.empty());
     const session::Diagnostic& d = check1.diagnostics.front();
@@ -346,7 +348,7 @@ class TestPipelinePolicy : public QObject {
     QVERIFY2(contains(squeezed(prompt), kCoT), prompt.c_str());
     QVERIFY(contains(prompt, "(on red green\n"));  // the rejected problem is quoted
     const session::Attempt& formulate2 = p.session().attempts.back();
-    QCOMPARE(formulate2.stage, std::string("formulate"));
+    QCOMPARE(formulate2.stage, nesy::session::Stage::Formulate);
     QCOMPARE(formulate2.round, 1);
     QVERIFY(contains(formulate2.feedback, compiler_form));
     QCOMPARE(formulate2.prompt, prompt);
@@ -372,7 +374,8 @@ class TestPipelinePolicy : public QObject {
     QCOMPARE(llm->purposes(), (std::vector<std::string>{"describe", "formulate", "fix-problem", "translate"}));
     const auto& at = p.session().attempts;
     std::vector<std::string> stages;
-    for (const session::Attempt& a : at) stages.push_back(a.stage + (a.failure.empty() ? "" : "!" + a.failure));
+    for (const session::Attempt& a : at)
+      stages.push_back(std::string(nesy::session::to_string(a.stage)) + (a.failure.empty() ? "" : "!" + a.failure));
     QCOMPARE(stages, (std::vector<std::string>{"perceive", "describe", "formulate", "check!problem.syntax", "formulate",
                                                "check", "plan", "translate", "check-code", "dry-run"}));
     QCOMPARE(at[2].round, 0);
@@ -514,7 +517,7 @@ class TestPipelinePolicy : public QObject {
     QVERIFY2(p.check(), show(p.session()).c_str());
     QVERIFY(!p.plan());
     const session::Attempt plan = p.session().attempts.back();
-    QCOMPARE(plan.stage, std::string("plan"));
+    QCOMPARE(plan.stage, nesy::session::Stage::Plan);
     QCOMPARE(plan.failure, std::string("problem.semantic.unreachable"));
     QVERIFY2(!plan.failure_message.empty(), "the planner gives no explanation");
     QVERIFY2(contains(plan.failure_message, "no plan exists"), plan.failure_message.c_str());
@@ -574,21 +577,21 @@ class TestPipelinePolicy : public QObject {
         [broken](const llm::Request&, int n) { return problem_reply(fmt::format("; attempt {}\n", n + 1) + broken); });
     pipeline::Pipeline p(input(llm, max_replans));
     QCOMPARE(p.run(pipeline::Execute::None), std::string("failure"));
-    const auto formulates = of_stage(p.session(), "formulate");
+    const auto formulates = of_stage(p.session(), session::Stage::Formulate);
     QCOMPARE(static_cast<int>(formulates.size()), 1 + max_replans);
-    const auto checks = of_stage(p.session(), "check");
+    const auto checks = of_stage(p.session(), session::Stage::Check);
     for (int i = 0; i <= max_replans; ++i) {
       QCOMPARE(formulates[static_cast<std::size_t>(i)]->round, i);
       QCOMPARE(checks[static_cast<std::size_t>(i)]->round, i);
     }
-    QCOMPARE(static_cast<int>(of_stage(p.session(), "check").size()), 1 + max_replans);
+    QCOMPARE(static_cast<int>(of_stage(p.session(), session::Stage::Check).size()), 1 + max_replans);
     QCOMPARE(static_cast<int>(llm->calls().size()), 2 + max_replans);  // describe + formulate attempts
-    QCOMPARE(p.session().attempts.back().stage, std::string("check"));
+    QCOMPARE(p.session().attempts.back().stage, nesy::session::Stage::Check);
     QCOMPARE(p.session().attempts.back().failure, std::string("problem.semantic.unknown-name"));
     QCOMPARE(p.session().failure, std::string("problem.semantic.unknown-name"));
     QCOMPARE(p.session().outcome, std::string("failure"));
-    QVERIFY(of_stage(p.session(), "plan").empty());
-    QVERIFY(of_stage(p.session(), "translate").empty());
+    QVERIFY(of_stage(p.session(), session::Stage::Plan).empty());
+    QVERIFY(of_stage(p.session(), session::Stage::Translate).empty());
     QVERIFY(!p.session().goal_reached);
   }
 
@@ -606,11 +609,11 @@ class TestPipelinePolicy : public QObject {
     QCOMPARE(llm->purposes(), (std::vector<std::string>{"describe", "formulate", "fix-problem"}));
     QCOMPARE(llm->queued(), std::size_t(1));
     const session::Attempt& last = p.session().attempts.back();
-    QCOMPARE(last.stage, std::string("formulate"));
+    QCOMPARE(last.stage, nesy::session::Stage::Formulate);
     QCOMPARE(last.round, 1);
     QCOMPARE(last.failure, std::string(pipeline::kStuck));
     QCOMPARE(p.session().failure, std::string(pipeline::kStuck));
-    QCOMPARE(of_stage(p.session(), "check").size(), std::size_t(1));
+    QCOMPARE(of_stage(p.session(), session::Stage::Check).size(), std::size_t(1));
   }
 
   void reply_without_pddl_is_asked_again() {
@@ -625,10 +628,10 @@ class TestPipelinePolicy : public QObject {
       llm->reply(program_reply(good_program_));
       pipeline::Pipeline p(input(llm, max_replans));
       const std::string outcome = p.run(pipeline::Execute::None);
-      const auto formulates = of_stage(p.session(), "formulate");
+      const auto formulates = of_stage(p.session(), session::Stage::Formulate);
       QCOMPARE(formulates.front()->failure, std::string(llm::kFormatError));
       // nothing to check after a reply without a problem
-      QCOMPARE(of_stage(p.session(), "check").size() + 1, formulates.size());
+      QCOMPARE(of_stage(p.session(), session::Stage::Check).size() + 1, formulates.size());
       if (max_replans == 0) {  // the re-ask is a replan: none left
         QCOMPARE(outcome, std::string("failure"));
         QCOMPARE(p.session().failure, std::string(llm::kFormatError));
@@ -656,7 +659,7 @@ class TestPipelinePolicy : public QObject {
     pipeline::Pipeline p(input(llm));
     QCOMPARE(p.run(pipeline::Execute::None), std::string("failure"));
     QCOMPARE(llm->purposes(), (std::vector<std::string>{"describe", "formulate", "fix-problem"}));
-    const auto formulates = of_stage(p.session(), "formulate");
+    const auto formulates = of_stage(p.session(), session::Stage::Formulate);
     QCOMPARE(formulates.size(), std::size_t(2));
     QCOMPARE(formulates[0]->failure, std::string(llm::kFormatError));
     QCOMPARE(formulates[1]->failure, std::string(pipeline::kStuck));
@@ -680,7 +683,7 @@ class TestPipelinePolicy : public QObject {
     QVERIFY(p.translate());
     QVERIFY(!p.check_code());
     const session::Attempt check = p.session().attempts.back();
-    QCOMPARE(check.stage, std::string("check-code"));
+    QCOMPARE(check.stage, nesy::session::Stage::CheckCode);
     QCOMPARE(check.failure, std::string("code.name"));
     QVERIFY2(contains(check.failure_message, "name 'grasp_pose' is not defined"), check.failure_message.c_str());
     QVERIFY(!check.diagnostics.empty());
@@ -759,7 +762,7 @@ class TestPipelinePolicy : public QObject {
     QVERIFY2(p.check_code(), show(p.session()).c_str());
     QVERIFY(!p.dry_run());
     const session::Attempt& dry = p.session().attempts.back();
-    QCOMPARE(dry.stage, std::string("dry-run"));
+    QCOMPARE(dry.stage, nesy::session::Stage::DryRun);
     QCOMPARE(dry.failure, std::string("code.effect-mismatch"));
     QVERIFY2(contains(dry.failure_message, "blue"), dry.failure_message.c_str());
     QVERIFY2(contains(dry.failure_message, "(on blue green)"), dry.failure_message.c_str());
@@ -793,7 +796,7 @@ class TestPipelinePolicy : public QObject {
     in.settings.fallback_translator = fallback;
     pipeline::Pipeline p(std::move(in));
     const std::string outcome = p.run(pipeline::Execute::None);
-    const auto translates = of_stage(p.session(), "translate");
+    const auto translates = of_stage(p.session(), session::Stage::Translate);
     QCOMPARE(static_cast<int>(llm->calls().size()), 3 + max_replans);  // describe, formulate, translates
     QCOMPARE(static_cast<int>(translates.size()), 1 + max_replans + (fallback ? 1 : 0));
     for (int i = 0; i <= max_replans; ++i) {
@@ -809,23 +812,24 @@ class TestPipelinePolicy : public QObject {
     QCOMPARE(outcome, std::string("success"));
     QCOMPARE(translates.back()->backend, std::string("built-in translator"));
     QCOMPARE(translates.back()->round, max_replans + 1);
-    for (const char* stage : {"check-code", "dry-run"})  // the LLM rounds' checks carry their round
+    for (const session::Stage stage :
+         {session::Stage::CheckCode, session::Stage::DryRun})  // the LLM rounds' checks carry their round
       for (const session::Attempt* a : of_stage(p.session(), stage))
         if (a->number < translates.back()->number) QVERIFY(a->round <= max_replans);
     QCOMPARE(translates.back()->artifact, fallback_program_);
     QCOMPARE(p.session().program, fallback_program_);
     QVERIFY(p.session().goal_reached);
-    QCOMPARE(p.session().attempts.back().stage, std::string("dry-run"));
+    QCOMPARE(p.session().attempts.back().stage, nesy::session::Stage::DryRun);
     QVERIFY(p.session().attempts.back().failure.empty());
   }
 
   // ---- 5. transport -----------------------------------------------------------------------------
 
   void transport_error_ends_the_run() {
-    for (const std::string stage : {"formulate", "translate"}) {
+    for (const nesy::session::Stage stage : {nesy::session::Stage::Formulate, nesy::session::Stage::Translate}) {
       auto llm = std::make_shared<ScriptedLlm>();
       llm->reply(describe_reply());
-      if (stage == "translate") llm->reply(problem_reply(good_problem_));
+      if (stage == nesy::session::Stage::Translate) llm->reply(problem_reply(good_problem_));
       llm->fail(llm::kTransportError, "HTTP 503 after 3 attempts: upstream overloaded");
       llm->reply(problem_reply(good_problem_));  // a retry would get this
       llm->reply(program_reply(good_program_));
@@ -836,7 +840,7 @@ class TestPipelinePolicy : public QObject {
       QCOMPARE(last.stage, stage);
       QCOMPARE(last.failure, std::string(llm::kTransportError));
       QCOMPARE(last.failure_message, std::string("HTTP 503 after 3 attempts: upstream overloaded"));
-      QCOMPARE(llm->calls().size(), std::size_t(stage == "translate" ? 3 : 2));
+      QCOMPARE(llm->calls().size(), std::size_t(stage == session::Stage::Translate ? 3 : 2));
       QCOMPARE(of_stage(p.session(), stage).size(), std::size_t(1));
     }
   }
@@ -853,7 +857,7 @@ class TestPipelinePolicy : public QObject {
     llm->reply(program_reply(good_program_));
     pipeline::Pipeline p(input(llm, 0));  // no replans: the re-asks are not replans
     QCOMPARE(p.run(pipeline::Execute::None), std::string("success"));
-    const auto formulates = of_stage(p.session(), "formulate");
+    const auto formulates = of_stage(p.session(), session::Stage::Formulate);
     QCOMPARE(formulates.size(), std::size_t(3));
     for (std::size_t i = 0; i < 2; ++i) {
       QCOMPARE(formulates[i]->failure, std::string(llm::kTruncated));
@@ -863,7 +867,8 @@ class TestPipelinePolicy : public QObject {
     QVERIFY2(contains(formulates[0]->failure_message, "cut at the token limit of 2048 tokens; asking again with 4096"),
              formulates[0]->failure_message.c_str());
     QVERIFY(formulates[2]->failure.empty());
-    QCOMPARE(of_stage(p.session(), "check").size(), std::size_t(1));  // the cut problems were never checked
+    QCOMPARE(of_stage(p.session(), session::Stage::Check).size(),
+             std::size_t(1));  // the cut problems were never checked
     QCOMPARE(llm->purposes(),
              (std::vector<std::string>{"describe", "formulate", "formulate", "formulate", "translate"}));
     QCOMPARE(llm->calls()[1].max_tokens, 2048);
@@ -911,16 +916,16 @@ class TestPipelinePolicy : public QObject {
     std::size_t e = 0;
     const auto& ev = observer.events;
     for (const session::Attempt& a : attempts) {
-      const std::string where = fmt::format("attempt #{} {}", a.number, a.stage);
+      const std::string where = fmt::format("attempt #{} {}", a.number, std::string(nesy::session::to_string(a.stage)));
       QVERIFY2(e < ev.size(), where.c_str());
       QCOMPARE(ev[e].kind, std::string("started"));
-      QCOMPARE(ev[e].stage, a.stage);
+      QCOMPARE(ev[e].stage, std::string(nesy::session::to_string(a.stage)));
       QCOMPARE(ev[e].round, a.round);
       ++e;
       for (const session::Diagnostic& d : a.diagnostics) {
         QVERIFY2(e < ev.size(), where.c_str());
         QCOMPARE(ev[e].kind, std::string("diagnostic"));
-        QCOMPARE(ev[e].stage, a.stage);
+        QCOMPARE(ev[e].stage, std::string(nesy::session::to_string(a.stage)));
         QCOMPARE(ev[e].code, d.code);
         ++e;
       }
@@ -931,7 +936,7 @@ class TestPipelinePolicy : public QObject {
       QCOMPARE(ev[e].diagnostics, a.diagnostics.size());
       QCOMPARE(ev[e + 1].kind, std::string("finished"));
       QCOMPARE(ev[e + 1].number, a.number);
-      QCOMPARE(ev[e + 1].stage, a.stage);
+      QCOMPARE(ev[e + 1].stage, std::string(nesy::session::to_string(a.stage)));
       e += 2;
     }
     QCOMPARE(e, ev.size());
@@ -985,7 +990,7 @@ class TestPipelinePolicy : public QObject {
     QVERIFY(!p.dry_run_trace().has_value());
     QVERIFY(!p.dispatch());
     const session::Attempt& d = p.session().attempts.back();
-    QCOMPARE(d.stage, std::string("dispatch"));
+    QCOMPARE(d.stage, nesy::session::Stage::Dispatch);
     QCOMPARE(d.failure, std::string(pipeline::kNotApproved));
     QCOMPARE(p.world(), before);  // nothing moved
     QVERIFY(p.session().log.empty());
@@ -1029,10 +1034,10 @@ class TestPipelinePolicy : public QObject {
       return true;
     });
     QCOMPARE(p.run(pipeline::Execute::Simulated), std::string("success"));
-    const auto dispatches = of_stage(p.session(), "dispatch");
+    const auto dispatches = of_stage(p.session(), session::Stage::Dispatch);
     QCOMPARE(dispatches.size(), std::size_t(1));
     const session::Attempt& d = *dispatches.front();
-    QVERIFY(of_stage(p.session(), "approve").size() == 2);  // the replan was approved again
+    QVERIFY(of_stage(p.session(), session::Stage::Approve).size() == 2);  // the replan was approved again
     QVERIFY2(contains(d.artifact, "step 2:"), d.artifact.c_str());
     QVERIFY2(contains(d.artifact, "primitives"), d.artifact.c_str());
     QVERIFY(d.seconds > 0);
@@ -1056,7 +1061,7 @@ class TestPipelinePolicy : public QObject {
     }
     QCOMPARE(started.size(), p.session().attempts.size());
     for (std::size_t k = 0; k < started.size(); ++k) {
-      QCOMPARE(ev[started[k]].stage, p.session().attempts[k].stage);
+      QCOMPARE(ev[started[k]].stage, std::string(nesy::session::to_string(p.session().attempts[k].stage)));
       QVERIFY(started[k] < recorded[k] && recorded[k] < ev.size());
     }
     const std::size_t dispatch_index = static_cast<std::size_t>(d.number - 1);
@@ -1200,9 +1205,9 @@ class TestPipelinePolicy : public QObject {
     const auto& at = p.session().attempts;
     QCOMPARE(at[at.size() - 3].backend, std::string("built-in translator"));
     QCOMPARE(at[at.size() - 3].round, 2);
-    QCOMPARE(at[at.size() - 2].stage, std::string("check-code"));
+    QCOMPARE(at[at.size() - 2].stage, nesy::session::Stage::CheckCode);
     QCOMPARE(at[at.size() - 2].round, 2);
-    QCOMPARE(at.back().stage, std::string("dry-run"));
+    QCOMPARE(at.back().stage, nesy::session::Stage::DryRun);
     QCOMPARE(at.back().round, 2);
   }
 };

@@ -10,7 +10,7 @@
 #include "support/pipeline_test_helpers.h"
 
 using namespace nesy;
-using pipeline::Stage;
+using session::Stage;
 
 namespace {
 
@@ -126,11 +126,11 @@ class TestPipelineResume : public QObject {
     QVERIFY(p.revert_to(broken));
     QCOMPARE(p.session().problem, broken_text);
     QVERIFY(p.session().attempts.back().edited_by_operator);
-    QCOMPARE(p.session().attempts.back().stage, std::string("formulate"));
+    QCOMPARE(p.session().attempts.back().stage, nesy::session::Stage::Formulate);
     QVERIFY(!p.problem_checked());
     // Attempts without one of the three artifacts cannot be reverted to.
     const auto check = std::find_if(p.session().attempts.begin(), p.session().attempts.end(),
-                                    [](const session::Attempt& a) { return a.stage == "check"; });
+                                    [](const session::Attempt& a) { return a.stage == nesy::session::Stage::Check; });
     QVERIFY(!p.revert_to(check->number));
     QVERIFY(!p.revert_to(0));
     QVERIFY(!p.revert_to(1000));
@@ -151,7 +151,7 @@ class TestPipelineResume : public QObject {
     QVERIFY(p.set_detections(detections));
     QVERIFY(p.perception()->atoms.atoms.size() < atoms);
     QVERIFY(p.session().attempts.back().edited_by_operator);
-    QCOMPARE(p.session().attempts.back().stage, std::string("perceive"));
+    QCOMPARE(p.session().attempts.back().stage, nesy::session::Stage::Perceive);
     QVERIFY(!p.problem_checked());
     // Saved and reopened: the edit stands (the camera's own detections do not come back),
     // each kept detection with its mask again.
@@ -209,7 +209,7 @@ class TestPipelineResume : public QObject {
     QVERIFY(moved.has_value());
     QCOMPARE(moved->position.x, x);
     const session::Attempt& edit = p.session().attempts.back();
-    QCOMPARE(edit.stage, std::string("perceive"));
+    QCOMPARE(edit.stage, nesy::session::Stage::Perceive);
     QVERIFY(edit.edited_by_operator);
     QVERIFY2(edit.artifact.find("moved " + section) != std::string::npos, edit.artifact.c_str());
     QVERIFY(!p.problem_checked());

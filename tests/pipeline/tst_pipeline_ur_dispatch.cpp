@@ -122,7 +122,7 @@ std::size_t count_log(const session::Session& s, const std::string& kind) {
 
 const session::Attempt& last_dispatch_attempt(const session::Session& s) {
   const auto it = std::find_if(s.attempts.rbegin(), s.attempts.rend(),
-                               [](const session::Attempt& a) { return a.stage == "dispatch"; });
+                               [](const session::Attempt& a) { return a.stage == nesy::session::Stage::Dispatch; });
   if (it == s.attempts.rend()) throw std::logic_error("no dispatch attempt");
   return *it;
 }
@@ -135,8 +135,8 @@ double seconds(Clock::duration d) {
 std::string attempts_text(const session::Session& s) {
   std::string out;
   for (const session::Attempt& a : s.attempts)
-    out += "\n  " + a.stage + (a.backend.empty() ? "" : " [" + a.backend + "]") + ": " +
-           (a.failure.empty() ? std::string("ok") : a.failure + " " + a.failure_message);
+    out += "\n  " + std::string(nesy::session::to_string(a.stage)) + (a.backend.empty() ? "" : " [" + a.backend + "]") +
+           ": " + (a.failure.empty() ? std::string("ok") : a.failure + " " + a.failure_message);
   return out + "\nproblem:\n" + s.problem + "\nprogram:\n" + s.program;
 }
 
@@ -272,7 +272,7 @@ class TestPipelineUrDispatch : public QObject {
     // Replanned from it: a problem written from the observation, checked, planned, a new
     // program dry-run from the arms' joints, waiting for the operator.
     const auto observed = std::find_if(s.attempts.begin(), s.attempts.end(), [](const session::Attempt& a) {
-      return a.stage == "formulate" && a.backend == "pipeline (observed state)";
+      return a.stage == nesy::session::Stage::Formulate && a.backend == "pipeline (observed state)";
     });
     QVERIFY(observed != s.attempts.end());
     QVERIFY2(observed->feedback.find("the dispatch stopped after step") != std::string::npos,
@@ -451,7 +451,7 @@ class TestPipelineUrDispatch : public QObject {
     // a motion from there), said in the dispatch's message.
     const std::string& message = last_dispatch_attempt(s).failure_message;
     const auto observed = std::find_if(s.attempts.begin(), s.attempts.end(), [](const session::Attempt& a) {
-      return a.stage == "formulate" && a.backend == "pipeline (observed state)";
+      return a.stage == nesy::session::Stage::Formulate && a.backend == "pipeline (observed state)";
     });
     if (message.find("waits for approval") != std::string::npos) {
       QVERIFY(observed != s.attempts.end());
@@ -462,7 +462,7 @@ class TestPipelineUrDispatch : public QObject {
       QVERIFY(!p->dry_run_trace().has_value());
     } else {
       const bool motion_failure = std::any_of(observed, s.attempts.end(), [](const session::Attempt& a) {
-        return a.stage == "dry-run" && a.failure.rfind("motion.", 0) == 0;
+        return a.stage == nesy::session::Stage::DryRun && a.failure.rfind("motion.", 0) == 0;
       });
       if (observed == s.attempts.end() || !motion_failure) qInfo("%s", attempts_text(s).c_str());
       QVERIFY(observed != s.attempts.end());

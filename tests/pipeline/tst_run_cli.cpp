@@ -112,7 +112,7 @@ std::vector<std::string> stages_of(const json& attempts) {
 
 std::vector<std::string> stages_of(const session::Session& s) {
   std::vector<std::string> out;
-  for (const session::Attempt& a : s.attempts) out.push_back(a.stage);
+  for (const session::Attempt& a : s.attempts) out.push_back(std::string(nesy::session::to_string(a.stage)));
   return out;
 }
 
@@ -131,10 +131,6 @@ std::string outline(const json& attempts) {
     out += "\n";
   }
   return out;
-}
-
-bool is_llm_stage(const std::string& stage) {
-  return stage == "describe" || stage == "formulate" || stage == "translate";
 }
 
 // The stages that check an LLM answer, and the loop each sends a failure back to.
@@ -191,7 +187,8 @@ std::string session_difference(const session::Session& a, const session::Session
     d.push_back("attempts: " + std::to_string(a.attempts.size()) + " vs " + std::to_string(b.attempts.size()));
   for (std::size_t i = 0; i < std::min(a.attempts.size(), b.attempts.size()); ++i)
     if (const std::string what = attempt_difference(a.attempts[i], b.attempts[i]); !what.empty())
-      d.push_back("attempts[" + std::to_string(i) + "] (" + a.attempts[i].stage + "): " + what);
+      d.push_back("attempts[" + std::to_string(i) + "] (" + std::string(nesy::session::to_string(a.attempts[i].stage)) +
+                  "): " + what);
   differs(d, "problem", a.problem, b.problem);
   differs(d, "plan", a.plan, b.plan);
   differs(d, "program", a.program, b.program);
@@ -230,7 +227,8 @@ void clear_what_must_differ(session::Session& s) {
 void mask_wall_clock(session::Session& s) {
   static const std::regex seconds(R"(\b[0-9]+\.[0-9]{3} s\b)");
   for (session::Attempt& a : s.attempts)
-    if (a.stage == "perceive" || a.stage == "plan") a.artifact = std::regex_replace(a.artifact, seconds, "#.### s");
+    if (a.stage == nesy::session::Stage::Perceive || a.stage == nesy::session::Stage::Plan)
+      a.artifact = std::regex_replace(a.artifact, seconds, "#.### s");
 }
 
 // The request the HTTP backend put on the wire, back as a llm::Request: the fields the
@@ -384,7 +382,7 @@ class TestRunCli : public QObject {
       QVERIFY2(a["failure"].is_null(), a.dump().c_str());
       QCOMPARE(a["round"], json(0));
       QVERIFY2(!a.contains("injected_fault"), a.dump().c_str());
-      QCOMPARE(a.contains("tokens"), is_llm_stage(a["stage"].get<std::string>()));
+      QCOMPARE(a.contains("tokens"), nesy::test::names_llm_stage(a["stage"].get<std::string>()));
     }
 
     // The plan: its length, its steps where the paper prints them.
@@ -406,12 +404,12 @@ class TestRunCli : public QObject {
       const session::Attempt& a = s.attempts[i];
       const json& printed_attempt = out["attempts"][i];
       QCOMPARE(a.number, static_cast<int>(i) + 1);
-      QCOMPARE(a.stage, printed_attempt["stage"].get<std::string>());
+      QCOMPARE(std::string(nesy::session::to_string(a.stage)), printed_attempt["stage"].get<std::string>());
       QCOMPARE(a.round, printed_attempt["round"].get<int>());
       QCOMPARE(a.failure, failure_of(printed_attempt));
       QVERIFY2(a.injected_fault.empty(), a.injected_fault.c_str());
-      QVERIFY2(!a.artifact.empty(), a.stage.c_str());
-      if (is_llm_stage(a.stage)) {
+      QVERIFY2(!a.artifact.empty(), std::string(nesy::session::to_string(a.stage)).c_str());
+      if (nesy::session::asks_llm(a.stage)) {
         // Every simulated answer is labelled so (docs/llm-simulator.md).
         QVERIFY(a.simulated);
         QCOMPARE(a.backend, std::string("sim"));
@@ -732,7 +730,7 @@ class TestRunCli : public QObject {
     const std::vector<llm::Exchange>& exchanges = read.cassette->exchanges;
     const json& attempts_a = a.out["attempts"];
     const auto llm_attempts = std::count_if(attempts_a.begin(), attempts_a.end(), [](const json& at) {
-      return is_llm_stage(at["stage"].get<std::string>());
+      return nesy::test::names_llm_stage(at["stage"].get<std::string>());
     });
     QCOMPARE(static_cast<long>(exchanges.size()), static_cast<long>(llm_attempts));
 
@@ -786,7 +784,7 @@ class TestRunCli : public QObject {
     QCOMPARE(sb.settings.llm_seed, sa.settings.llm_seed);
     bool injected = false;
     for (std::size_t i = 0; i < std::min(sa.attempts.size(), sb.attempts.size()); ++i) {
-      if (!is_llm_stage(sa.attempts[i].stage)) continue;
+      if (!nesy::session::asks_llm(sa.attempts[i].stage)) continue;
       QVERIFY(sa.attempts[i].simulated);
       QCOMPARE(sa.attempts[i].backend, std::string("sim"));
       QVERIFY(!sb.attempts[i].simulated);
@@ -817,7 +815,7 @@ class TestRunCli : public QObject {
     QCOMPARE(sc.settings.llm_backend, "replay:" + cassette_file);
     QCOMPARE(sc.settings.llm_model, std::string("nesyplan-sim"));
     for (const session::Attempt& at : sc.attempts)
-      if (is_llm_stage(at.stage)) QCOMPARE(at.backend, std::string("replay"));
+      if (nesy::session::asks_llm(at.stage)) QCOMPARE(at.backend, std::string("replay"));
     clear_what_must_differ(sc);
     mask_wall_clock(sc);
     QVERIFY2(masked_a == sc, session_difference(masked_a, sc).c_str());
@@ -828,7 +826,7 @@ class TestRunCli : public QObject {
     for (const session::Attempt& at : sa.attempts) {
       const std::string first_line = at.artifact.substr(0, at.artifact.find('\n'));
       QVERIFY2(at.artifact == masked_a.attempts[static_cast<std::size_t>(at.number - 1)].artifact,
-               ("attempt " + std::to_string(at.number) + " (" + at.stage +
+               ("attempt " + std::to_string(at.number) + " (" + std::string(nesy::session::to_string(at.stage)) +
                 ")'s artifact holds a wall-clock time, which no replay reproduces: " + first_line)
                    .c_str());
     }

@@ -78,10 +78,6 @@ JsonRun run_json(const std::vector<std::string>& extra) {
   return r;
 }
 
-bool is_llm_stage(const std::string& stage) {
-  return stage == "describe" || stage == "formulate" || stage == "translate";
-}
-
 // What decides an answer, as both the wire and a cassette hold it: each message's role
 // and text (images left out: the same camera and seed give the same frame).
 std::string messages_key(const json& messages, bool wire) {
@@ -159,7 +155,8 @@ std::string session_difference(const session::Session& a, const session::Session
     if (!f.empty() || !(x == y)) {
       std::string all;
       for (const std::string& s : f) all += (all.empty() ? "" : ", ") + s;
-      d.push_back("attempts[" + std::to_string(i) + "] (" + x.stage + "): " + (all.empty() ? "other fields" : all));
+      d.push_back("attempts[" + std::to_string(i) + "] (" + std::string(nesy::session::to_string(x.stage)) +
+                  "): " + (all.empty() ? "other fields" : all));
     }
   }
   differs(d, "problem", a.problem, b.problem);
@@ -183,7 +180,8 @@ void mask_what_must_differ(session::Session& s) {
   for (session::Attempt& a : s.attempts) {
     a.started_at = a.seconds = a.llm_seconds = 0;
     a.backend.clear();
-    if (a.stage == "perceive" || a.stage == "plan") a.artifact = std::regex_replace(a.artifact, seconds, "#.### s");
+    if (a.stage == nesy::session::Stage::Perceive || a.stage == nesy::session::Stage::Plan)
+      a.artifact = std::regex_replace(a.artifact, seconds, "#.### s");
   }
   s.settings.llm_backend.clear();
   s.settings.llm_base_url.clear();
@@ -230,7 +228,7 @@ class TestRunProviders : public QObject {
     std::size_t asked = 0;
     for (const json& a : r.out["attempts"]) {
       QVERIFY2(a["failure"].is_null(), a.dump().c_str());
-      if (is_llm_stage(a.value("stage", ""))) ++asked;
+      if (nesy::test::names_llm_stage(a.value("stage", ""))) ++asked;
     }
     QCOMPARE(asked, llm_attempts);
   }
@@ -276,7 +274,7 @@ class TestRunProviders : public QObject {
 
     // The reasoning tokens reach the attempts, the JSON and the session; the key does not.
     for (const json& a : r.out["attempts"]) {
-      if (!is_llm_stage(a.value("stage", ""))) continue;
+      if (!nesy::test::names_llm_stage(a.value("stage", ""))) continue;
       QCOMPARE(a["reasoning_tokens"], json(192));
       QVERIFY(a["tokens"].is_number());
       QVERIFY(a.contains("first_token_seconds"));
@@ -284,7 +282,7 @@ class TestRunProviders : public QObject {
     const session::SessionLoad load = session::load_session(session_file);
     QVERIFY2(load.ok(), load.error.c_str());
     for (const session::Attempt& a : load.session->attempts) {
-      if (!is_llm_stage(a.stage)) continue;
+      if (!nesy::session::asks_llm(a.stage)) continue;
       QCOMPARE(a.backend, std::string("http"));
       QVERIFY(a.streamed);
       QVERIFY(a.tokens_reported);
@@ -379,7 +377,7 @@ class TestRunProviders : public QObject {
     QCOMPARE(b.settings.llm_model, std::string("o3-mini"));  // the cassette's one model
     std::size_t streamed = 0;
     for (std::size_t i = 0; i < a.attempts.size() && i < b.attempts.size(); ++i) {
-      if (!is_llm_stage(a.attempts[i].stage)) continue;
+      if (!nesy::session::asks_llm(a.attempts[i].stage)) continue;
       QCOMPARE(a.attempts[i].backend, std::string("http"));
       QCOMPARE(b.attempts[i].backend, std::string("replay"));
       QVERIFY(a.attempts[i].streamed && b.attempts[i].streamed);

@@ -4,10 +4,12 @@
 #include <QtTest>
 #include <atomic>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
 
 #include "planner/heuristic.h"
+#include "planner/planner.h"
 #include "support/planner_test_helpers.h"
 
 using namespace nesy;
@@ -156,6 +158,57 @@ class TestPlannerSearch : public QObject {
       QVERIFY(r.search.plan.empty());
       QCOMPARE(r.search.cost, Cost{0});
     }
+  }
+
+  // The object `nesyplan plan --json` prints, key for key: a limit carries its kind, the
+  // initial h and the explanation only when there are some.
+  void searchResultJson() {
+    SearchResult s;
+    s.status = SearchStatus::Limit;
+    s.limit = LimitKind::Expansions;
+    s.plan = {"(pick-up a)"};
+    s.cost = 1;
+    s.planner = "astar(lmcut)";
+    s.explanation = "stopped after 100 expansions";
+    s.stats = {.expanded = 100,
+               .generated = 250,
+               .evaluated = 240,
+               .reopened = 3,
+               .search_seconds = 0.5,
+               .search_cpu_seconds = 0.25,
+               .peak_memory_bytes = 4096,
+               .peak_resident_growth_bytes = 8192,
+               .state_variables = 12,
+               .state_bits = 20,
+               .initial_h = Cost{7}};
+    QCOMPARE(to_json(s).dump(),
+             std::string(R"j({"cost":1,"evaluated":240,"expanded":100,"explanation":"stopped after 100 expansions",)j"
+                         R"j("generated":250,"initial_h":7,"limit":"expansion","peak_resident_growth_bytes":8192,)j"
+                         R"j("peak_search_memory_bytes":4096,"plan":["(pick-up a)"],"planner":"astar(lmcut)",)j"
+                         R"j("search_cpu_s":0.25,"search_time_s":0.5,"state_bits":20,"state_variables":12,)j"
+                         R"j("status":"limit"})j"));
+    s.status = SearchStatus::Solved;
+    s.explanation.clear();
+    s.stats.initial_h.reset();
+    for (const char* key : {"limit", "explanation", "initial_h"}) QVERIFY2(!to_json(s).contains(key), key);
+
+    // A planner run adds its total time, the grounding when asked and the two-arm schedule.
+    const auto l = load_files(resource_path("domains/blocksworld.pddl"), resource_path("domains/examples/stack.pddl"));
+    const PlanResult r = plan(l.domain, l.problem, options(SearchAlgorithm::AStar, "lmcut"));
+    const nlohmann::json j = to_json(r, true);
+    QCOMPARE(j["status"].get<std::string>(), std::string("solved"));
+    QCOMPARE(j["total_time_s"].get<double>(), r.total_seconds);
+    QCOMPARE(j["grounding"]["facts"].get<std::size_t>(), r.grounding.facts);
+    QCOMPARE(j["two_arm"]["makespan"].get<int>(), 7);
+    std::size_t steps = 0;
+    for (const nlohmann::json& lane : j["two_arm"]["lanes"]) {
+      for (const nlohmann::json& step : lane) {
+        QCOMPARE(step["action"].get<std::string>(), r.search.plan.at(step["step"].get<std::size_t>()));
+        ++steps;
+      }
+    }
+    QCOMPARE(steps, r.search.plan.size());
+    QVERIFY(!to_json(r, false).contains("grounding"));
   }
 
   void mutexGoalsAreUnsolvableBeforeSearch() {

@@ -1,13 +1,16 @@
 #pragma once
 
 // For suites that drive the `nesyplan` binary: files written into a per-suite temporary
-// folder, and the JSON the CLI prints.
+// folder, the JSON the CLI prints, and the stage names in it.
 
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTemporaryDir>
 #include <fstream>
+#include <optional>
 #include <string>
+
+#include "session/stage.h"
 
 namespace nesy::test {
 
@@ -30,6 +33,13 @@ inline QJsonObject json_object(const std::string& text) {
   const QJsonDocument doc = QJsonDocument::fromJson(QByteArray::fromStdString(text), &error);
   if (error.error != QJsonParseError::NoError) qWarning("not JSON: %s", text.c_str());
   return doc.object();
+}
+
+// Whether a stage's name, as `nesyplan run --json` and a session file write it, is of a stage
+// that asks the LLM (an unknown name is not).
+inline bool names_llm_stage(const std::string& name) {
+  const std::optional<session::Stage> stage = session::parse_stage(name);
+  return stage && session::asks_llm(*stage);
 }
 
 }  // namespace nesy::test

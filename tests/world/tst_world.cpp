@@ -21,6 +21,7 @@
 #include "world/scenario.h"
 #include "world/scene_file.h"
 #include "world/section_move.h"
+#include "world/table_box.h"
 
 using namespace nesy;
 using namespace nesy::world;
@@ -153,6 +154,24 @@ class TestWorld : public QObject {
     QCOMPARE(cell.table_objects(), (std::vector<std::string>{"t1", "t2", "t3", "t4", "t5", "t6", "basket"}));
     QCOMPARE(cell.arms.size(), std::size_t{2});
     QVERIFY(cell.arm("left")->base.position.y > 0 && cell.arm("right")->base.position.y < -0.975);
+  }
+
+  // One table for the collision world, the 3D view and the simulated camera: 15 cm beyond the
+  // back row (x = -0.40), the basket's front edge (x = -0.705) and the arm bases (y = 0.175,
+  // -1.225), a 4 cm slab whose top is the table height.
+  void defaultCellTableBox() {
+    const Cell cell = default_cell();
+    const TableBox box = table_box(cell);
+    const auto near = [](double a, double b) { return std::abs(a - b) < 1e-12; };
+    const auto same = [&](const Vec3& a, const Vec3& b) { return near(a.x, b.x) && near(a.y, b.y) && near(a.z, b.z); };
+    QVERIFY(same(box.min, {-0.855, -1.375, 0.725}));
+    QVERIFY(same(box.max, {-0.25, 0.325, 0.765}));
+    QVERIFY(same(box.size(), {0.605, 1.7, 0.04}));
+    QVERIFY(same(box.centre(), {-0.5525, -0.525, 0.745}));
+    // An arm the cell does not place (a robot model's own mount) widens it; one inside does not.
+    const Vec3 outside{-0.5125, 0.5, 0.765}, inside{-0.5, -0.5, 0.765};
+    QVERIFY(same(table_box(cell, std::vector<Vec3>{outside}).max, {-0.25, 0.65, 0.765}));
+    QCOMPARE(table_box(cell, std::vector<Vec3>{inside}), box);
   }
 
   // An operator's recalibration of a section: where it may stand and why not elsewhere.

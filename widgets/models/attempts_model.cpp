@@ -9,10 +9,9 @@ namespace nesy::widgets {
 namespace {
 
 // The artifact an attempt's diff is about: its own, or the one the stage judged or used.
-ArtifactKind comparedKindOf(const std::string& stage) {
-  if (stage == "check" || stage == "plan") return ArtifactKind::Problem;
-  if (stage == "check-code" || stage == "dry-run") return ArtifactKind::Program;
-  return artifactKindOf(stage);
+ArtifactKind comparedKindOf(session::Stage stage) {
+  // A check judges the artifact of its loop's LLM stage.
+  return artifactKindOf(session::loop_of(stage).value_or(stage));
 }
 
 bool isVersionOf(const session::Attempt& a, ArtifactKind kind) {
@@ -21,11 +20,17 @@ bool isVersionOf(const session::Attempt& a, ArtifactKind kind) {
 
 }  // namespace
 
-ArtifactKind artifactKindOf(const std::string& stage) {
-  if (stage == "describe") return ArtifactKind::Description;
-  if (stage == "formulate") return ArtifactKind::Problem;
-  if (stage == "translate") return ArtifactKind::Program;
-  return ArtifactKind::None;
+ArtifactKind artifactKindOf(session::Stage stage) {
+  switch (stage) {
+    case session::Stage::Describe:
+      return ArtifactKind::Description;
+    case session::Stage::Formulate:
+      return ArtifactKind::Problem;
+    case session::Stage::Translate:
+      return ArtifactKind::Program;
+    default:
+      return ArtifactKind::None;
+  }
 }
 
 AttemptOutcome outcomeOf(const session::Attempt& attempt) {

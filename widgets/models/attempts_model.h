@@ -19,7 +19,7 @@ enum class ArtifactKind { None, Description, Problem, Program };
 // How an attempt ended, as the history shows it.
 enum class AttemptOutcome { Ok, Failed, Cancelled, EditedByOperator };
 
-[[nodiscard]] ArtifactKind artifactKindOf(const std::string& stage);
+[[nodiscard]] ArtifactKind artifactKindOf(session::Stage stage);
 [[nodiscard]] AttemptOutcome outcomeOf(const session::Attempt& attempt);
 // Reverting makes sense: a description, problem or program attempt that left one.
 [[nodiscard]] bool isRevertible(const session::Attempt& attempt);

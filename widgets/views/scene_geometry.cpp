@@ -6,6 +6,7 @@
 
 #include "perception/sim_camera.h"
 #include "robot/pose_conversion.h"
+#include "world/table_box.h"
 
 namespace nesy::widgets {
 
@@ -15,9 +16,7 @@ using Eigen::Vector3d;
 using Eigen::Vector3f;
 
 constexpr int kCylinderSegments = 24;
-constexpr double kMaxEdge = 0.08;         // metres: longer robot faces are split (see split())
-constexpr double kTableThickness = 0.04;  // as robot::CollisionWorld models it
-constexpr double kTableMargin = 0.15;     // table edge beyond sections, basket and arm bases
+constexpr double kMaxEdge = 0.08;  // metres: longer robot faces are split (see split())
 constexpr double kLegSide = 0.05;
 constexpr double kMarkingHalf = 0.035;  // section outline: a 7 cm square around the 5 cm footprint
 constexpr double kBasketWall = 0.008;
@@ -348,21 +347,17 @@ void SceneGeometry::buildCellFaces() {
       f.faces.push_back(SceneFace{lf.v, lf.n, lf.colour, who, lf.count, layer, lf.outline});
   };
 
-  // The table: what the cell puts on it plus a margin, as the collision world has it.
+  // The table the collision world checks motion against (world::table_box), with the
+  // model's mounts for arms the cell does not place. tableBox_ reaches down to the floor:
+  // the home view frames the table with its legs.
   const double top = cell_.table_height;
-  Eigen::AlignedBox2d extent;
-  for (const world::TableSection& s : cell_.sections)
-    extent.extend(Eigen::Vector2d(s.pose.position.x, s.pose.position.y));
-  const Eigen::Vector2d basket(cell_.basket.pose.position.x, cell_.basket.pose.position.y);
-  const Eigen::Vector2d halfBasket(cell_.basket.size.x / 2, cell_.basket.size.y / 2);
-  extent.extend(basket + halfBasket);
-  extent.extend(basket - halfBasket);
-  for (const Eigen::Isometry3d& m : mounts_) extent.extend(m.translation().head<2>());
-  for (const world::Arm& a : cell_.arms) extent.extend(Eigen::Vector2d(a.base.position.x, a.base.position.y));
-  const Eigen::Vector2d size = extent.sizes() + Eigen::Vector2d::Constant(2 * kTableMargin);
-  const Eigen::Vector2d mid = extent.center();
-  tableBox_ = Eigen::AlignedBox3d(Vector3d(mid.x() - size.x() / 2, mid.y() - size.y() / 2, 0),
-                                  Vector3d(mid.x() + size.x() / 2, mid.y() + size.y() / 2, top));
+  std::vector<world::Vec3> mounts;
+  for (const Eigen::Isometry3d& m : mounts_) mounts.push_back(robot::to_vec3(m.translation()));
+  const world::TableBox extent = world::table_box(cell_, mounts);
+  const Eigen::Vector2d size = robot::to_eigen(extent.size()).head<2>();
+  const Eigen::Vector2d mid = robot::to_eigen(extent.centre()).head<2>();
+  const double thickness = extent.size().z;
+  tableBox_ = Eigen::AlignedBox3d(Vector3d(extent.min.x, extent.min.y, 0), robot::to_eigen(extent.max));
 
   // Floor grid, 25 cm squares fading out around the table.
   {
@@ -392,9 +387,9 @@ void SceneGeometry::buildCellFaces() {
     const std::uint16_t table = owner(SceneOwner::Kind::Table, "table");
     Faces slab, legs;
     Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-    t.translation() << mid, top - kTableThickness / 2;
-    tessellate::box(slab, t, Vector3d(size.x(), size.y(), kTableThickness), kTableTop, true);
-    const double legHeight = top - kTableThickness;
+    t.translation() << mid, top - thickness / 2;
+    tessellate::box(slab, t, Vector3d(size.x(), size.y(), thickness), kTableTop, true);
+    const double legHeight = top - thickness;
     for (int sx : {-1, 1}) {
       for (int sy : {-1, 1}) {
         Eigen::Isometry3d leg = Eigen::Isometry3d::Identity();

@@ -12,7 +12,7 @@
 #include "exec/execution_trace.h"
 #include "pddl/ast.h"
 
-namespace nesy::pipeline {
+namespace nesy::exec {
 
 struct TimelineStep {
   std::size_t plan_step = 0;  // index into the plan
@@ -26,6 +26,13 @@ struct TimelineStep {
 // is one of them). Its arm: the arm whose gripper event completes it — closing for a pick,
 // opening for a place (in a hand-over, the arm that puts the block down); an arm that only
 // moved, else the last segment's arm. Steps beyond what the dry run reached are left out.
-[[nodiscard]] std::vector<TimelineStep> executed_timeline(const pddl::Plan& plan, const exec::ExecutionTrace& trace);
+[[nodiscard]] std::vector<TimelineStep> executed_timeline(const pddl::Plan& plan, const ExecutionTrace& trace);
 
-}  // namespace nesy::pipeline
+// The dry run's step of plan step `plan_step` (what the 3D view shows for a timeline click),
+// -1 when the dry run did not reach it.
+[[nodiscard]] int trace_step_of(const std::vector<TimelineStep>& timeline, int plan_step);
+// The plan step a playback at trace step `trace_step` is in: the one whose pick or place is
+// running, or the last one done before it; -1 before the first.
+[[nodiscard]] int plan_step_at(const std::vector<TimelineStep>& timeline, int trace_step);
+
+}  // namespace nesy::exec

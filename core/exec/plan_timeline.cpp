@@ -1,8 +1,8 @@
-#include "pipeline/plan_timeline.h"
+#include "exec/plan_timeline.h"
 
 #include <algorithm>
 
-namespace nesy::pipeline {
+namespace nesy::exec {
 
 namespace {
 
@@ -12,11 +12,11 @@ bool is_pick_or_place(const std::string& primitive) {
 
 }  // namespace
 
-std::vector<TimelineStep> executed_timeline(const pddl::Plan& plan, const exec::ExecutionTrace& trace) {
+std::vector<TimelineStep> executed_timeline(const pddl::Plan& plan, const ExecutionTrace& trace) {
   std::vector<TimelineStep> out;
   double previous_end = 0;  // a primitive starts where the one before it ended
   for (std::size_t i = 0; i < trace.steps.size() && out.size() < plan.steps.size(); ++i) {
-    const exec::PrimitiveStep& step = trace.steps[i];
+    const PrimitiveStep& step = trace.steps[i];
     const double start = previous_end;
     const double end = std::max(start, step.end_time);
     previous_end = std::max(previous_end, step.end_time);
@@ -27,7 +27,7 @@ std::vector<TimelineStep> executed_timeline(const pddl::Plan& plan, const exec::
     t.start = start;
     t.end = end;
     const bool closing = step.primitive == "pick_up_object";
-    for (const exec::GripperEvent& g : trace.gripper)
+    for (const GripperEvent& g : trace.gripper)
       if (g.closed == closing && g.time >= start - 1e-9 && g.time <= end + 1e-9) t.arm = g.arm;  // the last one
     if (t.arm.empty() && step.end_segment > step.first_segment && step.end_segment <= trace.segments.size())
       t.arm = trace.segments[step.end_segment - 1].arm;
@@ -36,4 +36,17 @@ std::vector<TimelineStep> executed_timeline(const pddl::Plan& plan, const exec::
   return out;
 }
 
-}  // namespace nesy::pipeline
+int trace_step_of(const std::vector<TimelineStep>& timeline, int plan_step) {
+  return plan_step >= 0 && plan_step < static_cast<int>(timeline.size())
+             ? timeline[static_cast<std::size_t>(plan_step)].trace_step
+             : -1;
+}
+
+int plan_step_at(const std::vector<TimelineStep>& timeline, int trace_step) {
+  int step = -1;
+  for (std::size_t k = 0; k < timeline.size() && timeline[k].trace_step <= trace_step; ++k)
+    step = static_cast<int>(timeline[k].plan_step);
+  return step;
+}
+
+}  // namespace nesy::exec

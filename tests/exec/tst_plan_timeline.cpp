@@ -1,15 +1,14 @@
-// pipeline::executed_timeline: which arm did each plan step, and when, read from a dry run's
+// exec::executed_timeline: which arm did each plan step, and when, read from a dry run's
 // trace — here traces built by hand, so each rule is pinned: the arm whose gripper completes
 // the step (closing for a pick, opening for a place), the one that puts a handed-over block
 // down, the last segment's arm when no gripper event falls in the step, steps that only look
 // (detect, grasp pose) left out, and a trace that stopped early giving only what it reached.
 #include <QtTest>
 
+#include "exec/plan_timeline.h"
 #include "pddl/parse.h"
-#include "pipeline/plan_timeline.h"
 
 namespace exec = nesy::exec;
-namespace pipeline = nesy::pipeline;
 
 namespace {
 
@@ -55,7 +54,7 @@ class TestPlanTimeline : public QObject {
     gripper(t, "right", 2, true);
     primitive(t, "place_object", 4, 9, 3, "right");
     gripper(t, "right", 7, false);
-    const auto steps = pipeline::executed_timeline(plan("(unstack red green)\n(putdown red t6)\n"), t);
+    const auto steps = exec::executed_timeline(plan("(unstack red green)\n(putdown red t6)\n"), t);
     QCOMPARE(steps.size(), std::size_t{2});
     QCOMPARE(steps[0].plan_step, std::size_t{0});
     QCOMPARE(steps[0].trace_step, 2);  // the looks before it are not plan steps
@@ -77,7 +76,7 @@ class TestPlanTimeline : public QObject {
     gripper(t, "right", 4, true);
     gripper(t, "left", 5, false);
     gripper(t, "right", 9, false);
-    const auto steps = pipeline::executed_timeline(plan("(pickup red t1)\n(putdown red t6)\n"), t);
+    const auto steps = exec::executed_timeline(plan("(pickup red t1)\n(putdown red t6)\n"), t);
     QCOMPARE(steps.size(), std::size_t{2});
     QCOMPARE(steps[0].arm, std::string("left"));
     QCOMPARE(steps[1].arm, std::string("right"));
@@ -87,7 +86,7 @@ class TestPlanTimeline : public QObject {
     exec::ExecutionTrace t;
     primitive(t, "pick_up_object", 0, 2, 2, "left");
     t.segments.back().arm = "right";
-    const auto steps = pipeline::executed_timeline(plan("(pickup red t1)\n"), t);
+    const auto steps = exec::executed_timeline(plan("(pickup red t1)\n"), t);
     QCOMPARE(steps.size(), std::size_t{1});
     QCOMPARE(steps[0].arm, std::string("right"));
   }
@@ -98,9 +97,27 @@ class TestPlanTimeline : public QObject {
     gripper(t, "left", 1, true);
     primitive(t, "place_object", 2, 3, 1, "left");
     t.steps.back().failure_code = "motion.ik";
-    const auto steps = pipeline::executed_timeline(plan("(pickup red t1)\n(putdown red t6)\n(pickup green t2)\n"), t);
+    const auto steps = exec::executed_timeline(plan("(pickup red t1)\n(putdown red t6)\n(pickup green t2)\n"), t);
     QCOMPARE(steps.size(), std::size_t{1});  // the failed place and the step never reached
     QCOMPARE(steps[0].plan_step, std::size_t{0});
+  }
+
+  void planAndTraceStepsMapBothWays() {
+    // A move between the pick and the place: trace steps 0 (pick), 1 (move), 2 (place).
+    exec::ExecutionTrace t;
+    primitive(t, "pick_up_object", 0, 2, 1, "left");
+    primitive(t, "move_to", 2, 3, 1, "left");
+    primitive(t, "place_object", 3, 4, 1, "left");
+    const auto steps = exec::executed_timeline(plan("(pickup red t1)\n(putdown red t6)\n(pickup green t2)\n"), t);
+    QCOMPARE(exec::trace_step_of(steps, 0), 0);
+    QCOMPARE(exec::trace_step_of(steps, 1), 2);
+    QCOMPARE(exec::trace_step_of(steps, 2), -1);  // not reached
+    QCOMPARE(exec::trace_step_of(steps, -1), -1);
+    QCOMPARE(exec::plan_step_at(steps, -1), -1);
+    QCOMPARE(exec::plan_step_at(steps, 0), 0);
+    QCOMPARE(exec::plan_step_at(steps, 1), 0);  // the move after the pick: still step 0's
+    QCOMPARE(exec::plan_step_at(steps, 2), 1);
+    QCOMPARE(exec::plan_step_at(steps, 9), 1);
   }
 };
 

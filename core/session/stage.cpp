@@ -1,6 +1,6 @@
-#include "pipeline/stage.h"
+#include "session/stage.h"
 
-namespace nesy::pipeline {
+namespace nesy::session {
 
 std::string_view to_string(Stage stage) {
   switch (stage) {
@@ -38,4 +38,27 @@ bool asks_llm(Stage stage) {
   return stage == Stage::Describe || stage == Stage::Formulate || stage == Stage::Translate;
 }
 
-}  // namespace nesy::pipeline
+std::optional<Stage> loop_of(Stage stage) {
+  switch (stage) {
+    case Stage::Formulate:
+    case Stage::Check:
+    case Stage::Plan:
+      return Stage::Formulate;
+    case Stage::Translate:
+    case Stage::CheckCode:
+    case Stage::DryRun:
+      return Stage::Translate;
+    case Stage::Perceive:
+    case Stage::Describe:
+    case Stage::Approve:
+    case Stage::Dispatch:
+      return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+bool checks_an_artifact(Stage stage) {
+  return stage == Stage::Check || stage == Stage::CheckCode || stage == Stage::DryRun;
+}
+
+}  // namespace nesy::session
