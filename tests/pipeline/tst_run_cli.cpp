@@ -133,11 +133,13 @@ std::string outline(const json& attempts) {
   return out;
 }
 
-// The stages that check an LLM answer, and the loop each sends a failure back to.
+// The loop a stage that checks an LLM answer (named as the JSON prints it) sends a failure back
+// to, by its LLM stage's name; "" for the other stages.
 std::string loop_of(const std::string& checking_stage) {
-  if (checking_stage == "check" || checking_stage == "plan") return "formulate";
-  if (checking_stage == "check-code" || checking_stage == "dry-run") return "translate";
-  return {};
+  const std::optional<nesy::session::Stage> stage = nesy::session::parse_stage(checking_stage);
+  if (!stage || nesy::session::asks_llm(*stage)) return {};
+  const std::optional<nesy::session::Stage> loop = nesy::session::loop_of(*stage);
+  return loop ? std::string(nesy::session::to_string(*loop)) : std::string();
 }
 
 // Session comparison that says which fields differ, not only that something does.
