@@ -88,8 +88,10 @@ void OperatorSettings::load(QSettings& s) {
   p.repair_probability = std::clamp(real(s, QStringLiteral("llm/repairProbability"), d.repair_probability), 0.0, 1.0);
   p.record = text(s, QStringLiteral("llm/record"), d.record);
 
-  p.max_replans = std::clamp(integer(s, QStringLiteral("pipeline/maxReplans"), d.max_replans), 0, 100);
-  p.fallback_translator = flag(s, QStringLiteral("pipeline/fallbackTranslator"), d.fallback_translator);
+  p.replanning.max_replans =
+      std::clamp(integer(s, QStringLiteral("pipeline/maxReplans"), d.replanning.max_replans), 0, 100);
+  p.replanning.fallback_translator =
+      flag(s, QStringLiteral("pipeline/fallbackTranslator"), d.replanning.fallback_translator);
   p.closed_loop = flag(s, QStringLiteral("pipeline/closedLoop"), d.closed_loop);
 
   p.planner = choice(s, QStringLiteral("planner/name"), planner::planner_names(), d.planner);
@@ -144,8 +146,8 @@ void OperatorSettings::save(QSettings& s) const {
   s.setValue(QStringLiteral("llm/repairProbability"), p.repair_probability);
   s.setValue(QStringLiteral("llm/record"), q(p.record));
 
-  s.setValue(QStringLiteral("pipeline/maxReplans"), p.max_replans);
-  s.setValue(QStringLiteral("pipeline/fallbackTranslator"), p.fallback_translator);
+  s.setValue(QStringLiteral("pipeline/maxReplans"), p.replanning.max_replans);
+  s.setValue(QStringLiteral("pipeline/fallbackTranslator"), p.replanning.fallback_translator);
   s.setValue(QStringLiteral("pipeline/closedLoop"), p.closed_loop);
 
   s.setValue(QStringLiteral("planner/name"), q(p.planner));

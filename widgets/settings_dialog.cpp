@@ -450,8 +450,8 @@ OperatorSettings SettingsDialog::settings() const {
     }
   }
 
-  p.max_replans = maxReplans_->value();
-  p.fallback_translator = fallback_->isChecked();
+  p.replanning.max_replans = maxReplans_->value();
+  p.replanning.fallback_translator = fallback_->isChecked();
   p.closed_loop = closedLoop_->isChecked();
   p.sim_faults = current(faults_);
   p.repair_probability = repair_->value();
@@ -485,8 +485,8 @@ void SettingsDialog::setSettings(const OperatorSettings& s) {
   select(planner_, p.planner);
   showPlannerOptions(p.planner, p.planner_options);
   timeLimit_->setValue(p.planner_time_limit);
-  maxReplans_->setValue(p.max_replans);
-  fallback_->setChecked(p.fallback_translator);
+  maxReplans_->setValue(p.replanning.max_replans);
+  fallback_->setChecked(p.replanning.fallback_translator);
   closedLoop_->setChecked(p.closed_loop);
   select(faults_, p.sim_faults);
   repair_->setValue(p.repair_probability);

@@ -49,7 +49,6 @@ int run_replan_bench(const ReplanBenchOptions& o) {
   b.domain = *kind;
   b.problems = o.problems;
   b.seed = o.pipeline.seed;
-  b.max_replans = o.pipeline.max_replans;
   b.llm = o.pipeline.llm;
   b.simulated = o.pipeline.llm == "sim";
   b.robot = parts.robot;

@@ -23,10 +23,10 @@ void add_pipeline_options(CLI::App& app, PipelineOptions& o) {
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
   app.add_option("--record", o.record, "append every LLM exchange to this cassette");
-  app.add_option("--max-replans", o.max_replans, "re-prompts per loop after the first answer")
+  app.add_option("--max-replans", o.replanning.max_replans, "re-prompts per loop after the first answer")
       ->check(CLI::Range(0, 100))
       ->capture_default_str();
-  app.add_flag("--fallback-translator", o.fallback_translator,
+  app.add_flag("--fallback-translator", o.replanning.fallback_translator,
                "after the LLM's program attempts, try the built-in deterministic translator");
   app.add_option("--camera", o.camera, "simulated camera size WxH")->capture_default_str();
   app.add_option("--planner-time-limit", o.planner_time_limit, "seconds per planner run")->capture_default_str();
@@ -54,8 +54,7 @@ pipeline::PartsSpec to_parts_spec(const PipelineOptions& o) {
   s.sim_faults = o.sim_faults;
   s.repair_probability = o.repair_probability;
   s.record = o.record;
-  s.max_replans = o.max_replans;
-  s.fallback_translator = o.fallback_translator;
+  s.replanning = o.replanning;
   s.closed_loop = !o.open_loop;
   s.camera = o.camera;
   s.planner_time_limit = o.planner_time_limit;

@@ -28,8 +28,7 @@ struct PipelineOptions {
   std::string sim_faults = "paper";  // paper | none
   double repair_probability = 0.4;
   std::string record;
-  int max_replans = 4;
-  bool fallback_translator = false;
+  session::ReplanLimits replanning;
   bool open_loop = false;  // registered by `run` only (the benchmark has --closed-loop)
   std::string camera = "1280x720";
   double planner_time_limit = 60;

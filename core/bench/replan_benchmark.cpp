@@ -90,7 +90,7 @@ ReplanBenchResult run_replan_benchmark(const ReplanBenchOptions& o) {
   result.domain = std::string(world::to_string(o.domain));
   result.problems = o.problems;
   result.seed = o.seed;
-  result.max_replans = o.max_replans;
+  result.max_replans = o.settings.replanning.max_replans;
   result.llm = o.llm;
   result.simulated = o.simulated;
   std::mutex progress_mutex;
@@ -108,10 +108,10 @@ ReplanBenchResult run_replan_benchmark(const ReplanBenchOptions& o) {
         input.llm = o.make_llm(seed);
         input.robot = o.robot;
         input.settings = o.settings;
-        input.settings.max_replans = replanning ? o.max_replans : 0;
+        if (!replanning) input.settings.replanning.max_replans = 0;
         input.settings.camera.seed = seed;
         input.recorded.llm_backend = o.llm;
-        input.recorded.max_replans = input.settings.max_replans;
+        input.recorded.replanning = input.settings.replanning;
         const auto run_began = std::chrono::steady_clock::now();
         // run() keeps stage exceptions in the session; only a broken installation (the
         // domain unreadable) throws here, and then every run would: stop the benchmark.

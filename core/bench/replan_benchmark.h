@@ -80,15 +80,15 @@ struct ReplanBenchOptions {
   world::TaskKind domain = world::TaskKind::Stack;
   int problems = 30;
   std::uint64_t seed = 1;  // problem i (1-based) is generate_scenario(domain, seed + i - 1)
-  int max_replans = 4;
   // A fresh backend for one problem and mode, from the problem's seed: the simulator is
   // seeded by it, so both modes see the same first answers. Real backends may be shared.
   std::function<std::shared_ptr<llm::Backend>(std::uint64_t seed)> make_llm;
   std::string llm = "sim";
   bool simulated = true;
   std::shared_ptr<const robot::RobotModel> robot;
-  PipelineSettings settings;  // max_replans is set per mode
-  int threads = 2;            // problems run side by side (each run is independent)
+  // The replanning mode runs with settings.replanning; the other with no replans.
+  PipelineSettings settings;
+  int threads = 2;  // problems run side by side (each run is independent)
   // After each run, with its whole session (to print progress, or keep the session);
   // called one at a time, in completion order.
   std::function<void(const BenchRun&, const session::Session&)> progress;

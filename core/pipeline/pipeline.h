@@ -17,6 +17,11 @@
 //    fallback_translator is set;
 //  - while executing, a cell that stops agreeing with the plan (exec.fault) gets a new
 //    problem whose :init is what the camera sees, planned, translated and dry-run again.
+//
+// The members are defined over files by seam: pipeline.cpp (attempts, the stages that ask
+// nobody, describe, run), pipeline_llm_loop.cpp, pipeline_execution.cpp, pipeline_edits.cpp,
+// pipeline_approval.cpp, pipeline_resume.cpp. Which stages an operator's action runs, and
+// when it may, is operator_actions.h's.
 
 #include <atomic>
 #include <chrono>

@@ -216,8 +216,9 @@ std::optional<Stage> Pipeline::replan_stage() const {
   const session::Attempt& last = session_.attempts.back();
   if (last.failure.empty() || ends_loop(last.failure)) return std::nullopt;
   const std::optional<Stage> loop = session::loop_of(last.stage);
-  if (loop == Stage::Formulate && problem_loop_.round < in_.settings.max_replans) return Stage::Formulate;
-  if (loop == Stage::Translate && plan_ && program_loop_.round < in_.settings.max_replans) return Stage::Translate;
+  if (loop == Stage::Formulate && problem_loop_.round < in_.settings.replanning.max_replans) return Stage::Formulate;
+  if (loop == Stage::Translate && plan_ && program_loop_.round < in_.settings.replanning.max_replans)
+    return Stage::Translate;
   return std::nullopt;
 }
 
@@ -226,7 +227,7 @@ bool Pipeline::run_problem_loop() {
   for (;;) {
     if (formulate() && check() && plan()) return true;
     if (ends_loop(session_.attempts.back().failure)) return false;
-    if (problem_loop_.round >= in_.settings.max_replans) return false;
+    if (problem_loop_.round >= in_.settings.replanning.max_replans) return false;
   }
 }
 
@@ -235,10 +236,11 @@ bool Pipeline::run_program_loop() {
   for (;;) {
     if (translate() && check_code() && dry_run()) return true;
     const std::string failure = session_.attempts.back().failure;
-    if (failure == kStuck || program_loop_.round >= in_.settings.max_replans) break;  // to the fallback, if set
+    if (failure == kStuck || program_loop_.round >= in_.settings.replanning.max_replans)
+      break;  // to the fallback, if set
     if (ends_loop(failure)) return false;
   }
-  if (!in_.settings.fallback_translator) return false;
+  if (!in_.settings.replanning.fallback_translator) return false;
   // The built-in translator writes the program the plan implies; it is checked and
   // dry-run like any other.
   const AttemptRef a = begin(Stage::Translate, ++program_loop_.round);

@@ -184,7 +184,8 @@ std::vector<PartsError> check_parts_spec(const PartsSpec& s) {
     if (!(s.repair_probability >= 0 && s.repair_probability <= 1))
       errors.push_back({"repair_probability", "must be in [0, 1]"});
   }
-  if (s.max_replans < 0 || s.max_replans > 100) errors.push_back({"max_replans", "must be in 0…100"});
+  if (s.replanning.max_replans < 0 || s.replanning.max_replans > 100)
+    errors.push_back({"max_replans", "must be in 0…100"});
 
   if (const planner::PlannerInfo* info = planner::find_planner(s.planner); info == nullptr) {
     errors.push_back(
@@ -304,8 +305,7 @@ BuiltParts build_pipeline_parts(const PartsSpec& s) {
   parts.api_key_set = s.llm == "http" && environment_has(s.api_key_env);
 
   PipelineSettings& p = in.settings;
-  p.max_replans = s.max_replans;
-  p.fallback_translator = s.fallback_translator;
+  p.replanning = s.replanning;
   p.closed_loop = s.closed_loop;
   p.planner = s.planner;
   p.planner_options = s.planner_options;
@@ -337,8 +337,7 @@ BuiltParts build_pipeline_parts(const PartsSpec& s) {
   }
   r.llm_stream = s.stream;
   r.llm_seed = s.seed;
-  r.max_replans = s.max_replans;
-  r.fallback_translator = s.fallback_translator;
+  r.replanning = s.replanning;
   r.planner = planner_label(s);
   r.detector = s.detector;
   return parts;

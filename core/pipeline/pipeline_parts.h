@@ -42,8 +42,7 @@ struct PartsSpec {
   double repair_probability = 0.4;   // sim: chance a fix removes the fault
   std::string record;                // append every exchange to this cassette; "" none
   // Replanning policy
-  int max_replans = 4;
-  bool fallback_translator = false;
+  session::ReplanLimits replanning;
   bool closed_loop = true;  // look at the cell after every primitive while executing
   // Planner (planner::planners())
   std::string planner = "astar";

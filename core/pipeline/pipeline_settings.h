@@ -11,16 +11,12 @@
 #include "exec/ur_dispatcher.h"
 #include "pipeline/scene_perception.h"
 #include "planner/planner_registry.h"
+#include "session/replan_limits.h"
 
 namespace nesy::pipeline {
 
 struct PipelineSettings {
-  // Replans per loop (the problem loop: formulate → check → plan; the program loop:
-  // translate → check code → dry-run), as in the paper: up to 4 after the first answer.
-  int max_replans = 4;
-  // After the LLM's program attempts are exhausted, try the built-in deterministic
-  // translator. Off by default: the paper's protocol has no such fallback.
-  bool fallback_translator = false;
+  session::ReplanLimits replanning;
   std::string planner = "astar";
   planner::PlannerOptions planner_options{{"heuristic", "lmcut"}};
   double planner_time_limit = 60;

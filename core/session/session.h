@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "session/replan_limits.h"
 #include "session/stage.h"
 #include "world/scene_file.h"
 #include "world/world.h"
@@ -76,8 +77,7 @@ struct Settings {
   std::string llm_reasoning_effort;  // "" none sent
   bool llm_stream = false;
   std::uint64_t llm_seed = 1;  // the simulator's
-  int max_replans = 4;
-  bool fallback_translator = false;
+  ReplanLimits replanning;
   std::string planner = "astar-lmcut";
   std::string detector = "colour";
   std::string execute = "none";  // "none", "sim"

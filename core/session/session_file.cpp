@@ -174,8 +174,8 @@ Settings read_settings(const JsonNode& n) {
   s.llm_reasoning_effort = n.at("llm_reasoning_effort").string();
   s.llm_stream = read_bool(n.at("llm_stream"));
   s.llm_seed = read_uint64(n.at("llm_seed"));
-  s.max_replans = n.at("max_replans").count();
-  s.fallback_translator = read_bool(n.at("fallback_translator"));
+  s.replanning.max_replans = n.at("max_replans").count();
+  s.replanning.fallback_translator = read_bool(n.at("fallback_translator"));
   s.planner = n.at("planner").string();
   s.detector = n.at("detector").string();
   s.execute = n.at("execute").string();
@@ -465,8 +465,8 @@ OrderedJson write_settings(const Settings& s) {
                      {"llm_reasoning_effort", s.llm_reasoning_effort},
                      {"llm_stream", s.llm_stream},
                      {"llm_seed", s.llm_seed},
-                     {"max_replans", s.max_replans},
-                     {"fallback_translator", s.fallback_translator},
+                     {"max_replans", s.replanning.max_replans},
+                     {"fallback_translator", s.replanning.fallback_translator},
                      {"planner", s.planner},
                      {"detector", s.detector},
                      {"execute", s.execute}};

@@ -276,7 +276,7 @@ class TstGuiSettings : public QObject {
     const nesy::pipeline::PartsSpec defaults;
     QCOMPARE(loaded.parts.llm, defaults.llm);
     QCOMPARE(loaded.parts.planner, defaults.planner);
-    QCOMPARE(loaded.parts.max_replans, defaults.max_replans);
+    QCOMPARE(loaded.parts.replanning, defaults.replanning);
     QVERIFY(loaded.language.isEmpty());
     QVERIFY(loaded.parts.planner_options.empty());  // "magic" is no heuristic: astar's default applies
   }

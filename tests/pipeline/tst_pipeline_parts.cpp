@@ -171,7 +171,7 @@ class TstPipelineParts : public QObject {
     PartsSpec s;
     s.seed = 7;
     s.sim_faults = "none";
-    s.max_replans = 2;
+    s.replanning.max_replans = 2;
     s.camera = "640x360";
     s.planner = "gbfs";
     s.planner_options = {{"heuristic", "ff"}};
@@ -181,7 +181,8 @@ class TstPipelineParts : public QObject {
     QVERIFY(built.input.llm != nullptr && built.input.robot != nullptr);
     QCOMPARE(built.input.llm->name(), std::string("sim"));
     QCOMPARE(built.backend.sim.seed, std::uint64_t{7});
-    QCOMPARE(built.input.settings.max_replans, 2);
+    QCOMPARE(built.input.settings.replanning.max_replans, 2);
+    QCOMPARE(built.input.recorded.replanning, built.input.settings.replanning);
     QCOMPARE(built.input.settings.camera.width, 640);
     QCOMPARE(built.input.settings.camera.height, 360);
     QCOMPARE(built.input.settings.camera.seed, std::uint64_t{7});

@@ -242,7 +242,7 @@ class TestPipelinePolicy : public QObject {
     in.robot = robot_;
     in.settings.camera.width = 640;  // fast; perception still agrees with the scene (initTestCase)
     in.settings.camera.height = 360;
-    in.settings.max_replans = max_replans;
+    in.settings.replanning.max_replans = max_replans;
     return in;
   }
 
@@ -793,7 +793,7 @@ class TestPipelinePolicy : public QObject {
                                      "rw.pick_up(grasp_pose, arm=\"right\")");
     llm->otherwise([bad](const llm::Request&, int n) { return program_reply(fmt::format("# try {}\n", n + 1) + bad); });
     pipeline::PipelineInput in = input(llm, max_replans);
-    in.settings.fallback_translator = fallback;
+    in.settings.replanning.fallback_translator = fallback;
     pipeline::Pipeline p(std::move(in));
     const std::string outcome = p.run(pipeline::Execute::None);
     const auto translates = of_stage(p.session(), session::Stage::Translate);
@@ -1199,7 +1199,7 @@ class TestPipelinePolicy : public QObject {
                                      "rw.pick_up(grasp_pose, arm=\"right\")");
     llm->otherwise([bad](const llm::Request&, int n) { return program_reply(fmt::format("# try {}\n", n + 1) + bad); });
     pipeline::PipelineInput in = input(llm, 1);
-    in.settings.fallback_translator = true;
+    in.settings.replanning.fallback_translator = true;
     pipeline::Pipeline p(std::move(in));
     QCOMPARE(p.run(pipeline::Execute::None), std::string("success"));
     const auto& at = p.session().attempts;

@@ -314,8 +314,8 @@ class TestSession : public QObject {
     NESY_SET(s.settings, ds, llm_reasoning_effort);
     NESY_SET(s.settings, ds, llm_stream);
     NESY_SET(s.settings, ds, llm_seed);
-    NESY_SET(s.settings, ds, max_replans);
-    NESY_SET(s.settings, ds, fallback_translator);
+    NESY_SET(s.settings, ds, replanning.max_replans);
+    NESY_SET(s.settings, ds, replanning.fallback_translator);
     NESY_SET(s.settings, ds, planner);
     NESY_SET(s.settings, ds, detector);
     NESY_SET(s.settings, ds, execute);
