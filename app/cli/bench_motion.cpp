@@ -1,5 +1,5 @@
 // `nesyplan bench motion`: every pick and place of seeded stack or rearrange problems,
-// planned with real motions by the simulated executor (exec/motion_benchmark.h). Prints
+// planned with real motions by the simulated executor (bench/motion_benchmark.h). Prints
 // segments (picks and places), planned, failures by code, median/p95 planning time per
 // segment, mean path length, the 1 mm re-check and the goal check. Simulated: no arm moves.
 
