@@ -10,10 +10,11 @@ nesy_floor(NAME planner
     planner.cpp
     planner_registry.cpp
     relaxation_heuristic.cpp
+    run_budget.cpp
     search.cpp
     search_result.cpp
     state_packer.cpp
     state_registry.cpp
   FLOORS pddl platform
-  PUBLIC absl::flat_hash_map absl::flat_hash_set absl::hash nlohmann_json::nlohmann_json
+  PUBLIC absl::flat_hash_map absl::flat_hash_set absl::hash absl::inlined_vector nlohmann_json::nlohmann_json
 )

@@ -2,6 +2,7 @@
 
 #include <absl/container/flat_hash_map.h>
 #include <absl/container/flat_hash_set.h>
+#include <absl/container/inlined_vector.h>
 
 #include <algorithm>
 #include <chrono>
@@ -10,12 +11,18 @@
 #include "pddl/domain_index.h"
 #include "pddl/invariants.h"
 #include "pddl/object_index.h"
+#include "planner/run_budget.h"
+#include "planner/search.h"
 
 namespace nesy::planner {
 namespace {
 
 using ObjectId = std::uint32_t;
-using Tuple = std::vector<std::uint32_t>;  // predicate id, then object ids
+// Predicate id, then object ids (or schema id, then the binding). Inline up to six: a
+// grounding holds millions of them, and one heap block each made freeing them, after a
+// limit stopped the grounding, take longer than the limit's margin (2 M operators: 3 s).
+constexpr std::size_t kInlineTuple = 6;
+using Tuple = absl::InlinedVector<std::uint32_t, kInlineTuple>;
 
 // An argument of a schema atom: a parameter (index >= 0) or a constant (-1 - object id).
 using ArgRef = std::int64_t;
@@ -43,8 +50,13 @@ struct Schema {
 
 class Grounder {
  public:
-  Grounder(const pddl::Domain& domain, const pddl::Problem& problem, const GroundingLimits& limits)
-      : domain_(domain), problem_(problem), index_(domain), objects_(index_, problem), limits_(limits) {}
+  Grounder(const pddl::Domain& domain, const pddl::Problem& problem, const GroundingLimits& limits, RunBudget& budget)
+      : domain_(domain),
+        problem_(problem),
+        index_(domain),
+        objects_(index_, problem),
+        limits_(limits),
+        budget_(budget) {}
 
   GroundingResult run();
 
@@ -71,6 +83,7 @@ class Grounder {
   pddl::DomainIndex index_;
   pddl::ObjectIndex objects_;
   GroundingLimits limits_;
+  RunBudget& budget_;
 
   std::vector<char> fluent_;  // by predicate id: some action adds or deletes it
   std::vector<std::string> predicate_names_;
@@ -214,6 +227,10 @@ void Grounder::enumerate(const Schema& s, std::size_t schema_index, std::size_t 
   }
   std::vector<std::size_t> bound;
   const auto try_fact = [&](const Tuple& fact) {
+    if (budget_.exhausted()) {
+      over_limit_ = true;
+      return;
+    }
     bound.clear();
     if (unify(atom, fact, binding, bound, s)) enumerate(s, schema_index, k + 1, binding);
     for (std::size_t p : bound) binding[p] = -1;
@@ -237,6 +254,10 @@ void Grounder::bind_free(const Schema& s, std::size_t schema_index, std::size_t 
     return;
   }
   for (ObjectId o : s.domain[p]) {
+    if (budget_.exhausted()) {
+      over_limit_ = true;
+      break;
+    }
     binding[p] = o;
     bind_free(s, schema_index, p + 1, binding);
   }
@@ -270,12 +291,19 @@ void Grounder::emit(const Schema& s, std::size_t schema_index, const std::vector
     facts_.push_back(std::move(fact));
     changed_ = true;
   }
-  if ((operators_.size() & 0xFFF) == 0 && estimated_bytes() > limits_.max_memory_bytes) over_limit_ = true;
+  if ((operators_.size() & 0xFFF) == 0) {
+    const std::size_t bytes = estimated_bytes();
+    if (bytes > limits_.max_memory_bytes) budget_.stop(LimitKind::Memory);
+    budget_.note_table_bytes(bytes);
+    over_limit_ = over_limit_ || budget_.hit() != LimitKind::None;
+  }
 }
 
 std::size_t Grounder::estimated_bytes() const {
-  // Each tuple: the vector header, its heap block, and its share of a hash table slot.
-  const auto tuple_bytes = [](std::size_t arity) { return sizeof(Tuple) + 8 * ((arity + 2) / 2) + 32; };
+  // Each tuple: itself, a heap block past its inline capacity, and its share of a hash table.
+  const auto tuple_bytes = [](std::size_t size) {
+    return sizeof(Tuple) + (size > kInlineTuple ? 4 * size + 16 : 0) + 16;
+  };
   std::size_t bytes = 0;
   for (std::size_t i = 0; i < operators_.size(); i += std::max<std::size_t>(1, operators_.size() / 64)) {
     bytes = std::max(bytes, tuple_bytes(operators_[i].size()));
@@ -348,6 +376,7 @@ std::vector<FactGroup> Grounder::instantiate_invariants(std::size_t initial_fact
     std::vector<FactGroup> found;
     std::vector<int> initially_true;
     for (FactId f = 0; f < facts_.size(); ++f) {
+      if (budget_.exhausted()) return groups;  // the caller sees the limit
       const Tuple& t = facts_[f];
       const pddl::InvariantPart* part = part_of[t[0]];
       if (part == nullptr) continue;
@@ -421,17 +450,21 @@ GroundingResult Grounder::run() {
       enumerate(schemas[i], i, 0, binding);
     }
   } while (changed_ && !over_limit_);
-  if (over_limit_) {
-    result.memory_limit = true;
-    result.error = "grounding stopped at the memory limit (" + std::to_string(limits_.max_memory_bytes >> 20) +
-                   " MiB) after " + std::to_string(operators_.size()) + " operators";
+  const auto stopped = [&](const char* phase) {
+    result.limit = budget_.hit();
+    result.error = std::string("stopped at the ") + to_string(result.limit) + " limit " + phase + " after " +
+                   std::to_string(operators_.size()) + " operators";
     return result;
-  }
+  };
+  if (over_limit_) return stopped("while grounding");
 
   Task task;
   task.unit_cost = std::none_of(domain_.actions.begin(), domain_.actions.end(),
                                 [](const pddl::Action& a) { return !a.effect.increases.empty(); });
-  for (const Tuple& t : facts_) task.facts.push_back(atom_text(t));
+  for (const Tuple& t : facts_) {
+    if (budget_.exhausted(4)) return stopped("while building the task");
+    task.facts.push_back(atom_text(t));
+  }
   for (FactId f = 0; f < initial_facts; ++f) task.init.push_back(f);
   const auto id_of = [&](const Tuple& t) -> std::optional<FactId> {
     const auto it = fact_ids_.find(t);
@@ -440,6 +473,7 @@ GroundingResult Grounder::run() {
   };
   task.operators.reserve(operators_.size());
   for (const Tuple& key : operators_) {
+    if (budget_.exhausted(8)) return stopped("while building the task");
     const Schema& s = schemas[key[0]];
     const std::vector<std::int64_t> binding(key.begin() + 1, key.end());
     Operator op;
@@ -521,6 +555,7 @@ GroundingResult Grounder::run() {
   }
 
   task.groups = instantiate_invariants(initial_facts);
+  if (budget_.hit() != LimitKind::None) return stopped("while instantiating the invariants");
 
   task.stats.objects = objects_.size();
   task.stats.schemas = schemas.size();
@@ -537,7 +572,9 @@ GroundingResult Grounder::run() {
 }  // namespace
 
 GroundingResult ground(const pddl::Domain& domain, const pddl::Problem& problem, const GroundingLimits& limits) {
-  return Grounder(domain, problem, limits).run();
+  if (limits.budget != nullptr) return Grounder(domain, problem, limits, *limits.budget).run();
+  RunBudget own{SearchLimits{}};
+  return Grounder(domain, problem, limits, own).run();
 }
 
 }  // namespace nesy::planner

@@ -9,13 +9,19 @@
 #include <vector>
 
 #include "pddl/ast.h"
+#include "planner/search_result.h"
 #include "planner/task.h"
 
 namespace nesy::planner {
 
+class RunBudget;
+
 struct GroundingLimits {
   // Grounding stops (as a limit, not a crash) when its tables would exceed this.
   std::size_t max_memory_bytes = std::size_t{2} << 30;
+  // The whole run's time, memory and cancel flag (planner::plan passes its own), polled
+  // throughout; without one, grounding is bounded by max_memory_bytes alone.
+  RunBudget* budget = nullptr;
 };
 
 // A goal atom no sequence of actions can make true, even ignoring delete effects, and why.
@@ -27,8 +33,8 @@ struct UnreachableGoal {
 struct GroundingResult {
   std::optional<Task> task;                        // empty on error or limit
   std::vector<UnreachableGoal> unreachable_goals;  // then the task is unsolvable
-  bool memory_limit = false;
-  std::string error;  // e.g. a cost function without a value in :init
+  LimitKind limit = LimitKind::None;               // which limit stopped it
+  std::string error;                               // e.g. a cost function without a value in :init
 };
 
 // Expects domain and problem that check clean (pddl::check_problem).

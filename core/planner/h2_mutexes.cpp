@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 
+#include "planner/run_budget.h"
+
 namespace nesy::planner {
 namespace {
 
@@ -62,7 +64,7 @@ std::string never_added(const Task& task, FactId goal, const std::vector<char>& 
 
 }  // namespace
 
-H2Pruning prune_with_h2(Task& task, std::size_t max_facts, double max_seconds) {
+H2Pruning prune_with_h2(Task& task, std::size_t max_facts, double max_seconds, RunBudget* budget) {
   H2Pruning result;
   const std::size_t n = task.fact_count();
   if (n > max_facts || n == 0) return result;
@@ -89,6 +91,7 @@ H2Pruning prune_with_h2(Task& task, std::size_t max_facts, double max_seconds) {
     changed = false;
     for (OperatorId o = 0; o < task.operators.size(); ++o) {
       if ((o & 63) == 0 && std::chrono::steady_clock::now() > deadline) return result;  // too costly: skip
+      if (budget != nullptr && budget->exhausted(n)) return result;
       const Operator& op = task.operators[o];
       if (!fired[o]) {
         if (!fires(op)) continue;

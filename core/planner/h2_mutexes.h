@@ -13,6 +13,8 @@
 
 namespace nesy::planner {
 
+class RunBudget;
+
 struct H2Pruning {
   bool computed = false;  // false: the task was too large for the quadratic tables
   std::size_t pruned_operators = 0;
@@ -25,6 +27,8 @@ struct H2Pruning {
 // Rewrites `task` without the operators and facts h^2 proves useless. Skipped (computed =
 // false, task unchanged) above `max_facts` facts or when it would take longer than
 // `max_seconds`: pruning is an optimisation, never worth more than a fraction of the search.
-H2Pruning prune_with_h2(Task& task, std::size_t max_facts = 3000, double max_seconds = 1.0);
+// With a run's budget, a limit hit while pruning also skips it (the search then stops at once).
+H2Pruning prune_with_h2(Task& task, std::size_t max_facts = 3000, double max_seconds = 1.0,
+                        RunBudget* budget = nullptr);
 
 }  // namespace nesy::planner

@@ -2,6 +2,7 @@
 
 #include "planner/lm_cut.h"
 #include "planner/relaxation_heuristic.h"
+#include "planner/run_budget.h"
 
 namespace nesy::planner {
 namespace {
@@ -31,6 +32,10 @@ class BlindHeuristic final : public Heuristic {
 };
 
 }  // namespace
+
+bool Heuristic::interrupted(std::uint64_t work) const {
+  return budget_ != nullptr && budget_->exhausted(work);
+}
 
 std::unique_ptr<Heuristic> make_heuristic(const std::string& name, const Task& task) {
   if (name == "blind") return std::make_unique<BlindHeuristic>(task);

@@ -10,6 +10,8 @@
 
 namespace nesy::planner {
 
+class RunBudget;
+
 // Estimates the cost from a state to the goal. One instance per search (they keep
 // scratch space between calls); not thread-safe.
 class Heuristic {
@@ -22,7 +24,16 @@ class Heuristic {
   [[nodiscard]] virtual const std::vector<OperatorId>& preferred() const { return no_preferred_; }
   [[nodiscard]] virtual bool admissible() const = 0;
 
+  // The run's limits, polled inside an evaluation (one LM-cut evaluation of a task with
+  // millions of operators takes seconds). Once a limit is hit, evaluate() returns at once
+  // with a meaningless value; the search looks at the budget before using it.
+  void set_budget(RunBudget* budget) { budget_ = budget; }
+
+ protected:
+  [[nodiscard]] bool interrupted(std::uint64_t work) const;
+
  private:
+  RunBudget* budget_ = nullptr;
   std::vector<OperatorId> no_preferred_;
 };
 

@@ -193,10 +193,14 @@ void LmCutHeuristic::second_exploration(std::span<const Word>) {
 }
 
 Cost LmCutHeuristic::evaluate(std::span<const Word> state) {
+  // Each exploration is a pass over the whole task: one poll per pass.
+  const std::uint64_t pass = cost_.size() + 1;
+  if (interrupted(pass)) return 0;
   first_exploration(state);
   if (status_[goal_prop_] == kUnreached) return kDeadEnd;
   Cost h = 0;
   while (h_max_[goal_prop_] != 0) {
+    if (interrupted(pass)) return h;
     mark_goal_plateau();
     second_exploration(state);
     Cost cut_cost = std::numeric_limits<Cost>::max();

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "planner/h2_mutexes.h"
+#include "planner/run_budget.h"
 
 namespace nesy::planner {
 
@@ -20,36 +21,40 @@ std::string explain(const std::vector<UnreachableGoal>& goals) {
 }
 
 PlanResult plan(const pddl::Domain& domain, const pddl::Problem& problem, const SearchOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
+  // One budget from here to the end of the search: grounding, h^2, the heuristic and the
+  // search all spend the same time and memory, and all stop on the same cancel flag.
+  RunBudget budget(options.limits);
   PlanResult result;
   GroundingLimits limits;
   if (options.limits.memory_bytes != 0) limits.max_memory_bytes = options.limits.memory_bytes;
+  limits.budget = &budget;
   GroundingResult g = ground(domain, problem, limits);
+  const std::string name = to_string(options.algorithm) + "(" + options.heuristic + ")";
   const auto finish = [&] {
-    result.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    (void)budget.check();
+    result.search.stats.peak_resident_growth_bytes =
+        std::max(result.search.stats.peak_resident_growth_bytes, budget.peak_resident_growth());
+    result.total_seconds = budget.elapsed_seconds();
+    if (result.search.planner.empty()) result.search.planner = name;
     return result;
   };
-  const std::string name = to_string(options.algorithm) + "(" + options.heuristic + ")";
   if (!g.task) {
-    result.search.planner = name;
-    result.search.status = g.memory_limit ? SearchStatus::Limit : SearchStatus::Error;
-    result.search.limit = g.memory_limit ? LimitKind::Memory : LimitKind::None;
+    result.search.status = g.limit != LimitKind::None ? SearchStatus::Limit : SearchStatus::Error;
+    result.search.limit = g.limit;
     result.search.explanation = g.error;
     return finish();
   }
   if (!g.unreachable_goals.empty()) {
-    result.search.planner = name;
     result.search.status = SearchStatus::Unsolvable;
     result.search.explanation = explain(g.unreachable_goals);
     return finish();
   }
   // h^2 may use a tenth of the time limit (and at most a second).
   const double h2_budget = options.limits.time_seconds > 0 ? std::min(1.0, 0.1 * options.limits.time_seconds) : 1.0;
-  const H2Pruning h2 = prune_with_h2(*g.task, 3000, h2_budget);
+  const H2Pruning h2 = prune_with_h2(*g.task, 3000, h2_budget, &budget);
   result.grounding = g.task->stats;
   result.h2 = h2;
   if (!h2.unreachable_goals.empty()) {
-    result.search.planner = name;
     result.search.status = SearchStatus::Unsolvable;
     result.search.explanation = "no plan exists: ";
     for (std::size_t i = 0; i < h2.unreachable_goals.size(); ++i) {
@@ -57,12 +62,7 @@ PlanResult plan(const pddl::Domain& domain, const pddl::Problem& problem, const 
     }
     return finish();
   }
-  SearchOptions o = options;
-  if (o.limits.time_seconds > 0) {
-    const double used = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    o.limits.time_seconds = std::max(0.001, o.limits.time_seconds - used);
-  }
-  result.search = search(*g.task, o);
+  result.search = search(*g.task, options, budget);
   if (result.search && result.search.operators.size() <= PlanResult::kMaxScheduledSteps) {
     result.schedule = schedule_two_arms(*g.task, result.search.operators);
   }

@@ -54,6 +54,7 @@ void RelaxationHeuristic::explore(std::span<const Word> state) {
   while (!queue_.empty() && goals_left > 0) {
     const auto [cost, f] = queue_.pop();
     if (cost > fact_cost_[f]) continue;
+    if (interrupted(precondition_of_[f].size() + 1)) return;  // the search stops before using it
     if (std::binary_search(task_.goal.begin(), task_.goal.end(), f)) --goals_left;
     for (OperatorId o : precondition_of_[f]) {
       // Facts leave the queue in order of cost, so for h^max the last precondition

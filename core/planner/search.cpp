@@ -6,8 +6,8 @@
 #include <queue>
 
 #include "planner/heuristic.h"
+#include "planner/run_budget.h"
 #include "planner/state_registry.h"
-#include "platform/process_memory.h"
 
 namespace nesy::planner {
 namespace {
@@ -107,15 +107,17 @@ struct Node {
 // What every engine shares: the state space, limits, statistics, plan extraction.
 class Engine {
  public:
-  Engine(const Task& task, const SearchOptions& options)
+  Engine(const Task& task, const SearchOptions& options, RunBudget& budget)
       : task_(task),
         options_(options),
+        budget_(budget),
         registry_(task),
         successors_(task, registry_.words()),
         heuristic_(make_heuristic(options.heuristic, task)),
         start_(std::chrono::steady_clock::now()),
-        start_cpu_(thread_cpu_seconds()),
-        start_resident_(platform::resident_bytes()) {}
+        start_cpu_(thread_cpu_seconds()) {
+    if (heuristic_) heuristic_->set_budget(&budget_);
+  }
 
   bool valid() const { return heuristic_ != nullptr; }
 
@@ -125,7 +127,8 @@ class Engine {
     r.stats.search_seconds = elapsed();
     r.stats.search_cpu_seconds = thread_cpu_seconds() - start_cpu_;
     r.stats.peak_memory_bytes = std::max(peak_memory_, memory());
-    r.stats.peak_resident_growth_bytes = std::max(peak_resident_growth_, resident_growth());
+    (void)budget_.check();  // a last look at the resident set
+    r.stats.peak_resident_growth_bytes = budget_.peak_resident_growth();
     r.stats.state_variables = registry_.packer().variables();
     r.stats.state_bits = registry_.packer().packed_bits();
     return r;
@@ -135,29 +138,20 @@ class Engine {
   double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
 
   std::size_t memory() const { return registry_.memory_bytes() + nodes_.capacity() * sizeof(Node) + open_bytes_; }
-  std::size_t resident_growth() const {
-    const std::size_t now = platform::resident_bytes();
-    return now > start_resident_ ? now - start_resident_ : 0;
-  }
 
   // Checked at every expansion: a clock read and a few additions, nothing next to one
   // expansion's heuristic evaluations (a single expansion on depot p22 generates hundreds
   // of LM-cut evaluations, so checking every 256 overshot a 5 s limit by 95 s).
   LimitKind check_limits(Cost f, Cost h) {
-    if (options_.limits.expansions != 0 && stats_.expanded >= options_.limits.expansions) return LimitKind::Expansions;
-    if (options_.limits.cancel != nullptr && options_.limits.cancel->load(std::memory_order_relaxed)) {
-      return LimitKind::Cancelled;
+    if (options_.limits.expansions != 0 && stats_.expanded >= options_.limits.expansions) {
+      budget_.stop(LimitKind::Expansions);
     }
     const std::size_t bytes = memory();
     peak_memory_ = std::max(peak_memory_, bytes);
-    if ((stats_.expanded & 63) == 0) peak_resident_growth_ = std::max(peak_resident_growth_, resident_growth());
-    if (options_.limits.memory_bytes != 0 && std::max(bytes, peak_resident_growth_) > options_.limits.memory_bytes) {
-      return LimitKind::Memory;
-    }
-    const double seconds = elapsed();
-    if (options_.limits.time_seconds > 0 && seconds > options_.limits.time_seconds) return LimitKind::Time;
+    budget_.note_table_bytes(bytes);
+    if (const LimitKind limit = budget_.check(); limit != LimitKind::None) return limit;
     if (options_.progress && (stats_.expanded & 0xFFF) == 0) {
-      options_.progress(SearchProgress{stats_.expanded, stats_.generated, f, h, seconds});
+      options_.progress(SearchProgress{stats_.expanded, stats_.generated, f, h, elapsed()});
     }
     return LimitKind::None;
   }
@@ -225,6 +219,7 @@ class Engine {
 
   const Task& task_;
   const SearchOptions& options_;
+  RunBudget& budget_;
   StateRegistry registry_;
   SuccessorGenerator successors_;
   std::unique_ptr<Heuristic> heuristic_;
@@ -232,10 +227,8 @@ class Engine {
   SearchStatistics stats_;
   std::size_t open_bytes_ = 0;
   std::size_t peak_memory_ = 0;
-  std::size_t peak_resident_growth_ = 0;
   std::chrono::steady_clock::time_point start_;
   double start_cpu_;
-  std::size_t start_resident_;
 };
 
 SearchResult Engine::astar() {
@@ -257,6 +250,8 @@ SearchResult Engine::astar() {
 
   const StateId init = register_initial_state();
   const Cost h0 = nodes_[init].h;
+  // A limit hit inside the first evaluation leaves h0 meaningless: not a proof of anything.
+  if (budget_.hit() != LimitKind::None) return stopped(budget_.hit(), "astar");
   if (h0 == Heuristic::kDeadEnd) return exhausted("astar");
   open.push({h0, h0, order++, init});
   bool inserted = false;
@@ -269,6 +264,8 @@ SearchResult Engine::astar() {
     open.pop();
     Node& node = nodes_[top.state];
     if (node.closed || top.f > node.g + node.h) continue;  // stale entry
+    // An evaluation cut short by a limit may have ordered this entry: stop before trusting it.
+    if (budget_.hit() != LimitKind::None) return stopped(budget_.hit(), "astar");
     registry_.get(top.state, parent);
     if (successors_.is_goal(parent)) return solved(top.state, "astar");
     node.closed = true;
@@ -327,6 +324,7 @@ SearchResult Engine::greedy() {
 
   const StateId init = register_initial_state();
   const Cost h0 = nodes_[init].h;
+  if (budget_.hit() != LimitKind::None) return stopped(budget_.hit(), name);
   if (h0 == Heuristic::kDeadEnd) return exhausted(name);
   Cost best_h = h0;
   bool inserted = false;
@@ -409,6 +407,7 @@ SearchResult Engine::greedy() {
     } else {
       registry_.get(id, state);
     }
+    if (budget_.hit() != LimitKind::None) return stopped(budget_.hit(), name);
     if (successors_.is_goal(state)) return solved(id, name);
     nodes_[id].closed = true;
     ++stats_.expanded;
@@ -445,7 +444,12 @@ std::string to_string(SearchAlgorithm algorithm) {
 }
 
 SearchResult search(const Task& task, const SearchOptions& options) {
-  Engine engine(task, options);
+  RunBudget budget(options.limits);
+  return search(task, options, budget);
+}
+
+SearchResult search(const Task& task, const SearchOptions& options, RunBudget& budget) {
+  Engine engine(task, options, budget);
   if (!engine.valid()) {
     SearchResult r;
     r.status = SearchStatus::Error;

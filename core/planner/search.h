@@ -16,9 +16,9 @@ namespace nesy::planner {
 
 struct SearchLimits {
   double time_seconds = 0;  // 0: none
-  // Bytes: the larger of the search's own tables (states, nodes, open list), counted at
-  // every expansion, and the growth of the process's resident set since the search
-  // began, sampled every 64 expansions. 0: no limit.
+  // Bytes: the larger of the planner's own tables (grounding's, then the search's states,
+  // nodes and open list) and the growth of the process's resident set since the run
+  // began (planner::plan: before grounding), sampled every few milliseconds. 0: no limit.
   std::size_t memory_bytes = 0;
   std::uint64_t expansions = 0;               // 0: none
   const std::atomic<bool>* cancel = nullptr;  // polled; set it from any thread to stop
@@ -43,6 +43,10 @@ struct SearchOptions {
 };
 
 [[nodiscard]] SearchResult search(const Task& task, const SearchOptions& options);
+// Under a budget already running (planner::plan's, which started before grounding): its
+// clock, resident-set baseline and flag, not new ones; options.limits are not read again.
+class RunBudget;
+[[nodiscard]] SearchResult search(const Task& task, const SearchOptions& options, RunBudget& budget);
 
 // "astar", "gbfs" (eager), "lazy-gbfs".
 [[nodiscard]] std::optional<SearchAlgorithm> parse_algorithm(const std::string& name);

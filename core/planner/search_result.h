@@ -29,8 +29,9 @@ struct SearchStatistics {
   double search_seconds = 0;          // wall clock
   double search_cpu_seconds = 0;      // CPU time of the searching thread
   std::size_t peak_memory_bytes = 0;  // the search's own data structures, measured
-  // Growth of the process's resident set during the search, sampled (what the memory
-  // limit also watches: allocator overhead and fragmentation included).
+  // Growth of the process's resident set during the run, sampled (what the memory limit
+  // also watches: allocator overhead and fragmentation included). Through planner::plan
+  // the run begins before grounding, so a run stopped while grounding reports it too.
   std::size_t peak_resident_growth_bytes = 0;
   std::size_t state_variables = 0;  // of the compact encoding
   std::size_t state_bits = 0;       // bits per stored state (facts: one each, unpacked)

@@ -125,6 +125,9 @@ class TestPlannerCli : public QObject {
     const QJsonObject o = nesy::test::json_object(r.out);
     QCOMPARE(o["status"].toString(), QString("limit"));
     QCOMPARE(o["limit"].toString(), QString("memory"));
+    QVERIFY2(o["explanation"].toString().contains("while grounding"), qPrintable(o["explanation"].toString()));
+    // What the limit watched is reported for a run stopped before the search (it said 0).
+    QVERIFY(o["peak_resident_growth_bytes"].toDouble() > 0);
     qInfo("peak RSS %ld kB", r.max_rss_kb);
   }
 };

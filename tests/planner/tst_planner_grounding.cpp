@@ -198,7 +198,7 @@ class TestPlannerGrounding : public QObject {
     limits.max_memory_bytes = 16u << 20;
     const GroundingResult g = ground(l.domain, l.problem, limits);
     QVERIFY(!g.task);
-    QVERIFY(g.memory_limit);
+    QCOMPARE(g.limit, LimitKind::Memory);
     QVERIFY2(g.error.find("memory limit") != std::string::npos, g.error.c_str());
   }
 };

@@ -3,6 +3,7 @@
 
 #include <QtTest>
 #include <atomic>
+#include <chrono>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -285,6 +286,63 @@ class TestPlannerSearch : public QObject {
         qPrintable(
             QString("tables %1 B, resident growth %2 B").arg(s.peak_memory_bytes).arg(s.peak_resident_growth_bytes)));
     QVERIFY(r.search.explanation.find("memory") != std::string::npos);
+  }
+
+  // Grounding is part of the run the limits bound (issue 21 item 3): 3,000 blocks on the
+  // table give 9 million (stack x y) instantiations, seconds to minutes of grounding.
+  static nesy::test::Loaded grounding_explosion() {
+    std::string objects, init;
+    for (int i = 0; i < 3000; ++i) {
+      objects += " b" + std::to_string(i);
+      init += " (ontable b" + std::to_string(i) + ") (clear b" + std::to_string(i) + ")";
+    }
+    return load_texts(nesy::test::read_file(blocks_path("domain.pddl")),
+                      "(define (problem big) (:domain blocks) (:objects" + objects + ") (:init (handempty)" + init +
+                          ") (:goal (on b0 b1)))");
+  }
+
+  void timeLimitHoldsWhileGrounding() {
+    const auto l = grounding_explosion();
+    SearchOptions o = options(SearchAlgorithm::AStar, "lmcut");
+    o.limits.time_seconds = 0.2;
+    const PlanResult r = plan(l.domain, l.problem, o);
+    QCOMPARE(r.search.status, SearchStatus::Limit);
+    QCOMPARE(r.search.limit, LimitKind::Time);
+    QVERIFY2(r.search.explanation.find("while grounding") != std::string::npos, r.search.explanation.c_str());
+    QCOMPARE(r.grounding.operators, std::size_t{0});  // no task was handed on
+    qInfo("stopped after %.3f s of a 0.2 s limit", r.total_seconds);
+  }
+
+  void memoryLimitHoldsWhileGrounding() {
+    const auto l = grounding_explosion();
+    SearchOptions o = options(SearchAlgorithm::AStar, "lmcut");
+    o.limits.memory_bytes = std::size_t{48} << 20;
+    o.limits.time_seconds = 120;  // a guard: the memory limit must be what stops it
+    const PlanResult r = plan(l.domain, l.problem, o);
+    QCOMPARE(r.search.status, SearchStatus::Limit);
+    QCOMPARE(r.search.limit, LimitKind::Memory);
+    QVERIFY2(r.search.explanation.find("while grounding") != std::string::npos, r.search.explanation.c_str());
+    // The growth is reported for a run stopped before the search (it was 0), and it stops
+    // near the limit, not at a multiple of it.
+    const std::size_t growth = r.search.stats.peak_resident_growth_bytes;
+    QVERIFY2(growth > 0 && growth < o.limits.memory_bytes * 3 / 2, qPrintable(QString("growth %1 B").arg(growth)));
+  }
+
+  void cancellationWhileGrounding() {
+    const auto l = grounding_explosion();
+    std::atomic<bool> cancel{false};
+    SearchOptions o = options(SearchAlgorithm::AStar, "lmcut");
+    o.limits.cancel = &cancel;
+    o.limits.time_seconds = 120;  // a guard against a cancel that is not looked at
+    std::thread canceller([&] {
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      cancel = true;
+    });
+    const PlanResult r = plan(l.domain, l.problem, o);
+    canceller.join();
+    QCOMPARE(r.search.status, SearchStatus::Limit);
+    QCOMPARE(r.search.limit, LimitKind::Cancelled);
+    QVERIFY2(r.search.explanation.find("while grounding") != std::string::npos, r.search.explanation.c_str());
   }
 
   void cancellationFromAnotherThreadAndProgress() {
