@@ -4,11 +4,14 @@ nesy_floor(NAME world
     atoms.cpp
     cell.cpp
     goal.cpp
+    json_locate.cpp
     json_reader.cpp
+    names.cpp
     object_label.cpp
     phrasing.cpp
     problem.cpp
     scenario.cpp
+    scene_bounds.cpp
     scene_file.cpp
     section_move.cpp
     table_box.cpp

@@ -164,10 +164,8 @@ Cell default_cell() {
   const double centre_x = kBackRowX - kPitch / 2;
   const double middle_y = kFirstColumnY - kPitch;
   // No controller: where the controllers listen is the site's, not the layout's.
-  cell.arms.push_back(
-      Arm{"left", "robot/dual_ur5e.urdf", Pose{at(centre_x, middle_y + 0.70, cell.table_height), {}}, std::nullopt});
-  cell.arms.push_back(
-      Arm{"right", "robot/dual_ur5e.urdf", Pose{at(centre_x, middle_y - 0.70, cell.table_height), {}}, std::nullopt});
+  cell.arms.push_back(Arm{"left", kArmUrdf, Pose{at(centre_x, middle_y + 0.70, cell.table_height), {}}, std::nullopt});
+  cell.arms.push_back(Arm{"right", kArmUrdf, Pose{at(centre_x, middle_y - 0.70, cell.table_height), {}}, std::nullopt});
   // A RealSense D455 1 m above the table centre looking straight down (optical z = world -z:
   // a half turn about x).
   cell.camera.model = "Intel RealSense D455";

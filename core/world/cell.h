@@ -49,9 +49,13 @@ struct ArmController {
   friend bool operator==(const ArmController&, const ArmController&) = default;
 };
 
+// The robot model every arm is (core/robot loads it: robot::default_robot_urdf), relative to
+// resources/. A scene file names it and may name no other (docs/world.md).
+inline constexpr const char* kArmUrdf = "robot/dual_ur5e.urdf";
+
 struct Arm {
   std::string id;    // "left", "right": the name the robot program uses
-  std::string urdf;  // relative to resources/
+  std::string urdf;  // relative to resources/: kArmUrdf
   Pose base;
   std::optional<ArmController> controller;  // nullopt: the scene does not say (the default cell)
   friend bool operator==(const Arm&, const Arm&) = default;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "world/names.h"
+
 namespace nesy::world::detail {
 
 namespace {
@@ -58,7 +60,8 @@ void JsonNode::only(std::initializer_list<std::string_view> allowed) const {
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
       std::string list;
       for (std::string_view a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-      JsonNode(*value_, path_ + "/" + escape(key)).fail("unknown key '" + key + "' (expected one of: " + list + ")");
+      JsonNode(*value_, path_ + "/" + escape(key))
+          .fail("unknown key '" + shown(key) + "' (expected one of: " + list + ")");
     }
   }
 }

@@ -20,7 +20,14 @@ namespace nesy::world::detail {
 class JsonError : public std::runtime_error {
  public:
   JsonError(const std::string& path, const std::string& message)
-      : std::runtime_error((path.empty() ? "/" : path) + ": " + message) {}
+      : std::runtime_error((path.empty() ? "/" : path) + ": " + message), path_(path), message_(message) {}
+  // Apart, for a reader that also says where in the text the path is (json_locate.h).
+  [[nodiscard]] const std::string& path() const { return path_; }
+  [[nodiscard]] const std::string& message() const { return message_; }
+
+ private:
+  std::string path_;
+  std::string message_;
 };
 
 class JsonNode {

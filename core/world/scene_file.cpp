@@ -4,17 +4,23 @@
 
 #include <cmath>
 #include <fstream>
-#include <set>
+#include <map>
 #include <sstream>
 
+#include "pddl/lexer.h"
 #include "platform/atomic_write.h"
+#include "world/json_locate.h"
 #include "world/json_reader.h"
+#include "world/names.h"
+#include "world/scene_bounds.h"
+#include "world/section_move.h"
 
 namespace nesy::world {
 
 using detail::json_read_error;
 using detail::JsonError;
 using detail::JsonNode;
+using detail::read_pose;
 using Json = nlohmann::ordered_json;  // keeps the written keys in a readable order
 
 namespace {
@@ -22,30 +28,25 @@ namespace {
 // How far a stored block pose may be from where its placement puts it.
 constexpr double kPoseTolerance = 0.005;
 
-Vec3 read_vec3(const JsonNode& n) {
-  const std::vector<double> v = n.numbers(3);
-  return {v[0], v[1], v[2]};
-}
+// The names given so far in one namespace, by their lower case (PDDL names are
+// case-insensitive: 'Red' and 'red' are one object), each as first written.
+using Names = std::map<std::string, std::string, std::less<>>;
 
-Pose read_pose(const JsonNode& n) {
-  n.only({"position", "orientation"});
-  Pose pose;
-  pose.position = read_vec3(n.at("position"));
-  const JsonNode q = n.at("orientation");
-  const std::vector<double> v = q.numbers(4);
-  pose.orientation = {v[0], v[1], v[2], v[3]};
-  const double norm = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3]);
-  if (std::abs(norm - 1) > 1e-3) q.fail("the orientation [x, y, z, w] is not a unit quaternion");
-  return pose;
-}
-
-std::string read_id(const JsonNode& n, std::set<std::string, std::less<>>& seen) {
+std::string read_id(const JsonNode& n, Names& seen) {
   const JsonNode id = n.at("id");
   std::string s = id.string();
-  if (s.empty() || s.find_first_of(" ()\t\n;") != std::string::npos)
-    id.fail("'" + s + "' is not a usable name (it becomes a PDDL object: no spaces or parentheses)");
-  if (!seen.insert(s).second) id.fail("the name '" + s + "' is used twice");
+  if (const std::string problem = pddl_name_problem(s); !problem.empty()) id.fail(problem);
+  const auto [it, fresh] = seen.emplace(pddl::lowercase(s), s);
+  if (!fresh && it->second == s) id.fail("the name '" + s + "' is used twice");
+  if (!fresh) id.fail("the name '" + s + "' is '" + it->second + "' again: PDDL names are case-insensitive");
   return s;
+}
+
+// Free text that goes into prompts and messages (labels, colours, phrasings).
+std::string read_text(const JsonNode& n, bool multiline = false) {
+  std::string text = n.string();
+  if (const std::string problem = text_problem(text, multiline); !problem.empty()) n.fail(problem);
+  return text;
 }
 
 int read_port(const JsonNode& n) {
@@ -79,45 +80,82 @@ ArmController read_controller(const JsonNode& n) {
 Support resolve(const World& world, const JsonNode& n) {
   const std::string name = n.string();
   if (auto s = world.resolve(name)) return *s;
-  n.fail("unknown support '" + name + "': not a block, a table section or the basket");
+  n.fail("unknown support '" + shown(name) + "': not a block, a table section or the basket");
 }
 
-void read_cell(const JsonNode& root, Cell& cell, std::set<std::string, std::less<>>& ids) {
+// An arm's model: the robot floor always loads resources/robot/dual_ur5e.urdf, so a file
+// naming another would be ignored without a word (and a path from a file is never opened
+// on its say): only the one model there is is accepted.
+std::string read_urdf(const JsonNode& n) {
+  std::string urdf = n.string();
+  if (urdf != kArmUrdf)
+    n.fail(
+        fmt::format("'{}': the arms are the robot model resources/{} (docs/robot.md), which a scene cannot "
+                    "change; 'urdf' must be \"{}\"",
+                    shown(urdf), kArmUrdf, kArmUrdf));
+  return urdf;
+}
+
+void read_cell(const JsonNode& root, Cell& cell, Names& ids) {
   const JsonNode table = root.at("table");
   table.only({"height"});
-  cell.table_height = table.at("height").number();
+  cell.table_height = detail::read_table_height(table.at("height"));
   for (const JsonNode& s : root.at("sections").items()) {
     s.only({"id", "label", "pose"});
     TableSection section;
     section.id = read_id(s, ids);
-    section.label = s.at("label").string();
+    section.label = read_text(s.at("label"));
     section.pose = read_pose(s.at("pose"));
+    detail::check_place_height(s.at("pose"), section.pose, cell.table_height);
     cell.sections.push_back(std::move(section));
   }
   if (cell.sections.empty()) root.at("sections").fail("a scene needs at least one table section");
-  std::set<std::string, std::less<>> arm_ids;
+  Names arm_ids;
   for (const JsonNode& a : root.at("arms").items()) {
     a.only({"id", "urdf", "base", "controller"});
-    Arm arm{read_id(a, arm_ids), a.at("urdf").string(), read_pose(a.at("base")), std::nullopt};
+    Arm arm{read_id(a, arm_ids), read_urdf(a.at("urdf")), read_pose(a.at("base")), std::nullopt};
     if (auto controller = a.find("controller")) arm.controller = read_controller(*controller);
     cell.arms.push_back(std::move(arm));
   }
   const JsonNode camera = root.at("camera");
   camera.only({"id", "model", "intrinsics", "pose"});
-  cell.camera.id = camera.at("id").string();
-  cell.camera.model = camera.at("model").string();
-  const JsonNode k = camera.at("intrinsics");
-  k.only({"width", "height", "fx", "fy", "cx", "cy"});
-  cell.camera.intrinsics = {k.at("width").integer(), k.at("height").integer(), k.at("fx").number(),
-                            k.at("fy").number(),     k.at("cx").number(),      k.at("cy").number()};
-  if (cell.camera.intrinsics.width <= 0 || cell.camera.intrinsics.height <= 0)
-    k.fail("the image size must be positive");
+  cell.camera.id = read_text(camera.at("id"));
+  cell.camera.model = read_text(camera.at("model"));
+  cell.camera.intrinsics = detail::read_intrinsics(camera.at("intrinsics"));
   cell.camera.pose = read_pose(camera.at("pose"));
+}
+
+// Sections apart from each other and from the basket by the spacing a move keeps
+// (section_move.h), the later one of two named: two at one spot would put two stacks in
+// one place.
+void check_sections_apart(const JsonNode& root, const Cell& cell) {
+  const std::vector<JsonNode> nodes = root.at("sections").items();
+  for (std::size_t j = 0; j < cell.sections.size(); ++j) {
+    const Vec3& p = cell.sections[j].pose.position;
+    const JsonNode at = nodes[j].at("pose").at("position");
+    for (std::size_t i = 0; i < j; ++i) {
+      const TableSection& other = cell.sections[i];
+      const double gap = section_gap(p.x, p.y, other.pose.position.x, other.pose.position.y);
+      if (gap < kSectionSpacing)
+        at.fail(fmt::format("{} is {:.0f} mm from {} ({}); sections need {:.0f} mm between centres",
+                            cell.sections[j].id, 1000 * gap, other.id, shown(other.label), 1000 * kSectionSpacing));
+    }
+    if (against_basket(cell.basket, p.x, p.y))
+      at.fail(fmt::format("{} stands in or against the basket '{}'", cell.sections[j].id, cell.basket.id));
+  }
+}
+
+// One ASCII capital: the glyph the detector reads and the goal language names ("block X").
+std::string read_letter(const JsonNode& n) {
+  std::string letter = n.string();
+  if (letter.size() != 1 || letter[0] < 'A' || letter[0] > 'Z')
+    n.fail("'" + shown(letter) + "' is not a letter: a block's letter is one of A to Z");
+  return letter;
 }
 
 // Objects in two passes: first every name, then the supports (a block may stand on one
 // listed after it).
-void read_objects(const JsonNode& root, World& world, std::set<std::string, std::less<>>& ids) {
+void read_objects(const JsonNode& root, World& world, Names& ids) {
   const JsonNode objects_node = root.at("objects");
   const std::vector<JsonNode> objects = objects_node.items();
   if (objects.size() > kMaxSceneObjects)
@@ -133,24 +171,24 @@ void read_objects(const JsonNode& root, World& world, std::set<std::string, std:
       have_basket = true;
       world.cell.basket.id = read_id(o, ids);
       world.cell.basket.pose = read_pose(o.at("pose"));
-      world.cell.basket.size = read_vec3(o.at("size"));
+      detail::check_place_height(o.at("pose"), world.cell.basket.pose, world.cell.table_height);
+      world.cell.basket.size = detail::read_basket_size(o.at("size"));
     } else if (k == "block") {
       o.only({"id", "kind", "colour", "letter", "size", "on", "held_by", "pose"});
       Block b;
       b.id = read_id(o, ids);
-      b.colour = o.at("colour").string();
-      if (auto letter = o.find("letter")) b.letter = letter->string();
-      if (auto size = o.find("size")) {
-        b.size = size->number();
-        if (b.size <= 0 || b.size > 0.5) size->fail("a block's size is its edge in metres, in (0, 0.5]");
-      }
+      b.colour = read_text(o.at("colour"));
+      if (b.colour.empty()) o.at("colour").fail("an empty colour");
+      if (auto letter = o.find("letter")) b.letter = read_letter(*letter);
+      if (auto size = o.find("size")) b.size = detail::read_block_size(*size);
       block_nodes.emplace_back(world.blocks.size(), o);
       world.blocks.push_back(std::move(b));
     } else {
-      kind.fail("unknown object kind '" + k + "' (expected 'block' or 'basket')");
+      kind.fail("unknown object kind '" + shown(k) + "' (expected 'block' or 'basket')");
     }
   }
   if (!have_basket) root.at("objects").fail("the scene has no object of kind 'basket'");
+  check_sections_apart(root, world.cell);
   for (const auto& [index, o] : block_nodes) {
     Block& b = world.blocks[index];
     const auto on = o.find("on");
@@ -160,7 +198,7 @@ void read_objects(const JsonNode& root, World& world, std::set<std::string, std:
       b.on = resolve(world, *on);
     } else {
       const std::string arm = held->string();
-      if (world.cell.arm(arm) == nullptr) held->fail("unknown arm '" + arm + "'");
+      if (world.cell.arm(arm) == nullptr) held->fail("unknown arm '" + shown(arm) + "'");
       b.on = Support::held(arm);
     }
   }
@@ -187,24 +225,24 @@ void read_objects(const JsonNode& root, World& world, std::set<std::string, std:
 }
 
 void read_tasks(const JsonNode& root, Scene& scene) {
-  std::set<std::string, std::less<>> ids;
+  Names ids;
   for (const JsonNode& t : root.at("tasks").items()) {
     t.only({"id", "domain", "phrasings", "goal"});
     Task task;
     task.id = read_id(t, ids);
     const JsonNode domain = t.at("domain");
     const auto kind = parse_task_kind(domain.string());
-    if (!kind) domain.fail("unknown domain '" + domain.string() + "' (expected pickplace, stack or rearrange)");
+    if (!kind) domain.fail("unknown domain '" + shown(domain.string()) + "' (expected pickplace, stack or rearrange)");
     task.kind = *kind;
     for (const JsonNode& p : t.at("phrasings").items()) {
-      task.phrasings.push_back(p.string());
+      task.phrasings.push_back(read_text(p));
       if (task.phrasings.back().empty()) p.fail("an empty phrasing");
     }
     if (task.phrasings.empty()) t.at("phrasings").fail("a task needs at least one phrasing");
     for (const JsonNode& g : t.at("goal").items()) {
       g.only({"block", "on"});
       const JsonNode block = g.at("block");
-      if (scene.world.block(block.string()) == nullptr) block.fail("unknown block '" + block.string() + "'");
+      if (scene.world.block(block.string()) == nullptr) block.fail("unknown block '" + shown(block.string()) + "'");
       task.goal.placements.push_back(GoalPlacement{block.string(), resolve(scene.world, g.at("on"))});
     }
     if (task.goal.placements.empty()) t.at("goal").fail("a task needs a goal");
@@ -221,6 +259,18 @@ double rounded(double v) {
 Json write_pose(const Pose& p) {
   return Json{{"position", {rounded(p.position.x), rounded(p.position.y), rounded(p.position.z)}},
               {"orientation", {p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w}}};
+}
+
+// "FILE:LINE:COLUMN: PATH: message", the line and column of the value at PATH (for an
+// editor to jump to) unless `at` is given; without a file (a scene inside a session, given as the session's
+// dumped member) "": PATH: message", which the session reader re-roots under its own path.
+std::string located(std::string_view text, const std::string& file, const std::string& path, const std::string& message,
+                    std::optional<detail::TextPosition> position = std::nullopt) {
+  const std::string where = shown(path.empty() ? "/" : path, 400);  // a key may hold a control character
+  if (file.empty()) return ": " + where + ": " + message;
+  const detail::TextPosition at = position ? *position : detail::position_of(text, path);
+  if (at.line == 0) return file + ": " + where + ": " + message;
+  return fmt::format("{}:{}:{}: {}: {}", file, at.line, at.column, where, message);
 }
 
 }  // namespace
@@ -247,6 +297,12 @@ SceneLoad parse_scene(std::string_view text, const std::string& file) {
     load.error = file + ": " + json_read_error(text, e);
     return load;
   }
+  if (const auto twice = detail::first_duplicate_key(text)) {
+    load.error = located(text, file, twice->pointer,
+                         "the key '" + shown(twice->key) + "' is given twice in one object: the first would be ignored",
+                         twice->position);
+    return load;
+  }
   try {
     const JsonNode root(doc, "");
     root.only({"format", "version", "name", "description", "table", "sections", "arms", "camera", "objects", "tasks"});
@@ -258,15 +314,15 @@ SceneLoad parse_scene(std::string_view text, const std::string& file) {
                    std::to_string(kSceneVersion) + ")");
     if (version.integer() < 1) version.fail("expected version " + std::to_string(kSceneVersion));
     Scene scene;
-    scene.name = root.at("name").string();
-    if (auto d = root.find("description")) scene.description = d->string();
-    std::set<std::string, std::less<>> ids;  // sections, the basket and blocks share the PDDL namespace
+    scene.name = read_text(root.at("name"));
+    if (auto d = root.find("description")) scene.description = read_text(*d, true);
+    Names ids;  // sections, the basket and blocks share the PDDL namespace
     read_cell(root, scene.world.cell, ids);
     read_objects(root, scene.world, ids);
     read_tasks(root, scene);
     load.scene = std::move(scene);
   } catch (const JsonError& e) {
-    load.error = file + ": " + e.what();
+    load.error = located(text, file, e.path(), e.message());
   } catch (const nlohmann::json::exception& e) {
     load.error = file + ": " + e.what();
   }

@@ -12,16 +12,19 @@ namespace nesy::world {
 
 namespace {
 
-constexpr double kFingerClearance = 0.03;  // room for the gripper's fingers between two blocks
-constexpr double kArmReach = 0.85;         // UR5e, base axis to tool flange
-constexpr double kBaseRadius = 0.15;       // the base and shoulder's footprint, with margin
+constexpr double kArmReach = 0.85;    // UR5e, base axis to tool flange
+constexpr double kBaseRadius = 0.15;  // the base and shoulder's footprint, with margin
 
-// Chebyshev distance: blocks stand axis-aligned, so squares touch along x or y first.
-double gap(double ax, double ay, double bx, double by) {
+}  // namespace
+
+double section_gap(double ax, double ay, double bx, double by) {
   return std::max(std::fabs(ax - bx), std::fabs(ay - by));
 }
 
-}  // namespace
+bool against_basket(const Basket& basket, double x, double y) {
+  const double half = std::max(basket.size.x, basket.size.y) / 2;
+  return section_gap(x, y, basket.pose.position.x, basket.pose.position.y) < half + kSectionSpacing / 2;
+}
 
 Issues check_section_move(const Cell& cell, std::string_view section, double x, double y) {
   Issues issues;
@@ -34,18 +37,15 @@ Issues check_section_move(const Cell& cell, std::string_view section, double x, 
     issues.push_back({"world.section-pose", "a section's position must be a finite number of metres"});
     return issues;
   }
-  const double spacing = kBlockSize + kFingerClearance;
   for (const TableSection& other : cell.sections) {
     if (other.id == moved->id) continue;
-    if (gap(x, y, other.pose.position.x, other.pose.position.y) < spacing)
+    const double gap = section_gap(x, y, other.pose.position.x, other.pose.position.y);
+    if (gap < kSectionSpacing)
       issues.push_back({"world.section-overlap",
                         fmt::format("{} would be {:.0f} mm from {} ({}); sections need {:.0f} mm between centres",
-                                    moved->id, 1000 * gap(x, y, other.pose.position.x, other.pose.position.y), other.id,
-                                    other.label, 1000 * spacing)});
+                                    moved->id, 1000 * gap, other.id, other.label, 1000 * kSectionSpacing)});
   }
-  const Pose& basket = cell.basket.pose;
-  const double basket_half = std::max(cell.basket.size.x, cell.basket.size.y) / 2;
-  if (gap(x, y, basket.position.x, basket.position.y) < basket_half + spacing / 2)
+  if (against_basket(cell.basket, x, y))
     issues.push_back({"world.section-overlap", fmt::format("{} would stand in or against the basket", moved->id)});
 
   bool reachable = false;

@@ -8,8 +8,21 @@
 
 #include "world/cell.h"
 #include "world/issue.h"
+#include "world/world.h"
 
 namespace nesy::world {
+
+// How far apart two sections' centres must be, along x or y (blocks stand axis-aligned, so
+// what stands on neighbours touches along an axis first): a block and a finger's clearance.
+// Moves and scene files keep the same spacing.
+inline constexpr double kFingerClearance = 0.03;
+inline constexpr double kSectionSpacing = kBlockSize + kFingerClearance;
+
+// The Chebyshev distance between two centres on the table.
+[[nodiscard]] double section_gap(double ax, double ay, double bx, double by);
+// Whether a section at (x, y) stands in or against the basket (its walls' half size, plus
+// half the spacing).
+[[nodiscard]] bool against_basket(const Basket& basket, double x, double y);
 
 // Why a section may not stand at (x, y), in metres in the world frame; empty = it may.
 // It must be a section of the cell; at least a block and a finger's clearance away from

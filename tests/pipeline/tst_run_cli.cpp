@@ -582,6 +582,29 @@ class TestRunCli : public QObject {
     QTest::newRow("not a scene") << "other.scene.json"
                                  << R"({"format": "nesyplan-session", "version": 2})"
                                  << "";
+    // Issue 21, item 7: a name PDDL cannot carry, a height no table has, a robot model the
+    // arms would not be: refused when the scene is read, at the file's line and column, not
+    // after every LLM replan as problem.syntax.
+    const std::string stack_text = read_text(scene_path("stack"));
+    const auto refused = [&](const char* row, const char* name, const std::string& from, const std::string& to,
+                             const std::string& detail) {
+      std::string text = stack_text;
+      const std::size_t at = text.find(from);
+      QVERIFY2(at != std::string::npos, from.c_str());
+      text.replace(at, from.size(), to);
+      const std::size_t value = at + to.find(": ") + 2;
+      const std::size_t line = 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + value, '\n'));
+      const std::size_t column = value - text.rfind('\n', value);
+      QTest::newRow(row) << name << QString::fromStdString(text)
+                         << QString::fromStdString(":" + std::to_string(line) + ":" + std::to_string(column) + ": " +
+                                                   detail);
+    };
+    refused("a name PDDL cannot carry", "name.scene.json", "\"id\": \"green\"", "\"id\": \"?x\"",
+            "/objects/1/id: '?x' is not a PDDL name");
+    refused("a table height past physics", "height.scene.json", "\"height\": 0.765", "\"height\": 1e308",
+            "/table/height: a table height of 1e+308 m");
+    refused("an arm model elsewhere", "urdf.scene.json", "\"urdf\": \"robot/dual_ur5e.urdf\"",
+            "\"urdf\": \"/etc/passwd\"", "/arms/0/urdf: '/etc/passwd'");
   }
 
   void aMalformedSceneNamesTheFile() {

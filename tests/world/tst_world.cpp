@@ -6,16 +6,19 @@
 #include <QElapsedTimer>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <set>
 
 #include "pddl/analysis.h"
+#include "pddl/lexer.h"
 #include "pddl/parse.h"
 #include "pddl/writer.h"
 #include "session/session_file.h"
 #include "support/planner_test_helpers.h"
 #include "world/atoms.h"
+#include "world/names.h"
 #include "world/phrasing.h"
 #include "world/problem.h"
 #include "world/scenario.h"
@@ -71,6 +74,29 @@ std::string edited(std::string text, const std::string& from, const std::string&
   return text.replace(at, from.size(), to);
 }
 
+// "FILE:LINE:COLUMN: rest" as "FILE: rest", for the rows that check the path and message.
+std::string unlocated(const std::string& error) {
+  const std::size_t end = error.find(": ");
+  if (end == std::string::npos) return error;
+  std::string head = error.substr(0, end);
+  for (int part = 0; part < 2; ++part) {
+    const std::size_t colon = head.rfind(':');
+    if (colon == std::string::npos || colon + 1 == head.size() ||
+        head.find_first_not_of("0123456789", colon + 1) != std::string::npos)
+      return error;
+    head.resize(colon);
+  }
+  return head + error.substr(end);
+}
+
+// "LINE:COLUMN" of byte `offset` of `text` (1-based, columns in bytes).
+std::string line_column(const std::string& text, std::size_t offset) {
+  const std::size_t line = 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + offset, '\n'));
+  const std::size_t start = text.rfind('\n', offset == 0 ? 0 : offset - 1);
+  const std::size_t column = start == std::string::npos || offset == 0 ? offset + 1 : offset - start;
+  return std::to_string(line) + ":" + std::to_string(column);
+}
+
 }  // namespace
 
 class TestWorld : public QObject {
@@ -110,8 +136,9 @@ class TestWorld : public QObject {
     QVERIFY2(tall.ok(), tall.error.c_str());
     QCOMPARE(tall.scene->world.blocks.size(), room);
     const SceneLoad taller = parse_scene(tower(room + 1), "taller.scene.json");
-    QCOMPARE(taller.error, std::string("taller.scene.json: /objects: ") + std::to_string(kMaxSceneObjects + 1) +
-                               " objects; a scene holds at most " + std::to_string(kMaxSceneObjects));
+    QCOMPARE(unlocated(taller.error), std::string("taller.scene.json: /objects: ") +
+                                          std::to_string(kMaxSceneObjects + 1) + " objects; a scene holds at most " +
+                                          std::to_string(kMaxSceneObjects));
     QVERIFY2(parse_scene(std::string(kMaxSceneBytes + 1, ' '), "big.scene.json").error ==
                  "big.scene.json: " + std::to_string(kMaxSceneBytes + 1) + " bytes; a scene file is at most 16 MB",
              "size limit");
@@ -359,7 +386,7 @@ class TestWorld : public QObject {
                "\"urdf\": \"robot/dual_ur5e.urdf\", \"controller\": " + controller.toStdString() + ",");
     const SceneLoad l = parse_scene(text, "stack.scene.json");
     QVERIFY(!l.ok());
-    QVERIFY2(l.error.rfind("stack.scene.json: " + expected.toStdString(), 0) == 0, l.error.c_str());
+    QVERIFY2(unlocated(l.error).rfind("stack.scene.json: " + expected.toStdString(), 0) == 0, l.error.c_str());
   }
 
   // Words that only begin like a block keyword are ordinary statements.
@@ -418,7 +445,7 @@ class TestWorld : public QObject {
                "\"urdf\": \"robot/dual_ur5e.urdf\", \"controller\": " + controller.toStdString() + ",");
     const SceneLoad l = parse_scene(text, "stack.scene.json");
     QVERIFY(!l.ok());
-    QVERIFY2(l.error.rfind("stack.scene.json: " + expected.toStdString(), 0) == 0, l.error.c_str());
+    QVERIFY2(unlocated(l.error).rfind("stack.scene.json: " + expected.toStdString(), 0) == 0, l.error.c_str());
   }
 
   void badScenesNameTheFileAndThePath_data() {
@@ -466,7 +493,7 @@ class TestWorld : public QObject {
                                     << "/tasks/0/domain: unknown domain 'tower'";
     QTest::newRow("spaces in a name") << "\"id\": \"green\""
                                       << "\"id\": \"green block\""
-                                      << "/objects/1/id: 'green block' is not a usable name";
+                                      << "/objects/1/id: 'green block' is not a PDDL name (it has ' ')";
     QTest::newRow("duplicate name") << "\"id\": \"t2\""
                                     << "\"id\": \"t1\""
                                     << "/sections/1/id: the name 't1' is used twice";
@@ -480,8 +507,8 @@ class TestWorld : public QObject {
         edited(read_file(resource_path("scenes/stack.scene.json")), from.toStdString(), to.toStdString());
     const SceneLoad l = parse_scene(text, "stack.scene.json");
     QVERIFY(!l.ok());
-    QVERIFY2(l.error.find(expected.toStdString()) != std::string::npos, l.error.c_str());
-    QVERIFY2(l.error.rfind("stack.scene.json: ", 0) == 0, l.error.c_str());
+    QVERIFY2(unlocated(l.error).find(expected.toStdString()) != std::string::npos, l.error.c_str());
+    QVERIFY2(l.error.rfind("stack.scene.json:", 0) == 0, l.error.c_str());
   }
 
   void overlappingBlocksAreAnError() {
@@ -500,14 +527,238 @@ class TestWorld : public QObject {
     QVERIFY2(issues.front().message.find("overlap: their centres are 0.030 m apart") != std::string::npos,
              issues.front().message.c_str());
     // Blocks saved at the old poses would be refused for disagreeing poses, so the scene is
-    // written anew: the loader itself must refuse the geometry.
+    // written anew: the loader itself must refuse the geometry, at the sections already
+    // (they are closer than a move may put them).
     const SceneLoad l = parse_scene(write_scene(s), "rearrange.scene.json");
     QVERIFY(!l.ok());
-    QVERIFY2(l.error.find("rearrange.scene.json: /objects: blocks '") != std::string::npos, l.error.c_str());
-    QVERIFY2(l.error.find("overlap") != std::string::npos, l.error.c_str());
+    QVERIFY2(unlocated(l.error).find("rearrange.scene.json: /sections/4/pose/position: t5 is 30 mm from t4") !=
+                 std::string::npos,
+             l.error.c_str());
     // Touching is not overlapping: one block size apart is fine.
     t4->pose.position.y = t5->position.y + kBlockSize;
     QVERIFY(check_world(s.world).empty());
+    // Sections far enough apart, blocks too large for them: the loader refuses the blocks.
+    Scene big = load("rearrange");
+    for (Block& b : big.world.blocks) b.size = 0.3;
+    const SceneLoad wide = parse_scene(write_scene(big), "rearrange.scene.json");
+    QVERIFY(!wide.ok());
+    QVERIFY2(unlocated(wide.error).find("rearrange.scene.json: /objects: blocks '") != std::string::npos,
+             wide.error.c_str());
+    QVERIFY2(wide.error.find("overlap") != std::string::npos, wide.error.c_str());
+  }
+
+  // Issue 21, item 7: a name PDDL cannot carry, a value no UR5e cell has, a field the
+  // reader would ignore — each refused where the file says it, as FILE:LINE:COLUMN: PATH:
+  // message, with control characters escaped. `mark` is the text inside `to` where the
+  // error must point (the value at PATH, or for a key given twice the second key).
+  void scenesAreRefusedWhereTheyAreWrong_data() {
+    QTest::addColumn<QString>("from");
+    QTest::addColumn<QString>("to");
+    QTest::addColumn<QString>("mark");
+    QTest::addColumn<QString>("expected");
+    const auto name = [](const char* row, const char* json_name, const char* message) {
+      const QString to = QString("\"id\": \"%1\"").arg(QString::fromUtf8(json_name));
+      QTest::newRow(row) << "\"id\": \"green\"" << to << QString("\"%1\"").arg(QString::fromUtf8(json_name))
+                         << QString::fromUtf8(message);
+    };
+    // Names: the PDDL grammar's, ASCII, no grammar word, unique case-insensitively.
+    name("dash", "-", "/objects/1/id: '-' is not a PDDL name (it starts with '-'): a PDDL name starts with an ASCII");
+    name("variable", "?x", "/objects/1/id: '?x' is not a PDDL name (it starts with '?')");
+    name("keyword", ":init", "/objects/1/id: ':init' is not a PDDL name (it starts with ':')");
+    name("NUL", "\\u0000", "/objects/1/id: '\\x00' is not a PDDL name (it starts with the control character \\x00)");
+    name("BEL", "gr\\u0007een", "/objects/1/id: 'gr\\x07een' is not a PDDL name (it has the control character \\x07)");
+    name("C1 control", "g\\u009b",
+         "/objects/1/id: 'g\\u009b' is not a PDDL name (it has the control character \\u009b)");
+    name("hash", "g#1", "/objects/1/id: 'g#1' is not a PDDL name (it has '#')");
+    name("quote", "g\\\"n", "/objects/1/id: 'g\"n' is not a PDDL name (it has '\"')");
+    name("Korean", "파랑", "/objects/1/id: '파랑' is not a PDDL name (it starts with a non-ASCII character)");
+    name("digit first", "1green", "/objects/1/id: '1green' is not a PDDL name (it starts with '1')");
+    name("dot", "green.1", "/objects/1/id: 'green.1' is not a PDDL name (it has '.')");
+    name("empty", "", "/objects/1/id: an empty name");
+    name("grammar word", "and", "/objects/1/id: 'and' is a word of the PDDL grammar");
+    name("grammar word in capitals", "Object", "/objects/1/id: 'Object' is a word of the PDDL grammar");
+    QTest::newRow("same name in other case") << "\"id\": \"blue\""
+                                             << "\"id\": \"Red\""
+                                             << "\"Red\""
+                                             << "/objects/3/id: the name 'Red' is 'red' again: PDDL names are "
+                                                "case-insensitive";
+    QTest::newRow("section and block alike") << "\"id\": \"green\""
+                                             << "\"id\": \"T1\""
+                                             << "\"T1\""
+                                             << "/objects/1/id: the name 'T1' is 't1' again";
+    QTest::newRow("arm name") << "\"id\": \"left\""
+                              << "\"id\": \"left arm\""
+                              << "\"left arm\""
+                              << "/arms/0/id: 'left arm' is not a PDDL name (it has ' ')";
+    QTest::newRow("arms alike") << "\"id\": \"right\""
+                                << "\"id\": \"LEFT\""
+                                << "\"LEFT\""
+                                << "/arms/1/id: the name 'LEFT' is 'left' again";
+    QTest::newRow("task name") << "\"id\": \"stack-right\""
+                               << "\"id\": \"stack right\""
+                               << "\"stack right\""
+                               << "/tasks/0/id: 'stack right' is not a PDDL name";
+    QTest::newRow("support with a control character") << "\"on\": \"green\""
+                                                      << "\"on\": \"\\u0007\""
+                                                      << "\"\\u0007\""
+                                                      << "/objects/2/on: unknown support '\\x07'";
+    QTest::newRow("label with a control character")
+        << "\"label\": \"back left\""
+        << "\"label\": \"back\\u0007left\""
+        << "\"back"
+        << "/sections/0/label: 'back\\x07left' has a control character (\\x07)";
+    QTest::newRow("colour with an escape sequence")
+        << "\"colour\": \"green\""
+        << "\"colour\": \"\\u001b[31mgreen\""
+        << "\"\\u001b"
+        << "/objects/1/colour: '\\x1b[31mgreen' has a control character (\\x1b)";
+    QTest::newRow("description with NUL") << "\"description\": \"The"
+                                          << "\"description\": \"\\u0000The"
+                                          << "\"\\u0000"
+                                          << "/description: '\\x00The paper";
+    QTest::newRow("key with a control character") << "\"colour\": \"green\""
+                                                  << "\"colour\": \"green\", \"x\\u0007\": 1"
+                                                  << "1"
+                                                  << "/objects/1/x\\x07: unknown key 'x\\x07'";
+    // Geometry: finite (the JSON reader already) and within a UR5e cell's bounds.
+    QTest::newRow("table height 1e308") << "\"height\": 0.765"
+                                        << "\"height\": 1e308"
+                                        << "1e308"
+                                        << "/table/height: a table height of 1e+308 m: the table top is 0 to 2 m";
+    QTest::newRow("table height -5") << "\"height\": 0.765"
+                                     << "\"height\": -5"
+                                     << "-5"
+                                     << "/table/height: a table height of -5 m";
+    QTest::newRow("table height in mm") << "\"height\": 0.765"
+                                        << "\"height\": 765"
+                                        << "765"
+                                        << "/table/height: a table height of 765 m";
+    const QString basket_size = "\"size\": [\n        0.16,\n        0.16,\n        0.08\n      ]";
+    QTest::newRow("basket size") << basket_size << "\"size\": [-1, 0, 1e308]"
+                                 << "-1"
+                                 << "/objects/0/size/0: the basket's x size is -1 m: each side is more than 0";
+    QTest::newRow("basket of no height") << basket_size << "\"size\": [0.16, 0.16, 0]"
+                                         << "0]"
+                                         << "/objects/0/size/2: the basket's z size is 0 m";
+    QTest::newRow("block size") << "\"size\": 0.05"
+                                << "\"size\": -1"
+                                << "-1"
+                                << "/objects/1/size: a block's size is its edge in metres, in (0, 0.5]; found -1";
+    QTest::newRow("negative focal length") << "\"fx\": 640.0"
+                                           << "\"fx\": -640.0"
+                                           << "-640.0"
+                                           << "/camera/intrinsics/fx: a focal length fx of -640 pixels";
+    QTest::newRow("zero focal length") << "\"fy\": 640.0"
+                                       << "\"fy\": 0"
+                                       << "0"
+                                       << "/camera/intrinsics/fy: a focal length fy of 0 pixels";
+    QTest::newRow("image width 0") << "\"width\": 1280"
+                                   << "\"width\": 0"
+                                   << "0"
+                                   << "/camera/intrinsics/width: an image width of 0 pixels";
+    QTest::newRow("image height huge") << "\"height\": 720"
+                                       << "\"height\": 1000000"
+                                       << "1000000"
+                                       << "/camera/intrinsics/height: an image height of 1000000 pixels: the image "
+                                          "size is 1 to 4096";
+    QTest::newRow("principal point outside") << "\"cx\": 640.0"
+                                             << "\"cx\": 2000"
+                                             << "2000"
+                                             << "/camera/intrinsics/cx: a principal point cx of 2000 pixels is outside";
+    QTest::newRow("camera in mm") << "1.765"
+                                  << "1765"
+                                  << "1765"
+                                  << "/camera/pose/position/2: z = 1765 m is outside the workspace";
+    QTest::newRow("arm base far") << "0.175,"
+                                  << "175,"
+                                  << "175"
+                                  << "/arms/0/base/position/1: y = 175 m is outside the workspace";
+    QTest::newRow("section in mm") << "-0.4,"
+                                   << "-400,"
+                                   << "-400"
+                                   << "/sections/0/pose/position/0: x = -400 m is outside the workspace";
+    QTest::newRow("section above the table") << "0.79\n"
+                                             << "1.79\n"
+                                             << "1.79"
+                                             << "/sections/0/pose/position/2: z = 1.79 m is not on the table";
+    const QString t2 = "\"position\": [\n          -0.4,\n          -0.525,";
+    QTest::newRow("two sections at one spot") << t2 << "\"position\": [\n          -0.4,\n          -0.3,"
+                                              << "["
+                                              << "/sections/1/pose/position: t2 is 0 mm from t1 (back left); "
+                                                 "sections need 80 mm between centres";
+    QTest::newRow("sections overlapping") << t2 << "\"position\": [\n          -0.4,\n          -0.35,"
+                                          << "["
+                                          << "/sections/1/pose/position: t2 is 50 mm from t1 (back left)";
+    QTest::newRow("section in the basket") << "\"position\": [\n          -0.625,\n          -0.75,"
+                                           << "\"position\": [\n          -0.625,\n          -0.95,"
+                                           << "["
+                                           << "/sections/5/pose/position: t6 stands in or against the basket";
+    // Fields: none ignored.
+    QTest::newRow("urdf elsewhere") << "\"urdf\": \"robot/dual_ur5e.urdf\""
+                                    << "\"urdf\": \"/etc/passwd\""
+                                    << "\"/etc/passwd\""
+                                    << "/arms/0/urdf: '/etc/passwd': the arms are the robot model "
+                                       "resources/robot/dual_ur5e.urdf";
+    QTest::newRow("urdf beside") << "\"urdf\": \"robot/dual_ur5e.urdf\""
+                                 << "\"urdf\": \"robot/../robot/dual_ur5e.urdf\""
+                                 << "\"robot/.."
+                                 << "/arms/0/urdf: 'robot/../robot/dual_ur5e.urdf': the arms are";
+    QTest::newRow("key given twice") << "\"height\": 0.765"
+                                     << "\"height\": 0.765, \"height\": 1e308"
+                                     << "\"height\": 1e308"
+                                     << "/table/height: the key 'height' is given twice in one object";
+    QTest::newRow("unknown field") << "\"urdf\": \"robot/dual_ur5e.urdf\","
+                                   << "\"urdf\": \"robot/dual_ur5e.urdf\", \"model\": \"ur10\","
+                                   << "\"ur10\""
+                                   << "/arms/0/model: unknown key 'model'";
+  }
+
+  void scenesAreRefusedWhereTheyAreWrong() {
+    QFETCH(QString, from);
+    QFETCH(QString, to);
+    QFETCH(QString, mark);
+    QFETCH(QString, expected);
+    const std::string original = read_file(resource_path("scenes/stack.scene.json"));
+    const std::string text = edited(original, from.toStdString(), to.toStdString());
+    const std::size_t at = original.find(from.toStdString());
+    const std::size_t in_edit = to.toStdString().find(mark.toStdString());
+    QVERIFY2(in_edit != std::string::npos, "the mark is not in the edit");
+    const std::string prefix = "stack.scene.json:" + line_column(text, at + in_edit) + ": " + expected.toStdString();
+    const SceneLoad l = parse_scene(text, "stack.scene.json");
+    QVERIFY(!l.ok());
+    QVERIFY2(l.error.rfind(prefix, 0) == 0, (l.error + "\n  expected: " + prefix).c_str());
+    // No raw control character reaches a terminal.
+    QVERIFY2(std::none_of(l.error.begin(), l.error.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20; }),
+             "a control character in the message");
+    // A scene inside a session is refused by the same reader, at the same path.
+    QVERIFY(!parse_scene(text, "").ok());
+  }
+
+  // The rule agrees with the project's own PDDL lexer: every name it accepts is one name
+  // token there (the lexer reads more — '.', '=', a leading digit — which the grammar does not).
+  void sceneNamesAreOneTokenToThePddlLexer() {
+    for (const char* good : {"t1", "red", "x", "Block-2", "a_b", "stack-right", "ROBOT"}) {
+      QVERIFY2(pddl_name_problem(good).empty(), good);
+      pddl::Diagnostics d;
+      pddl::Lexer lexer(good, "name", d);
+      const pddl::Token t = lexer.next();
+      QCOMPARE(t.kind, pddl::TokenKind::Name);
+      QCOMPARE(std::string(t.text), std::string(good));
+      QCOMPARE(lexer.next().kind, pddl::TokenKind::End);
+      QVERIFY(!d.has_errors());
+    }
+    for (const char* bad : {"-", "?x", ":init", "#", "a b", "(a)", "a;b", "1a", "a.b", "=", "either", "NOT"})
+      QVERIFY2(!pddl_name_problem(bad).empty(), bad);
+  }
+
+  // Every shipped scene still loads (the bounds are the cell's, not tighter).
+  void shippedScenesAreWithinTheBounds() {
+    for (const char* name : {"pickplace", "stack", "rearrange"}) {
+      const SceneLoad l = load_scene(resource_path(std::string("scenes/") + name + ".scene.json"));
+      QVERIFY2(l.ok(), l.error.c_str());
+    }
+    const SceneLoad defaults = parse_scene(write_scene(Scene{"default", "", World{default_cell(), {}}, {}}), "d");
+    QVERIFY2(defaults.ok(), defaults.error.c_str());
   }
 
   void missingFileIsOneLine() {
