@@ -3,6 +3,7 @@
 // LLM receives them in the replanning loop.
 
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -36,6 +37,32 @@ std::string shown_name(const std::string& path) {
   return std::filesystem::path(path).filename().string();
 }
 
+// The program, read no further than one byte past the sandbox's size budget: a file over it
+// (even a 5 GB one) is the script error the check would give, found by its size, never loaded.
+// A missing or unreadable file is the same report as for any other input file.
+std::optional<pddl::SourceText> read_program(const std::string& path) {
+  const script::Budgets budgets;
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status) || std::filesystem::is_directory(status)) return read_text(path);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return read_text(path);
+  const auto too_large = [&](std::uintmax_t bytes) -> std::optional<pddl::SourceText> {
+    std::cout << script::format_error(script::program_too_large(bytes, budgets), "", shown_name(path));
+    return std::nullopt;
+  };
+  if (std::filesystem::is_regular_file(status)) {
+    const std::uintmax_t size = std::filesystem::file_size(path, ec);
+    if (!ec && size > budgets.max_source_bytes) return too_large(size);
+  }
+  pddl::SourceText source{path, std::string(budgets.max_source_bytes + 1, '\0')};
+  in.read(source.text.data(), static_cast<std::streamsize>(source.text.size()));
+  source.text.resize(static_cast<std::size_t>(in.gcount()));
+  // A pipe (or a file that grew): only a lower bound is known.
+  if (source.text.size() > budgets.max_source_bytes) return too_large(source.text.size());
+  return source;
+}
+
 // Prints the static check's findings; true when there were any.
 bool print_check(const pddl::SourceText& program, const world::Cell& cell) {
   const auto errors = script::check_robot_program(program.text, cell);
@@ -45,7 +72,7 @@ bool print_check(const pddl::SourceText& program, const world::Cell& cell) {
 }
 
 int run_check(const ScriptOptions& o) {
-  const auto program = read_text(o.program);
+  const auto program = read_program(o.program);
   if (!program) return kExitErrors;
   if (print_check(*program, world::default_cell())) return kExitErrors;
   std::cout << o.program << ": ok\n";
@@ -85,7 +112,7 @@ std::optional<pddl::Domain> load_domain() {
 }
 
 int run_run(const ScriptOptions& o) {
-  const auto program = read_text(o.program);
+  const auto program = read_program(o.program);
   if (!program) return kExitErrors;
   const auto world = load_world(o.scene);
   if (!world) return kExitErrors;

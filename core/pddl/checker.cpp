@@ -2,6 +2,9 @@
 
 #include <absl/container/flat_hash_set.h>
 #include <algorithm>
+#include <string_view>
+#include <type_traits>
+#include <vector>
 
 #include "pddl/did_you_mean.h"
 #include "pddl/invariant_check.h"
@@ -10,6 +13,19 @@
 
 namespace nesy::pddl {
 namespace {
+
+// A hint only for a diagnostic that is kept: past the cap the diagnostic is dropped, so its
+// did-you-mean (linear in the candidates) is not computed, nor the list of candidates — a
+// problem with a million unknown names costs as many suggestions as are shown.
+std::string hint_for(const Diagnostics& diags, std::string_view name, const std::vector<std::string_view>& candidates) {
+  return diags.full() ? std::string() : did_you_mean(name, candidates);
+}
+
+template <typename Candidates>
+requires std::is_invocable_r_v<std::vector<std::string_view>, Candidates> std::string hint_for(
+    const Diagnostics& diags, std::string_view name, Candidates&& candidates) {
+  return diags.full() ? std::string() : did_you_mean(name, candidates());
+}
 
 std::string quoted(std::string_view s) {
   return "'" + std::string(s) + "'";
@@ -54,7 +70,7 @@ class AtomChecker {
     if (info == nullptr) {
       diags_.error("pddl.check.unknown-predicate", file_, atom.origin.range,
                    "unknown predicate " + quoted(atom.predicate) + " in " + std::string(where),
-                   did_you_mean(atom.predicate, d_.predicate_names()));
+                   hint_for(diags_, atom.predicate, [&] { return d_.predicate_names(); }));
       return false;
     }
     predicate_id_ = info->id;
@@ -195,7 +211,7 @@ class AtomChecker {
     if (params_ != nullptr) {
       for (const TypedName& p : *params_) names.push_back(p.name);
     }
-    std::string hint = did_you_mean(t.name, names);
+    std::string hint = hint_for(diags_, t.name, names);
     if (hint.empty()) hint = "declare it in ':parameters'";
     diags_.error("pddl.check.unknown-variable", file_, t.origin.range,
                  "variable " + quoted(t.name) + " is not a parameter of this action", std::move(hint));
@@ -203,12 +219,12 @@ class AtomChecker {
 
   void report_unknown_name(const Term& t) {
     if (objects_ != nullptr) {
-      std::string hint = did_you_mean(t.name, objects_->names());
+      std::string hint = hint_for(diags_, t.name, [&] { return objects_->names(); });
       if (hint.empty()) hint = "declare it in ':objects'";
       diags_.error("pddl.check.unknown-object", file_, t.origin.range,
                    "unknown object " + quoted(t.name) + ": it is not declared in ':objects'", std::move(hint));
     } else {
-      std::string hint = did_you_mean(t.name, d_.constant_names());
+      std::string hint = hint_for(diags_, t.name, [&] { return d_.constant_names(); });
       if (hint.empty()) hint = "declare it in ':constants', or use a parameter '?" + t.name + "'";
       diags_.error("pddl.check.unknown-constant", file_, t.origin.range,
                    "unknown constant " + quoted(t.name) + " in the domain", std::move(hint));
@@ -272,7 +288,7 @@ void check_types_known(const DomainIndex& d, const std::vector<TypedName>& items
       if (d.type(t) >= 0) continue;
       const SourceRange where = item.type_origin.range.valid() ? item.type_origin.range : item.origin.range;
       diags.error("pddl.check.unknown-type", file, where, "unknown type " + quoted(t) + " for " + quoted(item.name),
-                  did_you_mean(t, d.type_names()));
+                  hint_for(diags, t, [&] { return d.type_names(); }));
     }
   }
 }
@@ -332,7 +348,7 @@ void check_domain(const Domain& domain, const std::string& file, Diagnostics& di
         diags.warning("pddl.check.implicit-type", file, t.origin.range,
                       "type " + quoted(parent) + " is used as the parent of " + quoted(t.name) +
                           " but never declared; it is taken to be a subtype of 'object'",
-                      did_you_mean(parent, index.type_names()));
+                      hint_for(diags, parent, [&] { return index.type_names(); }));
       }
     }
   }
@@ -396,7 +412,7 @@ void check_domain(const Domain& domain, const std::string& file, Diagnostics& di
           for (const FunctionDecl& fd : domain.functions) names.push_back(fd.name);
           diags.error("pddl.check.unknown-function", file, inc.function->origin.range,
                       "unknown function " + quoted(inc.function->function),
-                      did_you_mean(inc.function->function, names));
+                      hint_for(diags, inc.function->function, names));
         } else {
           (void)atoms.check_args(f->name, inc.function->args, f->params, param_types(index, f->params),
                                  inc.function->origin.range, "function");
@@ -463,7 +479,7 @@ void check_problem(const DomainIndex& index, const Problem& problem, const std::
       std::vector<std::string_view> names;
       for (const FunctionDecl& fd : domain.functions) names.push_back(fd.name);
       diags.error("pddl.check.unknown-function", file, v.term.origin.range,
-                  "unknown function " + quoted(v.term.function), did_you_mean(v.term.function, names));
+                  "unknown function " + quoted(v.term.function), hint_for(diags, v.term.function, names));
       continue;
     }
     (void)atoms.check_args(f->name, v.term.args, f->params, param_types(index, f->params), v.term.origin.range,

@@ -54,6 +54,8 @@ class Diagnostics {
   [[nodiscard]] bool has_errors() const { return errors_ > 0; }
   [[nodiscard]] bool empty() const { return items_.empty(); }
   [[nodiscard]] std::size_t dropped() const { return dropped_; }
+  // The next diagnostic would be dropped.
+  [[nodiscard]] bool full() const { return items_.size() >= limit_; }
 
   void append(const Diagnostics& other);
 

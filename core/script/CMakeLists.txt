@@ -23,8 +23,10 @@ nesy_floor(NAME script
     recording_backend.cpp
     rw_api.cpp
     static_check.cpp
+    string_escapes.cpp
     symbolic_backend.cpp
     translator.cpp
+    utf8.cpp
     value.cpp
   FLOORS pddl world
   PRIVATE fmt::fmt

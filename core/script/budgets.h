@@ -20,6 +20,7 @@ struct Budgets {
   double max_seconds = 5.0;                  // wall clock for one run
   std::size_t max_source_bytes = 1'000'000;  // the program text itself
   std::size_t max_output = 100'000;          // characters printed
+  std::size_t max_check_steps = 10'000'000;  // the static check's analysis steps (static_check.h)
 };
 
 }  // namespace nesy::script

@@ -11,6 +11,7 @@
 #include "script/interpreter.h"
 #include "script/interpreter_internal.h"
 #include "script/range.h"
+#include "script/utf8.h"
 
 namespace nesy::script {
 
@@ -31,16 +32,27 @@ Value builtin_print(Interpreter& in, CallArgs& args) {
     target = **s;
   }
   std::string line;
+  // Each piece goes to stdout on its own, as CPython writes it: a lone surrogate from a
+  // "\ud800" escape cannot be encoded, and what came before it is still printed.
+  const auto add = [&](const std::string& piece) {
+    if (const auto s = utf8::find_surrogate(piece)) {
+      in.write_output(line);
+      in.raise("UnicodeEncodeError",
+               fmt::format("'utf-8' codec can't encode character '\\u{:04x}' in position {}: surrogates not allowed",
+                           static_cast<unsigned>(s->cp), s->index));
+    }
+    line += piece;
+  };
   for (std::size_t i = 0; i < args.positional.size(); ++i) {
-    if (i > 0) line += sep;
+    if (i > 0) add(sep);
     try {
-      line += str(args.positional[i], in.budgets().max_output);
+      add(str(args.positional[i], in.budgets().max_output));
     } catch (const ValueLimit&) {
       in.raise("RuntimeError", fmt::format("output budget exceeded ({} characters printed)", in.budgets().max_output));
     }
-    if (line.size() > in.budgets().max_output) break;
+    if (line.size() > in.budgets().max_output && utf8::code_points(line) > in.budgets().max_output) break;
   }
-  line += end;
+  add(end);
   in.write_output(line);
   return NoneType{};
 }

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "script/utf8.h"
+
 namespace nesy::script {
 
 namespace {
@@ -18,7 +20,7 @@ std::string_view trim(std::string_view s) {
 }
 
 bool is_syntax(const std::string& type) {
-  return type == "SyntaxError" || type == "IndentationError";
+  return type == "SyntaxError" || type == "IndentationError" || type == "TabError";
 }
 
 }  // namespace
@@ -47,17 +49,24 @@ std::string ScriptError::failure_code() const {
 
 std::string_view source_line(std::string_view source, int line) {
   if (line <= 0) return {};
+  if (source.starts_with("\xEF\xBB\xBF")) source.remove_prefix(3);
+  // Lines end in "\n", "\r\n" or "\r", as the lexer reads them.
+  const auto line_end = [&](std::size_t from) { return source.find_first_of("\r\n", from); };
   std::size_t start = 0;
   for (int i = 1; i < line; ++i) {
-    const std::size_t nl = source.find('\n', start);
-    if (nl == std::string_view::npos) return {};
-    start = nl + 1;
+    const std::size_t end = line_end(start);
+    if (end == std::string_view::npos) return {};
+    start = end + (source.compare(end, 2, "\r\n") == 0 ? 2 : 1);
   }
-  const std::size_t end = source.find('\n', start);
+  const std::size_t end = line_end(start);
   std::string_view text = source.substr(start, end == std::string_view::npos ? std::string_view::npos : end - start);
   // A quoted line is for orientation, not a way to echo a 10 MB literal back.
   constexpr std::size_t kMaxQuoted = 200;
-  if (text.size() > kMaxQuoted) text = text.substr(0, kMaxQuoted);
+  if (text.size() > kMaxQuoted) {
+    std::size_t cut = kMaxQuoted;
+    while (cut > 0 && !utf8::is_lead(text[cut])) --cut;  // not inside a character
+    text = text.substr(0, cut);
+  }
   return text;
 }
 
@@ -65,7 +74,8 @@ std::string format_error(const ScriptError& error, std::string_view source, std:
   std::string out;
   const auto quote = [&](int line) {
     const std::string_view text = trim(source_line(source, line));
-    if (!text.empty()) out += fmt::format("    {}\n", text);
+    // A line that is not UTF-8 is not echoed (CPython shows none): the text goes to the LLM.
+    if (!text.empty() && !utf8::validate(text)) out += fmt::format("    {}\n", text);
   };
   if (is_syntax(error.type())) {
     if (error.line() > 0) {

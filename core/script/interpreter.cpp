@@ -8,6 +8,7 @@
 #include <new>
 
 #include "script/interpreter_internal.h"
+#include "script/utf8.h"
 
 namespace nesy::script {
 
@@ -120,9 +121,13 @@ Value Interpreter::make_tuple(std::vector<Value> items) {
 }
 
 Value Interpreter::make_string(std::string text) {
+  // Characters as len() counts them (code points), not UTF-8 bytes.
   if (text.size() > budgets_.max_string) {
-    raise("RuntimeError", fmt::format("string length budget exceeded: a string of {} characters (limit {})",
-                                      text.size(), budgets_.max_string));
+    const std::size_t chars = utf8::code_points(text);
+    if (chars > budgets_.max_string) {
+      raise("RuntimeError", fmt::format("string length budget exceeded: a string of {} characters (limit {})", chars,
+                                        budgets_.max_string));
+    }
   }
   allocate(text.size() / 16 + 1);
   charge(text.size() / 16);
@@ -146,10 +151,12 @@ HandleObject* Interpreter::make_handle(std::string type_name, std::string repr_t
 }
 
 void Interpreter::write_output(std::string_view text) {
-  if (output_.size() + text.size() > budgets_.max_output) {
+  const std::size_t chars = utf8::code_points(text);
+  if (output_chars_ + chars > budgets_.max_output) {
     raise("RuntimeError", fmt::format("output budget exceeded ({} characters printed)", budgets_.max_output));
   }
   output_ += text;
+  output_chars_ += chars;
 }
 
 std::string Interpreter::to_str(const Value& v) {

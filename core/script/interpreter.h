@@ -108,6 +108,7 @@ class Interpreter {
   std::vector<Frame> frames_;
   Value return_value_;
   std::string output_;
+  std::size_t output_chars_ = 0;  // code points in output_: the output budget counts characters
   std::int64_t steps_ = 0;
   std::size_t cells_ = 0;
   std::chrono::steady_clock::time_point deadline_;

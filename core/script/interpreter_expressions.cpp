@@ -6,6 +6,7 @@
 
 #include "pddl/did_you_mean.h"
 #include "script/interpreter.h"
+#include "script/utf8.h"
 
 namespace nesy::script {
 
@@ -116,13 +117,16 @@ Value Interpreter::eval_name(const Expr& e) {
 
 Value Interpreter::eval_fstring(const Expr& e) {
   std::string out;
+  std::size_t chars = 0;  // code points so far: stop building once over the budget
   for (const auto& part : e.items) {
+    const std::size_t before = out.size();
     if (part->kind == ExprKind::Str) {
       out += part->text;
     } else {
       out += to_str(eval(*part));
     }
-    if (out.size() > budgets_.max_string) break;
+    chars += utf8::code_points(std::string_view(out).substr(before));
+    if (chars > budgets_.max_string) break;
   }
   return make_string(std::move(out));
 }

@@ -7,6 +7,7 @@
 #include "script/interpreter.h"
 #include "script/interpreter_internal.h"
 #include "script/range.h"
+#include "script/utf8.h"
 
 namespace nesy::script {
 
@@ -38,9 +39,13 @@ Value Interpreter::subscript(const Value& container, const Value& index) {
   if (const auto* t = std::get_if<TupleObject*>(&container)) return sequence((*t)->items, "tuple");
   if (const auto* s = std::get_if<StrRef>(&container)) {
     if (!is_int(index)) raise("TypeError", fmt::format("string indices must be integers, not '{}'", type_name(index)));
-    const auto i = normalise(as_int(index), (*s)->size());
+    // Python indexes code points; the text is UTF-8.
+    const std::string& text = **s;
+    const std::vector<std::size_t> at = utf8::offsets(text);
+    const auto i = normalise(as_int(index), at.empty() ? text.size() : at.size() - 1);
     if (!i) raise("IndexError", "string index out of range");
-    return make_str(std::string(1, (**s)[*i]));
+    if (at.empty()) return make_str(std::string(1, text[*i]));
+    return make_str(text.substr(at[*i], at[*i + 1] - at[*i]));
   }
   if (const auto* d = std::get_if<DictObject*>(&container)) {
     const auto key = dict_key(index);
@@ -129,8 +134,14 @@ Value Interpreter::slice(const Value& container, const Expr& s) {
     return make_tuple(std::move(items));
   }
   if (const auto* str_value = std::get_if<StrRef>(&container)) {
+    const std::string& text = **str_value;
+    const std::vector<std::size_t> at = utf8::offsets(text);  // code points, as Python slices
     std::string out;
-    for (std::size_t i : pick((*str_value)->size())) out += (**str_value)[i];
+    if (at.empty()) {
+      for (std::size_t i : pick(text.size())) out += text[i];
+    } else {
+      for (std::size_t i : pick(at.size() - 1)) out.append(text, at[i], at[i + 1] - at[i]);
+    }
     return make_string(std::move(out));
   }
   raise("TypeError", fmt::format("'{}' object is not subscriptable", type_name(container)));

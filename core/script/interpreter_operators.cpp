@@ -9,6 +9,7 @@
 #include "script/interpreter.h"
 #include "script/interpreter_internal.h"
 #include "script/range.h"
+#include "script/utf8.h"
 
 namespace nesy::script {
 
@@ -211,7 +212,7 @@ Value Interpreter::binary(std::string_view op, const Value& a, const Value& b) {
   // Sequences: concatenation and repetition.
   if (op == "+") {
     if (std::holds_alternative<StrRef>(a) && std::holds_alternative<StrRef>(b)) {
-      const std::size_t n = std::get<StrRef>(a)->size() + std::get<StrRef>(b)->size();
+      const std::size_t n = utf8::code_points(*std::get<StrRef>(a)) + utf8::code_points(*std::get<StrRef>(b));
       if (n > budgets_.max_string) {
         raise("RuntimeError", fmt::format("string length budget exceeded: a string of {} characters (limit {})", n,
                                           budgets_.max_string));
@@ -253,14 +254,14 @@ Value Interpreter::binary(std::string_view op, const Value& a, const Value& b) {
       }
       std::int64_t n = std::max<std::int64_t>(0, as_int(count));
       if (const auto* s = std::get_if<StrRef>(&seq)) {
-        const auto len = static_cast<std::int64_t>((*s)->size());
+        const auto len = static_cast<std::int64_t>(utf8::code_points(**s));  // the budget counts characters
         if (len == 0) n = 0;  // '' * 10**18 is '' — without looping 10**18 times
         if (len > 0 && n > static_cast<std::int64_t>(budgets_.max_string) / len) {
           raise("RuntimeError", fmt::format("string length budget exceeded: a string of {} characters (limit {})",
                                             static_cast<double>(len) * static_cast<double>(n), budgets_.max_string));
         }
         std::string out;
-        out.reserve(static_cast<std::size_t>(len * n));
+        out.reserve((*s)->size() * static_cast<std::size_t>(n));
         for (std::int64_t i = 0; i < n; ++i) out += **s;
         return make_string(std::move(out));
       }

@@ -6,6 +6,7 @@
 
 #include "script/interpreter.h"
 #include "script/range.h"
+#include "script/utf8.h"
 
 namespace nesy::script {
 
@@ -170,7 +171,7 @@ std::vector<Value> Interpreter::iterate(const Value& v) {
   if (const auto* s = std::get_if<StrRef>(&v)) {
     std::vector<Value> chars;
     const std::string& text = **s;
-    check_collection(text.size(), "str");
+    check_collection(utf8::code_points(text), "str");
     for (std::size_t i = 0; i < text.size();) {
       // One code point per item (UTF-8 continuation bytes stay with their lead byte).
       std::size_t j = i + 1;

@@ -9,13 +9,17 @@
 #include <string>
 
 #include "script/error.h"
+#include "script/string_escapes.h"
+#include "script/utf8.h"
 
 namespace nesy::script {
 
 namespace {
 
-// CPython's own limit ("too many levels of indentation") and our parser's nesting bound.
+// CPython's own limits (Parser/tokenizer.h): MAXINDENT, "too many levels of indentation"
+// (99 indented blocks); MAXLEVEL, "too many nested parentheses" (200 open brackets).
 constexpr std::size_t kMaxIndentLevels = 100;
+constexpr int kMaxBracketLevels = 200;
 
 bool is_ident_start(char c) {
   return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
@@ -38,7 +42,7 @@ class Lexer {
   Lexer(std::string_view src, std::size_t max_string) : src_(src), max_string_(max_string) {}
 
   std::vector<Token> run() {
-    indents_.push_back(0);
+    indents_.push_back({0, 0});
     while (pos_ < src_.size()) {
       if (at_line_start_ && depth_ == 0) {
         if (!indentation()) continue;  // a blank or comment-only line
@@ -77,34 +81,51 @@ class Lexer {
 
   // Measures the indentation at the start of a line and emits Indent/Dedent. Returns false
   // (having consumed the line) for blank and comment-only lines, which do not count.
+  // CPython's rule: the width with tabs to multiples of 8 (`col`) and of 1 (`alt`) must order
+  // the lines the same way, or the indentation depends on the tab size: TabError. A form feed
+  // resets both to 0.
   bool indentation() {
-    std::size_t width = 0;
+    std::size_t col = 0;
+    std::size_t alt = 0;
     while (pos_ < src_.size() && (src_[pos_] == ' ' || src_[pos_] == '\t' || src_[pos_] == '\f')) {
-      width = src_[pos_] == '\t' ? (width / 8 + 1) * 8 : width + 1;
+      if (src_[pos_] == ' ') {
+        ++col;
+        ++alt;
+      } else if (src_[pos_] == '\t') {
+        col = (col / 8 + 1) * 8;
+        ++alt;
+      } else {
+        col = alt = 0;
+      }
       ++pos_;
     }
     if (pos_ >= src_.size()) return false;
     const char c = src_[pos_];
-    if (c == '#' || c == '\n' || c == '\r') {
+    if (c == '#' || c == '\n') {
       while (pos_ < src_.size() && src_[pos_] != '\n') ++pos_;
       if (pos_ < src_.size()) newline();
       return false;
     }
     at_line_start_ = false;
-    if (width > indents_.back()) {
+    const auto tab_error = [&] {
+      throw ScriptError("TabError", "inconsistent use of tabs and spaces in indentation", line_);
+    };
+    if (col > indents_.back().col) {
       if (indents_.size() >= kMaxIndentLevels) {
         throw ScriptError("IndentationError", "too many levels of indentation", line_);
       }
-      indents_.push_back(width);
+      if (alt <= indents_.back().alt) tab_error();
+      indents_.push_back({col, alt});
       push(TokenKind::Indent, "", line_, 1);
     } else {
-      while (width < indents_.back()) {
+      while (col < indents_.back().col) {
         indents_.pop_back();
         push(TokenKind::Dedent, "", line_, 1);
       }
-      if (width != indents_.back()) {
+      if (col != indents_.back().col) {
         throw ScriptError("IndentationError", "unindent does not match any outer indentation level", line_);
       }
+      if (alt != indents_.back().alt) tab_error();
     }
     return true;
   }
@@ -117,7 +138,7 @@ class Lexer {
 
   void lex_one() {
     const char c = src_[pos_];
-    if (c == ' ' || c == '\t' || c == '\f' || c == '\r') {
+    if (c == ' ' || c == '\t' || c == '\f') {
       ++pos_;
       return;
     }
@@ -134,10 +155,8 @@ class Lexer {
       return;
     }
     if (c == '\\') {
-      std::size_t next = pos_ + 1;
-      if (next < src_.size() && src_[next] == '\r') ++next;
-      if (next < src_.size() && src_[next] == '\n') {
-        pos_ = next;
+      if (pos_ + 1 < src_.size() && src_[pos_ + 1] == '\n') {
+        ++pos_;
         newline();
         return;
       }
@@ -248,6 +267,10 @@ class Lexer {
     const bool triple = pos_ + 2 < src_.size() && src_[pos_ + 1] == quote && src_[pos_ + 2] == quote;
     pos_ += triple ? 3 : 1;
     std::string value;
+    std::size_t chars = 0;     // code points in `value`: the budget counts what len() counts
+    std::size_t counted = 0;   // bytes of `value` already counted
+    std::size_t position = 0;  // CPython's position in the literal, for escape errors
+    std::string escape_error;  // reported once the literal is closed, on its last line, as CPython does
     while (true) {
       if (pos_ >= src_.size() || (!triple && src_[pos_] == '\n')) {
         fail(fmt::format("unterminated {}string literal (detected at line {})", triple ? "triple-quoted " : "", line_),
@@ -258,7 +281,8 @@ class Lexer {
         pos_ += triple ? 3 : 1;
         break;
       }
-      if (value.size() >= max_string_) {
+      for (; counted < value.size(); ++counted) chars += utf8::is_lead(value[counted]) ? 1 : 0;
+      if (chars >= max_string_) {
         throw ScriptError(
             "RuntimeError",
             fmt::format("string length budget exceeded: a string literal longer than {} characters", max_string_),
@@ -266,24 +290,39 @@ class Lexer {
       }
       if (c == '\n') {
         value += c;
+        ++position;
         newline();
         continue;
       }
-      if (c == '\\' && !raw && pos_ + 1 < src_.size()) {
-        escape(value);
-        continue;
-      }
-      if (c == '\\' && raw && pos_ + 1 < src_.size()) {
-        value += c;
-        ++pos_;
-        if (src_[pos_] == '\n') {
-          value += '\n';
+      if (c == '\\' && pos_ + 1 < src_.size()) {
+        if (src_[pos_ + 1] == '\n') {
+          // A backslash-newline: the raw string keeps both, the plain one neither.
+          if (raw) value += "\\\n";
+          position += 2;
+          ++pos_;
           newline();
           continue;
         }
+        if (raw) {
+          // The backslash and the character after it (a quote does not end the literal).
+          value += c;
+          ++pos_;
+          ++position;
+        } else {
+          EscapeResult e = decode_escape(src_.substr(pos_), position, quote, value);
+          if (!e.error.empty() && escape_error.empty()) escape_error = std::move(e.error);
+          pos_ += e.length;
+          position += e.length;
+          continue;
+        }
       }
+      // CPython counts a non-ASCII character as the ten bytes of its \UXXXXXXXX form.
+      const auto byte = static_cast<unsigned char>(src_[pos_]);
+      position += byte < 0x80 ? 1 : utf8::is_lead(src_[pos_]) ? 10 : 0;
+      if (f && src_[pos_] == '}') position = 0;  // f-string literal parts are decoded one by one
       value += src_[pos_++];
     }
+    if (!escape_error.empty()) fail(escape_error);
     Token t;
     t.kind = TokenKind::String;
     t.text = std::move(value);
@@ -291,74 +330,6 @@ class Lexer {
     t.column = col;
     t.fstring = f;
     tokens_.push_back(std::move(t));
-  }
-
-  void escape(std::string& out) {
-    const char e = src_[pos_ + 1];
-    pos_ += 2;
-    switch (e) {
-      case '\n':
-        --pos_;
-        newline();
-        return;
-      case 'n':
-        out += '\n';
-        return;
-      case 't':
-        out += '\t';
-        return;
-      case 'r':
-        out += '\r';
-        return;
-      case '0':
-        out += '\0';
-        return;
-      case '\\':
-        out += '\\';
-        return;
-      case '\'':
-        out += '\'';
-        return;
-      case '"':
-        out += '"';
-        return;
-      case 'a':
-        out += '\a';
-        return;
-      case 'b':
-        out += '\b';
-        return;
-      case 'f':
-        out += '\f';
-        return;
-      case 'v':
-        out += '\v';
-        return;
-      case 'x': {
-        if (pos_ + 2 > src_.size() || std::isxdigit(static_cast<unsigned char>(src_[pos_])) == 0 ||
-            std::isxdigit(static_cast<unsigned char>(src_[pos_ + 1])) == 0) {
-          fail("(unicode error) 'unicodeescape' codec can't decode bytes: truncated \\xXX escape");
-        }
-        const unsigned v = static_cast<unsigned>(std::strtoul(std::string(src_.substr(pos_, 2)).c_str(), nullptr, 16));
-        pos_ += 2;
-        append_utf8(out, v);
-        return;
-      }
-      default:
-        // Python keeps unknown escapes as written (with a warning).
-        out += '\\';
-        out += e;
-        return;
-    }
-  }
-
-  static void append_utf8(std::string& out, unsigned cp) {
-    if (cp < 0x80) {
-      out += static_cast<char>(cp);
-    } else {
-      out += static_cast<char>(0xC0 | (cp >> 6));
-      out += static_cast<char>(0x80 | (cp & 0x3F));
-    }
   }
 
   void operator_token() {
@@ -377,6 +348,7 @@ class Lexer {
   void emit_op(std::string_view op, int col) {
     pos_ += op.size();
     if (op == "(" || op == "[" || op == "{") {
+      if (depth_ >= kMaxBracketLevels) fail("too many nested parentheses");
       if (depth_ == 0) {
         bracket_char_ = op[0];
         bracket_line_ = line_;
@@ -419,14 +391,61 @@ class Lexer {
   char bracket_char_ = '(';
   int bracket_line_ = 1;
   bool at_line_start_ = true;
-  std::vector<std::size_t> indents_;
+  struct Indent {
+    std::size_t col = 0;  // tabs to multiples of 8
+    std::size_t alt = 0;  // tabs as one column
+  };
+  std::vector<Indent> indents_;
   std::vector<Token> tokens_;
 };
 
 }  // namespace
 
+namespace {
+
+// CPython refuses a program that is not UTF-8 before tokenizing it; so do we, at the byte.
+void check_utf8(std::string_view source) {
+  const auto bad = utf8::validate(source);
+  if (!bad) return;
+  int line = 1;
+  std::size_t line_start = 0;
+  for (std::size_t i = 0; i < bad->offset; ++i) {
+    if (source[i] == '\r' && i + 1 < bad->offset && source[i + 1] == '\n') ++i;
+    if (source[i] == '\n' || source[i] == '\r') {
+      ++line;
+      line_start = i + 1;
+    }
+  }
+  const std::size_t column = utf8::code_points(source.substr(line_start, bad->offset - line_start)) + 1;
+  throw ScriptError("SyntaxError",
+                    fmt::format("(unicode error) 'utf-8' codec can't decode byte 0x{:02x} in column {}: {}",
+                                static_cast<unsigned char>(source[bad->offset]), column, bad->reason),
+                    line);
+}
+
+// Python reads "\r\n" and a lone "\r" as "\n" (universal newlines), in strings too.
+std::string universal_newlines(std::string_view source) {
+  std::string out;
+  out.reserve(source.size());
+  for (std::size_t i = 0; i < source.size(); ++i) {
+    if (source[i] != '\r') {
+      out += source[i];
+      continue;
+    }
+    out += '\n';
+    if (i + 1 < source.size() && source[i + 1] == '\n') ++i;
+  }
+  return out;
+}
+
+}  // namespace
+
 std::vector<Token> tokenize(std::string_view source, std::size_t max_string_length) {
-  return Lexer(source, max_string_length).run();
+  if (source.starts_with("\xEF\xBB\xBF")) source.remove_prefix(3);  // a UTF-8 BOM, skipped as CPython does
+  check_utf8(source);
+  if (source.find('\r') == std::string_view::npos) return Lexer(source, max_string_length).run();
+  const std::string text = universal_newlines(source);
+  return Lexer(text, max_string_length).run();
 }
 
 }  // namespace nesy::script

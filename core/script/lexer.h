@@ -1,7 +1,7 @@
 #pragma once
 
 // Indentation-aware tokenizer for the robot-program subset. Throws ScriptError
-// (SyntaxError, IndentationError, or a budget RuntimeError for an over-long literal).
+// (SyntaxError, IndentationError, TabError, or a budget RuntimeError for an over-long literal).
 
 #include <cstddef>
 #include <string_view>

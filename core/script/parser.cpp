@@ -44,7 +44,7 @@ ExprPtr Parser::sealed(ExprPtr e) const {
   for (const ast::Keyword& k : e->keywords) d = std::max(d, k.value->depth);
   e->depth = d + 1;
   if (e->depth > limits_.max_expression_depth) {
-    throw ScriptError("SyntaxError", "too many nested parentheses or operators in one expression", e->line);
+    throw ScriptError("RecursionError", "maximum recursion depth exceeded during compilation", e->line);
   }
   return e;
 }

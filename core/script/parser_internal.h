@@ -74,11 +74,11 @@ class Parser {
   }
   ast::ExprPtr sealed(ast::ExprPtr e) const;
 
-  // Bounds the parser's own recursion (the grammar nests through test()).
+  // Bounds the parser's own recursion (the grammar nests through test()); see ParseLimits.
   struct Nest {
     explicit Nest(Parser& p) : parser(p) {
-      if (++parser.nesting_ > parser.limits_.max_expression_depth) {
-        throw ScriptError("SyntaxError", "too many nested parentheses or operators in one expression", parser.line());
+      if (++parser.nesting_ > 2 * parser.limits_.max_expression_depth) {
+        throw ScriptError("RecursionError", "maximum recursion depth exceeded during compilation", parser.line());
       }
     }
     ~Nest() { --parser.nesting_; }

@@ -13,12 +13,16 @@ namespace {
 
 std::optional<ScriptError> oversized(std::string_view source, const Budgets& budgets) {
   if (source.size() <= budgets.max_source_bytes) return std::nullopt;
-  return ScriptError(
-      "RuntimeError",
-      fmt::format("program size budget exceeded: {} bytes (limit {})", source.size(), budgets.max_source_bytes), 1);
+  return program_too_large(source.size(), budgets);
 }
 
 }  // namespace
+
+ScriptError program_too_large(std::uintmax_t bytes, const Budgets& budgets) {
+  return ScriptError("RuntimeError",
+                     fmt::format("program size budget exceeded: {} bytes (limit {})", bytes, budgets.max_source_bytes),
+                     1);
+}
 
 std::vector<ScriptError> check_robot_program(std::string_view source, const world::Cell& cell, const Budgets& budgets) {
   CheckEnvironment env;

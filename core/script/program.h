@@ -23,6 +23,11 @@ struct RunResult {
   [[nodiscard]] bool ok() const { return !error.has_value(); }
 };
 
+// "RuntimeError: program size budget exceeded: N bytes (limit M)" at line 1 (failure code
+// code.type, like every budget). Also what `nesyplan script` reports for a file over the
+// budget, found by its size before it is read.
+[[nodiscard]] ScriptError program_too_large(std::uintmax_t bytes, const Budgets& budgets = {});
+
 // Static check for a program bound to `cell`'s rw API (see static_check.h).
 [[nodiscard]] std::vector<ScriptError> check_robot_program(std::string_view source, const world::Cell& cell,
                                                            const Budgets& budgets = {});

@@ -29,7 +29,9 @@ struct CheckEnvironment {
 
 [[nodiscard]] std::vector<ScriptError> check_program(std::string_view source, const CheckEnvironment& env,
                                                      const Budgets& budgets = {});
-// On an already parsed module.
-[[nodiscard]] std::vector<ScriptError> check_module(const ast::Module& module, const CheckEnvironment& env);
+// On an already parsed module. The analysis stops at Budgets::max_check_steps with a
+// RuntimeError at the statement it reached, after the findings made until then.
+[[nodiscard]] std::vector<ScriptError> check_module(const ast::Module& module, const CheckEnvironment& env,
+                                                    const Budgets& budgets = {});
 
 }  // namespace nesy::script

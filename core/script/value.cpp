@@ -3,8 +3,10 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <optional>
 
 #include "script/ast.h"
+#include "script/utf8.h"
 
 namespace nesy::script {
 
@@ -21,13 +23,35 @@ void enter(int depth) {
   if (depth > kMaxValueDepth) throw ValueLimit{ValueLimit::Kind::Depth};
 }
 
+// The code point of the two- or three-byte sequence at s[i] when repr must escape it, as
+// CPython's str.isprintable() decides: the C1 controls, U+00A0, U+00AD and surrogates. (Other
+// non-printable code points beyond Latin-1 pass through: docs/script.md, differences.)
+std::optional<char32_t> unprintable_at(const std::string& s, std::size_t i) {
+  const auto b = [&](std::size_t k) { return static_cast<unsigned char>(s[i + k]); };
+  if (b(0) == 0xC2 && i + 1 < s.size()) {
+    const char32_t cp = 0x80 | (b(1) & 0x3F);
+    if (cp <= 0xA0 || cp == 0xAD) return cp;
+  }
+  if (b(0) == 0xED && i + 2 < s.size() && b(1) >= 0xA0) {
+    return static_cast<char32_t>(0xD000 | ((b(1) & 0x3F) << 6) | (b(2) & 0x3F));
+  }
+  return std::nullopt;
+}
+
 // Python's repr of a str: single quotes unless the text has a ' and no ", escapes for
-// control characters; UTF-8 passes through.
+// control characters; other UTF-8 passes through.
 void quote(std::string& out, const std::string& s) {
   const bool dq = s.find('\'') != std::string::npos && s.find('"') == std::string::npos;
   const char q = dq ? '"' : '\'';
   out += q;
-  for (const char c : s) {
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const char c = s[i];
+    if (const auto cp = unprintable_at(s, i)) {
+      out += *cp <= 0xFF ? fmt::format("\\x{:02x}", static_cast<unsigned>(*cp))
+                         : fmt::format("\\u{:04x}", static_cast<unsigned>(*cp));
+      i += *cp <= 0xFF ? 1 : 2;
+      continue;
+    }
     switch (c) {
       case '\n':
         out += "\\n";
@@ -105,7 +129,8 @@ class Printer {
   static std::string function_name(const FunctionObject* f) { return f->def != nullptr ? f->def->text : "?"; }
 
   void add(std::string_view s) {
-    if (out_.size() + s.size() > limit_) throw ValueLimit{ValueLimit::Kind::Length};
+    chars_ += utf8::code_points(s);  // the string budget counts characters, as len() does
+    if (chars_ > limit_) throw ValueLimit{ValueLimit::Kind::Length};
     out_ += s;
   }
   // A container already being printed is shown as [...] / {...}, as CPython does.
@@ -135,6 +160,7 @@ class Printer {
   }
 
   std::size_t limit_;
+  std::size_t chars_ = 0;
   std::string out_;
   std::vector<const void*> active_;
 };

@@ -2,6 +2,8 @@
 // error text exactly as the LLM receives it.
 
 #include <QtTest>
+#include <filesystem>
+#include <fstream>
 
 #include "support/cli_test_helpers.h"
 #include "support/pddl_test_helpers.h"
@@ -88,6 +90,32 @@ class TestScriptCli : public QObject {
     const auto r = run_process({cli_path(), "script", "run", p});
     QCOMPARE(r.exit_code, 0);
     QVERIFY(r.out.rfind("hello 0.79\n", 0) == 0);
+  }
+
+  // Issue 21 item 9: a program over the size budget is the sandbox's budget error (code.type),
+  // found by the file's size: a sparse 5 GB file is refused without being read.
+  void programOverTheSizeBudget() {
+    nesy::test::TempFiles files;
+    const std::string big = files.path("big.py");
+    { std::ofstream(big, std::ios::binary).put('x'); }
+    std::filesystem::resize_file(big, std::uintmax_t{5} << 30);
+    for (const char* mode : {"check", "run"}) {
+      const auto r = run_process({cli_path(), "script", mode, big}, 60);
+      QCOMPARE(r.exit_code, 1);
+      QCOMPARE(r.out, std::string("Traceback (most recent call last):\n"
+                                  "  File \"big.py\", line 1\n"
+                                  "RuntimeError: program size budget exceeded: 5368709120 bytes (limit 1000000) "
+                                  "(line 1)\n"));
+      QVERIFY2(r.err.find("pddl.") == std::string::npos, r.err.c_str());
+      QVERIFY2(r.max_rss_kb < 200 * 1024, std::to_string(r.max_rss_kb).c_str());  // not read into memory
+    }
+    // Just over the budget: the same error, not a PDDL one.
+    const std::string over = files.write("over.py", std::string(1'000'001, '\n'));
+    const auto r = run_process({cli_path(), "script", "check", over});
+    QCOMPARE(r.exit_code, 1);
+    QVERIFY2(r.out.find("RuntimeError: program size budget exceeded: 1000001 bytes (limit 1000000) (line 1)\n") !=
+                 std::string::npos,
+             r.out.c_str());
   }
 
   void errorsAndUsage() {

@@ -98,6 +98,39 @@ class TestScriptInterpreter : public QObject {
                                           << "[1, [...]]\n";
     QTest::newRow("in and not in") << "print(2 in [1, 2], 'x' not in 'xyz', 'k' in {'k': 1}, 3 in range(0, 6, 3))"
                                    << "True False True True\n";
+    // Issue 21 item 9: where the sandbox differed from CPython 3.11 without saying so.
+    QTest::newRow("str escapes: \\u \\U octal \\x and the simple ones")
+        << "print(len('\\u0041'), '\\u0041\\x42\\103', len('\\U0001F600'), len('\\777'), '\\1234', len('\\0'),"
+           " ['\\a\\b\\f\\v\\0'])"
+        << "1 ABC 1 1 S4 1 ['\\x07\\x08\\x0c\\x0b\\x00']\n";
+    QTest::newRow("unknown escapes stay, raw strings unchanged")
+        << "print(len('\\q'), '\\q\\8', len(r'\\u0041'), r'\\n', 'a\\\nb')"
+        << "2 \\q\\8 6 \\n ab\n";
+    QTest::newRow("len, indexing and slicing count code points")
+        << "s = 'h\\u00e9llo\\U0001F600'\nprint(len(s), s[1], s[-1], s[1:3], s[::-1], [s[5]])"
+        << "6 é 😀 él 😀olléh ['😀']\n";
+    QTest::newRow("a lone surrogate is one code point, shown escaped")
+        << "print(len('\\ud800'), ['\\ud800', '\\x80\\xa0\\xad\\xe9'])"
+        << "1 ['\\ud800', '\\x80\\xa0\\xadé']\n";
+    QTest::newRow("CR-only line ends") << "x = 1\ry = 2\rprint(x + y)\r"
+                                       << "3\n";
+    QTest::newRow("mixed CR, CRLF and LF line ends, in strings too") << "x = '''a\r\nb\rc'''\r\ny = 2\rprint([x], y)\n"
+                                                                     << "['a\\nb\\nc'] 2\n";
+    QTest::newRow("form feed resets the indentation count") << "\fx = 1\nif x:\n    x = 2\n\f    print(x)"
+                                                            << "2\n";
+    QTest::newRow("consistent tabs") << "if 1:\n\tx = 1\n\tif x:\n\t\tprint(x)"
+                                     << "1\n";
+    QTest::newRow("200 nested parentheses (CPython's limit)")
+        << QString("x = %1-1%2\nprint(x)").arg(QString(200, '('), QString(200, ')')) << "-1\n";
+    QTest::newRow("200 nested lists") << "x = " + QString(200, '[') + QString(200, ']') + "\nprint(len(x))"
+                                      << "1\n";
+    QTest::newRow("an expression 1000 deep") << "x = " + QString(999, '-') + "1\nprint(x)"
+                                             << "-1\n";
+    QTest::newRow("99 levels of indentation") << [] {
+      QString p;
+      for (int i = 0; i < 99; ++i) p += QString(i, ' ') + "if 1:\n";
+      return p + QString(99, ' ') + "print('deep')\n";
+    }() << "deep\n";
   }
   void semantics() {
     QFETCH(QString, program);
@@ -177,6 +210,61 @@ class TestScriptInterpreter : public QObject {
     QTest::newRow("percent formatting")
         << "x = '%d' % 3"
         << "TypeError: '%' string formatting is not supported in robot programs; use an f-string (line 1)";
+    // Issue 21 item 9: CPython's errors where the sandbox used to accept or differ.
+    QTest::newRow("truncated \\x") << "x = 'ab\\x4'"
+                                   << "SyntaxError: (unicode error) 'unicodeescape' codec can't decode bytes in "
+                                      "position 2-4: truncated \\xXX escape (line 1)";
+    QTest::newRow("truncated \\u") << "x = 'ab\\u12g'"
+                                   << "SyntaxError: (unicode error) 'unicodeescape' codec can't decode bytes in "
+                                      "position 2-5: truncated \\uXXXX escape (line 1)";
+    QTest::newRow("truncated \\U") << "x = '\\U1234'"
+                                   << "SyntaxError: (unicode error) 'unicodeescape' codec can't decode bytes in "
+                                      "position 0-5: truncated \\UXXXXXXXX escape (line 1)";
+    QTest::newRow("\\U above U+10FFFF") << "x = '\\U0011FFFF'"
+                                        << "SyntaxError: (unicode error) 'unicodeescape' codec can't decode bytes in "
+                                           "position 0-9: illegal Unicode character (line 1)";
+    QTest::newRow("escape position counts a non-ASCII character as ten")
+        << "x = 'é\\x4'"
+        << "SyntaxError: (unicode error) 'unicodeescape' codec can't decode bytes in position 10-12: truncated "
+           "\\xXX escape (line 1)";
+    QTest::newRow("escape error on the literal's last line")
+        << "x = 1\ny = '''a\nb\n\\x4'''"
+        << "SyntaxError: (unicode error) 'unicodeescape' codec can't decode bytes in position 4-6: truncated \\xXX "
+           "escape (line 4)";
+    QTest::newRow("\\N{...} refused by name")
+        << "x = '\\N{LATIN SMALL LETTER A}'"
+        << "SyntaxError: \\N{...} escapes (Unicode character names) are not supported in robot programs; write the "
+           "character as \\uXXXX (line 1)";
+    QTest::newRow("malformed \\N") << "x = '\\N'"
+                                   << "SyntaxError: (unicode error) 'unicodeescape' codec can't decode bytes in "
+                                      "position 0-1: malformed \\N character escape (line 1)";
+    QTest::newRow("printing a lone surrogate")
+        << "print('a', '\\ud800')"
+        << "UnicodeEncodeError: 'utf-8' codec can't encode character '\\ud800' in position 0: surrogates not "
+           "allowed (line 1)";
+    QTest::newRow("tab, then eight spaces") << "if 1:\n\tx = 1\n        y = 2"
+                                            << "TabError: inconsistent use of tabs and spaces in indentation (line 3)";
+    QTest::newRow("eight spaces, then a tab")
+        << "if 1:\n        x = 1\n\ty = 2"
+        << "TabError: inconsistent use of tabs and spaces in indentation (line 3)";
+    QTest::newRow("spaces and a tab, then a tab") << "if 1:\n  \tx = 1\n\ty = 2"
+                                                  << "TabError: inconsistent use of tabs and spaces in indentation "
+                                                     "(line 3)";
+    QTest::newRow("form feed makes the body unindented") << "if 1:\n    \fx = 1"
+                                                         << "IndentationError: expected an indented block after 'if' "
+                                                            "statement on line 1 (line 2)";
+    QTest::newRow("CR line ends keep line numbers") << "x = 1\ry = 2\r\nz = w\r"
+                                                    << "NameError: name 'w' is not defined (line 3)";
+    QTest::newRow("201 nested parentheses")
+        << "x = " + QString(201, '(') + "1" + QString(201, ')') << "SyntaxError: too many nested parentheses (line 1)";
+    QTest::newRow("an expression 1001 deep") << "x = " + QString(1000, '-') + "1"
+                                             << "RecursionError: maximum recursion depth exceeded during compilation "
+                                                "(line 1)";
+    QTest::newRow("100 levels of indentation") << [] {
+      QString p;
+      for (int i = 0; i < 100; ++i) p += QString(i, ' ') + "if 1:\n";
+      return p + QString(100, ' ') + "pass\n";
+    }() << "IndentationError: too many levels of indentation (line 101)";
   }
   void errors() {
     QFETCH(QString, program);
@@ -186,6 +274,38 @@ class TestScriptInterpreter : public QObject {
     const RunResult r = run(program.toStdString(), {}, &backend);
     QVERIFY(!r.ok());
     QCOMPARE(QString::fromStdString(r.error->headline()), headline);
+  }
+
+  // Program text as bytes: what is not UTF-8 is refused where it is, as CPython refuses it.
+  void sourceBytes_data() {
+    QTest::addColumn<QByteArray>("program");
+    QTest::addColumn<QString>("outcome");
+    QTest::newRow("invalid start byte") << QByteArray("x = 1\ny = '\xff'\n")
+                                        << "SyntaxError: (unicode error) 'utf-8' codec can't decode byte 0xff in "
+                                           "column 6: invalid start byte (line 2)";
+    QTest::newRow("truncated sequence in a comment")
+        << QByteArray("x = 1  # \xc3(\n")
+        << "SyntaxError: (unicode error) 'utf-8' codec can't decode byte 0xc3 in column 10: invalid continuation "
+           "byte (line 1)";
+    QTest::newRow("encoded surrogate") << QByteArray("x = '\xed\xa0\x80'\n")
+                                       << "SyntaxError: (unicode error) 'utf-8' codec can't decode byte 0xed in "
+                                          "column 6: invalid continuation byte (line 1)";
+    QTest::newRow("above U+10FFFF, after a CR line end")
+        << QByteArray("x = 1\ry = '\xf4\x90\x80\x80'\n")
+        << "SyntaxError: (unicode error) 'utf-8' codec can't decode byte 0xf4 in column 6: invalid continuation "
+           "byte (line 2)";
+    QTest::newRow("overlong") << QByteArray("x = '\xc0\xaf'\n")
+                              << "SyntaxError: (unicode error) 'utf-8' codec can't decode byte 0xc0 in column 6: "
+                                 "invalid start byte (line 1)";
+    QTest::newRow("a BOM is skipped") << QByteArray("\xef\xbb\xbfprint('\xc3\xa9')\n") << "é\n";
+  }
+  void sourceBytes() {
+    QFETCH(QByteArray, program);
+    QFETCH(QString, outcome);
+    const std::string text(program.constData(), static_cast<std::size_t>(program.size()));
+    QCOMPARE(QString::fromStdString(::outcome(text)), outcome);
+    // The static check reports the same first error (it parses the same way).
+    if (outcome.contains("Error:")) QCOMPARE(QString::fromStdString(first_finding(text)), outcome);
   }
 
   void tracebackQuotesEachFrame() {
@@ -251,6 +371,16 @@ class TestScriptInterpreter : public QObject {
                             << "RuntimeError: output budget exceeded (200 characters printed) (line 2)";
     QTest::newRow("source") << QString("x = 1\n").repeated(400)
                             << "RuntimeError: program size budget exceeded: 2400 bytes (limit 2000) (line 1)";
+    // Issue 21 item 9: the string budget counts characters (code points), as it says and len() does.
+    QTest::newRow("600 two-byte characters fit 1000") << "s = '\\u00e9' * 600\nt = s + s[:300]\nprint(len(t))"
+                                                      << "900\n";
+    QTest::newRow("a literal of 600 two-byte characters")
+        << QString("s = '%1'\nprint(len(s), len(f'{s}{s[:10]}'))").arg(QString(600, QChar(0xE9))) << "600 610\n";
+    QTest::newRow("1001 two-byte characters")
+        << "s = 'é' * 1001"
+        << "RuntimeError: string length budget exceeded: a string of 1001 characters (limit 1000) (line 1)";
+    QTest::newRow("printing 150 two-byte characters fits 200")
+        << "print('é' * 150)" << QString(150, QChar(0xE9)) + "\n";
   }
   void budgets() {
     QFETCH(QString, program);
