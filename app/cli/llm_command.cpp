@@ -15,6 +15,7 @@
 #include "commands.h"
 #include "llm/backend_factory.h"
 #include "llm/simulation_context.h"
+#include "platform/terminal_text.h"
 #include "provider_options.h"
 #include "world/scene_file.h"
 
@@ -100,14 +101,18 @@ int run_llm(LlmOptions o) {
 
   if (std::string error = apply_provider_options(o.provider, o.http); !error.empty()) return fail(error);
   // Streamed, the reply is printed as it arrives (not with --json: one object is printed).
+  // What the model says is printed through a filter: a control character in a reply (ESC,
+  // BEL, a C1 CSI) would act on the operator's terminal.
   bool printed_stream = false;
   bool ended_line = true;
+  platform::TerminalText stream_text;
   if (o.provider.stream && !o.json) {
     request.on_stream = [&](const llm::StreamDelta& piece) {
-      if (piece.text.empty()) return;
-      std::cout << piece.text << std::flush;
+      const std::string text = stream_text.feed(piece.text);
+      if (text.empty()) return;
+      std::cout << text << std::flush;
       printed_stream = true;
-      ended_line = piece.text.back() == '\n';
+      ended_line = text.back() == '\n';
     };
   }
 
@@ -167,16 +172,23 @@ int run_llm(LlmOptions o) {
     std::cout << out.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     return result.ok() ? kExitOk : kExitErrors;
   }
+  if (const std::string rest = stream_text.finish(); !rest.empty()) {
+    std::cout << rest;
+    ended_line = false;
+  }
   if (printed_stream && !ended_line) std::cout << "\n";
   if (!result.ok()) {
     // What streamed before the failure was not an answer.
     if (printed_stream) std::cerr << "nesyplan llm: the reply above is incomplete\n";
-    return fail(fmt::format("{}: {}", result.error.code, result.error.message));
+    return fail(fmt::format("{}: {}", result.error.code, platform::terminal_safe(result.error.message)));
   }
 
   const llm::Response& r = *result.response;
-  for (const std::string& note : r.notes) std::cerr << "nesyplan llm: note: " << note << "\n";
-  if (!r.streamed || !printed_stream) std::cout << r.text << (r.text.empty() || r.text.back() != '\n' ? "\n" : "");
+  for (const std::string& note : r.notes) std::cerr << "nesyplan llm: note: " << platform::terminal_safe(note) << "\n";
+  if (!r.streamed || !printed_stream) {
+    const std::string text = platform::terminal_safe(r.text);
+    std::cout << text << (text.empty() || text.back() != '\n' ? "\n" : "");
+  }
   const std::string tokens =
       r.usage.reported
           ? fmt::format("{} tokens ({} prompt + {} completion{})", r.usage.total(), r.usage.prompt_tokens,
@@ -187,8 +199,8 @@ int run_llm(LlmOptions o) {
   const std::string streamed =
       r.streamed ? fmt::format(", first token after {:.2f} s", r.first_token_seconds) : std::string();
   std::cout << fmt::format("-- {}, {:.2f} s{}, {} via {}{}, finish_reason {}\n", tokens, r.latency_seconds, streamed,
-                           r.model, r.backend, r.simulated ? " (simulated)" : "",
-                           r.finish_reason.empty() ? "none" : r.finish_reason);
+                           platform::terminal_safe(r.model), r.backend, r.simulated ? " (simulated)" : "",
+                           r.finish_reason.empty() ? "none" : platform::terminal_safe(r.finish_reason));
   if (r.finish_reason == "length")
     std::cerr << "nesyplan llm: warning: the reply was cut at --max-tokens " << o.max_tokens << "\n";
   return kExitOk;

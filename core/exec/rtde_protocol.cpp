@@ -136,11 +136,13 @@ Value Reader::value(ValueType type) {
   return false;
 }
 
+// One comma between each two parts, also around an empty part: split(join(x)) == x for every
+// list but {""}, and join(split(s)) == s for every s.
 std::string join(const std::vector<std::string>& parts) {
   std::string s;
-  for (const auto& p : parts) {
-    if (!s.empty()) s += ',';
-    s += p;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    if (i > 0) s += ',';
+    s += parts[i];
   }
   return s;
 }

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "llm/openai_wire.h"
 #include "platform/atomic_write.h"
 
 namespace nesy::llm {
@@ -65,9 +66,18 @@ Response response_from_json(const json& j, const std::string& where) {
   r.text = field<std::string>(j, "text", where);
   r.finish_reason = field<std::string>(j, "finish_reason", where, "");
   if (const auto usage = j.find("usage"); usage != j.end()) {
-    r.usage.prompt_tokens = field<int>(*usage, "prompt_tokens", where + ".usage", 0);
-    r.usage.completion_tokens = field<int>(*usage, "completion_tokens", where + ".usage", 0);
-    r.usage.reasoning_tokens = field<int>(*usage, "reasoning_tokens", where + ".usage", 0);
+    // A count like a server's: 0 to a billion (a cassette edited to -5 would print "-5 tokens").
+    const auto count = [&](const char* key) {
+      const int n = field<int>(*usage, key, where + ".usage", 0);
+      if (n < 0 || n > wire::kMaxTokenCount) {
+        throw std::runtime_error(
+            fmt::format("{}.usage: \"{}\" is {}, not a token count (0 to {})", where, key, n, wire::kMaxTokenCount));
+      }
+      return n;
+    };
+    r.usage.prompt_tokens = count("prompt_tokens");
+    r.usage.completion_tokens = count("completion_tokens");
+    r.usage.reasoning_tokens = count("reasoning_tokens");
     r.usage.reported = field<bool>(*usage, "reported", where + ".usage", true);
   }
   r.latency_seconds = field<double>(j, "latency_seconds", where, 0.0);

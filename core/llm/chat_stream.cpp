@@ -73,8 +73,8 @@ bool ChatStreamReader::dispatch() {
   if (const auto model = chunk.find("model"); model != chunk.end() && model->is_string() && response_.model.empty())
     response_.model = *model;
   if (const auto usage = chunk.find("usage"); usage != chunk.end() && usage->is_object()) {
-    response_.usage = read_usage(chunk);
-    usage_seen_ = true;
+    response_.usage = read_usage(chunk, &response_.notes);
+    usage_seen_ = response_.usage.reported;
   }
   const auto choices = chunk.find("choices");
   if (choices == chunk.end() || !choices->is_array() || choices->empty()) return true;

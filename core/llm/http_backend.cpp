@@ -363,6 +363,8 @@ Result HttpBackend::complete(const Request& request) {
         response.first_token_seconds = std::max(0.0, first_token);
         response.stream = std::move(pieces);
       }
+      // The request's notes first, then what reading the reply found (impossible usage).
+      notes.insert(notes.end(), response.notes.begin(), response.notes.end());
       response.notes = std::move(notes);
       return parsed;
     } else {

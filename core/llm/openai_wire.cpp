@@ -4,7 +4,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "pddl/utf8.h"
 #include "platform/http_error_body.h"
@@ -32,12 +34,16 @@ Result format_error(std::string message) {
   return r;
 }
 
-int token_count(const json& usage, const char* key) {
+// A count the server left out is 0; one it cannot mean (negative, fractional, past a
+// billion — a number past 64 bits arrives as a float) is no count: nullopt.
+std::optional<int> token_count(const json& usage, const char* key) {
   const auto it = usage.find(key);
-  if (it == usage.end() || !it->is_number_integer()) return 0;
-  // A count a server cannot mean (negative, past an int) is not trusted as one.
-  const auto n = it->get<long long>();
-  return n >= 0 && n <= 1'000'000'000 ? static_cast<int>(n) : 0;
+  if (it == usage.end() || it->is_null()) return 0;
+  if (it->is_number_unsigned()) {
+    const auto n = it->get<std::uint64_t>();
+    return n <= kMaxTokenCount ? std::optional<int>(static_cast<int>(n)) : std::nullopt;
+  }
+  return std::nullopt;  // negative, a float, a string, ...
 }
 
 Result refused(std::string text) {
@@ -79,17 +85,31 @@ std::string chat_request_body(const Request& request, const std::string& model, 
   return body.dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
-Usage read_usage(const json& reply) {
+Usage read_usage(const json& reply, std::vector<std::string>* notes) {
   Usage usage;
   const auto u = reply.find("usage");
   if (u == reply.end() || !u->is_object()) {
     usage.reported = false;
     return usage;
   }
-  usage.prompt_tokens = token_count(*u, "prompt_tokens");
-  usage.completion_tokens = token_count(*u, "completion_tokens");
+  const std::optional<int> prompt = token_count(*u, "prompt_tokens");
+  const std::optional<int> completion = token_count(*u, "completion_tokens");
+  std::optional<int> reasoning = 0;
   if (const auto details = u->find("completion_tokens_details"); details != u->end() && details->is_object())
-    usage.reasoning_tokens = std::min(token_count(*details, "reasoning_tokens"), usage.completion_tokens);
+    reasoning = token_count(*details, "reasoning_tokens");
+  if (!prompt || !completion || !reasoning) {
+    // Printed as "-5 tokens" or summed into a bill, a figure like that would be a lie.
+    if (notes != nullptr) {
+      notes->push_back(
+          fmt::format("the server's token counts are impossible (negative, fractional or over {}): "
+                      "tokens unknown",
+                      kMaxTokenCount));
+    }
+    return Usage{0, 0, 0, false};
+  }
+  usage.prompt_tokens = *prompt;
+  usage.completion_tokens = *completion;
+  usage.reasoning_tokens = std::min(*reasoning, usage.completion_tokens);
   return usage;
 }
 
@@ -153,7 +173,7 @@ Result parse_chat_reply(std::string_view body) {
                                     response.finish_reason.empty() ? "none" : response.finish_reason));
   }
   response.reasoning = reasoning_text(*message);
-  response.usage = read_usage(reply);
+  response.usage = read_usage(reply, &response.notes);
   if (const auto m = reply.find("model"); m != reply.end() && m->is_string()) response.model = *m;
 
   Result r;

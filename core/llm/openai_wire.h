@@ -28,8 +28,11 @@ namespace nesy::llm::wire {
 // with the body otherwise. Transport fields (latency, backend) are left unset.
 [[nodiscard]] Result parse_chat_reply(std::string_view body);
 
-// Usage as a reply (or a stream's last chunk) gives it; reported = false when absent.
-[[nodiscard]] Usage read_usage(const nlohmann::json& reply);
+// Usage as a reply (or a stream's last chunk) gives it; reported = false when absent, or
+// when a count is impossible (negative, fractional, over kMaxTokenCount), which is said in
+// `notes`.
+inline constexpr int kMaxTokenCount = 1'000'000'000;
+[[nodiscard]] Usage read_usage(const nlohmann::json& reply, std::vector<std::string>* notes = nullptr);
 // A message's or a delta's text: a string, or the text parts of an array; "" otherwise.
 [[nodiscard]] std::string content_text(const nlohmann::json& content);
 // The reasoning beside the answer: `reasoning_content` (vLLM, DeepSeek) or `reasoning`

@@ -12,6 +12,7 @@ nesy_floor(NAME platform
     process_memory.cpp
     shared_library.cpp
     subprocess.cpp
+    terminal_text.cpp
   PUBLIC nlohmann_json::nlohmann_json
   PRIVATE PNG::PNG fmt::fmt ${CMAKE_DL_LIBS}
 )

@@ -143,6 +143,13 @@ void set_attempt_timeouts(CURL* h, bool has_deadline, double remaining_seconds, 
 }
 
 std::string transfer_failure_message(CURLcode rc, const std::string& shown_url, const char* error_buffer) {
+  // libcurl (7.88) answers a reply whose headers pass its 100 KB limit with "Out of memory",
+  // which sends an operator looking at the wrong machine.
+  if (rc == CURLE_OUT_OF_MEMORY) {
+    return fmt::format("the reply from {} could not be read: its headers are larger than libcurl accepts "
+                       "(100 KB in all), or this process ran out of memory",
+                       shown_url);
+  }
   const std::string detail = error_buffer[0] != '\0' ? error_buffer : curl_api().easy_strerror(rc);
   return rc == CURLE_PARTIAL_FILE ? fmt::format("reply from {} truncated: {}", shown_url, detail)
                                   : fmt::format("cannot reach {}: {}", shown_url, detail);

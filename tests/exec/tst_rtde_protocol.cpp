@@ -3,6 +3,7 @@
 
 #include <QtTest/QtTest>
 
+#include <algorithm>
 #include <cstdint>
 #include <initializer_list>
 #include <string>
@@ -127,6 +128,29 @@ class TestRtdeProtocol : public QObject {
     QCOMPARE(text->message, std::string("hi"));
     QCOMPARE(text->source, std::string("ctl"));
     QCOMPARE(text->level, rtde::MessageLevel::Error);
+  }
+
+  // Found by fuzz_rtde (tests/fuzz/regressions/rtde/): the names' join dropped the comma
+  // after an empty name, so ",NOT_FOUND" was written back as "NOT_FOUND" — one name fewer.
+  void emptyNamesKeepTheirCommas() {
+    for (const std::string text : {",NOT_FOUND,VECTOR6D", "a,,b", ",", "a,", ",,"}) {
+      const rtde::Bytes wire = with_text(bytes({0x00, static_cast<int>(3 + text.size()), 'I'}), text);
+      const auto names = rtde::parse_setup_inputs_request(one_packet(wire));
+      QVERIFY(names.ok());
+      QCOMPARE(names->size(), static_cast<std::size_t>(std::count(text.begin(), text.end(), ',') + 1));
+      QCOMPARE(rtde::encode_setup_inputs_request(*names), wire);
+      const auto request = rtde::parse_setup_outputs_request(one_packet(
+          with_text(bytes({0x00, static_cast<int>(11 + text.size()), 'O', 0x40, 0x5F, 0x40, 0, 0, 0, 0, 0}), text)));
+      QVERIFY(request.ok());
+      QCOMPARE(
+          rtde::encode_setup_outputs_request(*request),
+          with_text(bytes({0x00, static_cast<int>(11 + text.size()), 'O', 0x40, 0x5F, 0x40, 0, 0, 0, 0, 0}), text));
+      const auto reply = rtde::parse_setup_outputs_reply(
+          one_packet(with_text(bytes({0x00, static_cast<int>(4 + text.size()), 'O', 0x07}), text)));
+      QVERIFY(reply.ok());
+      QCOMPARE(rtde::encode_setup_outputs_reply(*reply),
+               with_text(bytes({0x00, static_cast<int>(4 + text.size()), 'O', 0x07}), text));
+    }
   }
 
   void dataPackageBothWays() {

@@ -3,10 +3,11 @@
 // The input is the program text. Small budgets keep every input fast; a run must end in
 // a clean ScriptError or normally — any other exception, a crash, a hang past libFuzzer's
 // -timeout, or a leak is a finding. Each error is formatted as the LLM would receive it.
+// check_robot_program is the lexer, the parser and the static checker (script/static_check);
+// run_robot_program parses again and interprets.
 //
-//   cmake -S . -B build/script-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 -DNESY_FUZZ=ON -DNESY_BUILD_GUI=OFF
-//   ninja -C build/script-fuzz fuzz_script
-//   build/script-fuzz/tests/fuzz/fuzz_script -max_total_time=600 -timeout=10 CORPUS tests/data/script
+//   cmake --preset fuzz && cmake --build --preset fuzz --target fuzz_script
+//   tests/fuzz/run_fuzz.sh script 600       (seeds: tests/data/script)
 
 #include <cstddef>
 #include <cstdint>

@@ -71,6 +71,17 @@ class TestLlmCli : public QObject {
     QCOMPARE(body["messages"][1], json({{"role", "user"}, {"content", "What is on the table?"}}));
   }
 
+  void aReplyCannotDriveTheTerminal() {
+    // issue 21 item 11: ESC [2J clears the screen, BEL rings, C1 CSI (U+009B) starts a
+    // sequence as ESC [ does, CR overwrites the line. Shown as '?'; UTF-8 text stays.
+    HttpTestServer server;
+    server.push(nesy::test::chat_reply("red\x1b[2J\x07 block\xc2\x9b" "31m\r done, 파랑"));
+    const auto r = run_process(llm_command(server, {"--no-stream", "What is on the table?"}));
+    QVERIFY2(r.exit_code == 0, r.err.c_str());
+    QVERIFY2(r.out.rfind("red?[2J? block?31m? done, 파랑\n", 0) == 0, r.out.c_str());
+    for (const char c : r.out) QVERIFY2(c == '\n' || static_cast<unsigned char>(c) >= 0x20, r.out.c_str());
+  }
+
   void attachesImages() {
     HttpTestServer server;
     server.push(nesy::test::chat_reply("a red block"));

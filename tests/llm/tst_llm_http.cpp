@@ -4,6 +4,7 @@
 
 #include <QByteArray>
 #include <QtTest>
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
@@ -344,6 +345,47 @@ class TestLlmHttp : public QObject {
     QVERIFY2(r.ok(), r.error.message.c_str());
     QCOMPARE(r.response->finish_reason, std::string("length"));
     QCOMPARE(r.response->text, std::string("(define (problem p) (:domain blocks"));
+  }
+
+  // issue 21 item 11: a count no server can mean printed as "-5 tokens", or past 64 bits as 0.
+  void impossibleTokenCountsAreUnknownNotWrong_data() {
+    QTest::addColumn<QString>("usage");
+    QTest::newRow("negative") << R"({"prompt_tokens": -5, "completion_tokens": 3})";
+    QTest::newRow("past 64 bits") << R"({"prompt_tokens": 12, "completion_tokens": 123456789012345678901234567890})";
+    QTest::newRow("fractional") << R"({"prompt_tokens": 1.5, "completion_tokens": 3})";
+    QTest::newRow("a string") << R"({"prompt_tokens": "12", "completion_tokens": 3})";
+    QTest::newRow("reasoning past a billion")
+        << R"({"prompt_tokens": 1, "completion_tokens": 3, "completion_tokens_details": {"reasoning_tokens": 2000000000}})";
+  }
+
+  void impossibleTokenCountsAreUnknownNotWrong() {
+    QFETCH(QString, usage);
+    HttpTestServer server;
+    CannedResponse reply = nesy::test::chat_reply("ok");
+    json body = json::parse(reply.body);
+    body["usage"] = json::parse(usage.toStdString());
+    reply.body = body.dump();
+    server.push(reply);
+    const Result r = HttpBackend(settings_for(server)).complete(ask("hi"));
+    QVERIFY2(r.ok(), r.error.message.c_str());
+    QVERIFY(!r.response->usage.reported);
+    QCOMPARE(r.response->usage.total(), 0);
+    QVERIFY(std::any_of(r.response->notes.begin(), r.response->notes.end(),
+                        [](const std::string& n) { return contains(n, "token counts are impossible"); }));
+  }
+
+  void hugeResponseHeadersAreNamedNotOutOfMemory() {
+    // libcurl refuses headers past 100 KB saying "Out of memory" (issue 21 item 11).
+    HttpTestServer server;
+    for (int i = 0; i < 4; ++i) {
+      CannedResponse reply = nesy::test::chat_reply("ok");
+      reply.headers = {{"X-Padding", std::string(200'000, 'a')}};
+      server.push(reply);
+    }
+    const Result r = HttpBackend(settings_for(server)).complete(ask("hi"));
+    QVERIFY(!r.ok());
+    QVERIFY2(contains(r.error.message, "headers are larger than libcurl accepts"), r.error.message.c_str());
+    QVERIFY2(!contains(r.error.message, "Out of memory"), r.error.message.c_str());
   }
 
   void cancelledFromAnotherThreadWhileWaiting() {

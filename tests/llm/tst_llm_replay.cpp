@@ -280,6 +280,26 @@ class TestLlmReplay : public QObject {
       QVERIFY2(!contains(entry.path().filename().string(), ".tmp-"), entry.path().c_str());
   }
 
+  void aCountNoServerGivesIsRefused() {
+    // Edited to -5, a cassette's usage printed "-5 tokens" (issue 21 item 11).
+    const std::string cassette = path("usage.cassette.json");
+    Response reply;
+    reply.text = "ok";
+    reply.usage = {7, 3, 0, true};
+    std::string error;
+    const auto recorder = RecordingBackend::open(std::make_shared<FixedBackend>(reply), cassette, "m", error);
+    QVERIFY2(recorder, error.c_str());
+    QVERIFY(recorder->complete(ask("hi")).ok());
+    std::string text = file_text(cassette);
+    const std::size_t at = text.find("\"prompt_tokens\": 7");
+    QVERIFY2(at != std::string::npos, text.c_str());
+    text.replace(at, std::string("\"prompt_tokens\": 7").size(), "\"prompt_tokens\": -5");
+    std::ofstream(cassette, std::ios::trunc) << text;
+    const auto read = nesy::llm::read_cassette(cassette);
+    QVERIFY(!read.cassette);
+    QVERIFY2(contains(read.error, "\"prompt_tokens\" is -5, not a token count"), read.error.c_str());
+  }
+
   void unreadableCassettesAreRefusedAndKept() {
     const std::string corrupt = path("corrupt.cassette.json");
     std::ofstream(corrupt) << "{\"format\": \"nesyplan-cassette\", \"version\": 1, \"exchanges\": [";
