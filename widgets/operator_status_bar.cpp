@@ -34,6 +34,10 @@ OperatorStatusBar::OperatorStatusBar(QWidget* parent) : QStatusBar(parent) {
   connect(this, &QStatusBar::messageChanged, this, [this](const QString& shown) {
     if (shown.isEmpty() && !said_.isEmpty()) QStatusBar::showMessage(said_);
   });
+  showReady();
+}
+
+void OperatorStatusBar::showReady() {
   showMessage(tr("Ready"));
 }
 

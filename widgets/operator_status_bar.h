@@ -38,6 +38,9 @@ class OperatorStatusBar : public QStatusBar {
   // covers it only while the mouse is there. Hides QStatusBar::showMessage, which Qt's own
   // status tips keep using.
   void showMessage(const QString& text, int timeout = 0);
+  // "Ready": what a window with a fresh session says (also after File > New, where the last
+  // session's "plan done." would otherwise stay).
+  void showReady();
 
   [[nodiscard]] QLabel* backendLabel() const { return backend_; }
   [[nodiscard]] QLabel* plannerLabel() const { return planner_; }

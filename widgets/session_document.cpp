@@ -162,6 +162,7 @@ bool SessionDocument::start(const world::Scene& scene, const QString& goal) {
   install(std::move(controller));
   setPath({});
   setModified(false);
+  window_.operatorStatusBar()->showReady();
   return true;
 }
 

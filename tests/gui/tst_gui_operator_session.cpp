@@ -351,6 +351,7 @@ class TestGuiOperatorSession : public QObject {
     QVERIFY(s.session().attempts.empty());
     QVERIFY(!s.document.isModified());
     QVERIFY(s.window.problemPddlDock()->editor()->toPlainText().isEmpty());
+    QCOMPARE(s.status(), QStringLiteral("Ready"));  // not the last session's "describe done."
     // Nothing to ask about now.
     s.action(ActionId::New)->trigger();
     QCOMPARE(asked.size(), 3);
